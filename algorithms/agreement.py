@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .drawing import Arc, Curve, Ellipse, Line, LineKind, Point, Polyline
+from .ragged import expand_ranges
 
 __all__ = [
     "DEFAULT_TOLERANCE", "Disagreement", "Coverage", "Agreement",
@@ -228,13 +229,9 @@ class _GridIndex:
                 keys = np.where(inside, cx * self.stride + cy, -1)
                 lo = np.searchsorted(self.keys, keys, side="left")
                 hi = np.searchsorted(self.keys, keys, side="right")
-                counts = np.where(inside, hi - lo, 0)
-                total = int(counts.sum())
-                if total == 0:
+                point_idx, slot = expand_ranges(lo, np.where(inside, hi - lo, 0))
+                if len(slot) == 0:
                     continue
-                first = np.cumsum(counts) - counts
-                point_idx = np.repeat(np.arange(len(points)), counts)
-                slot = np.repeat(lo - first, counts) + np.arange(total)
                 point_parts.append(point_idx)
                 chord_parts.append(self.order[slot])
         if not point_parts:

@@ -32,6 +32,7 @@ import numpy as np
 from .brep import BRepModel, CurveKind, Face, SurfaceKind
 from .drawing import SHEET_SIZES, Arc, Curve, Ellipse, Line, LineKind, LineWeights, Polyline
 from .hidden_lines import edge_classes
+from .ragged import expand_ranges
 from .views import ViewSpec
 
 __all__ = [
@@ -291,14 +292,11 @@ def _neighbour_pairs(cells: np.ndarray, owners: np.ndarray) -> tuple[np.ndarray,
     for offset in itertools.product((-1, 0, 1), repeat=cells.shape[1]):
         query = (cells + np.asarray(offset) - low) @ strides
         lo = np.searchsorted(sorted_keys, query, "left")
-        counts = np.searchsorted(sorted_keys, query, "right") - lo
-        total = int(counts.sum())
-        if not total:
+        rows, slots = expand_ranges(lo, np.searchsorted(sorted_keys, query, "right") - lo)
+        if not len(rows):
             continue
-        rows = np.repeat(np.arange(len(cells)), counts)
-        within = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
         firsts.append(owners[rows])
-        seconds.append(owners[order[np.repeat(lo, counts) + within]])
+        seconds.append(owners[order[slots]])
     i, j = np.concatenate(firsts), np.concatenate(seconds)
     keep = i < j
     pairs = np.unique(np.c_[i[keep], j[keep]], axis=0)

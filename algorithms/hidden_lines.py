@@ -21,11 +21,13 @@ import numpy as np
 
 from .brep import BRepModel, CurveKind, Edge, SurfaceKind
 from .drawing import Arc, Ellipse, Line, LineKind, Polyline
-from .surfaces import outward_normals, silhouettes
+from .occluders import wholly_hidden
+from .ragged import expand_ranges
+from .surfaces import FaceDomain, outward_normals, silhouettes
 from .views import ViewSpec
-from .visibility import DepthIndex
+from .visibility import DepthIndex, ModelTriangles
 
-__all__ = ["HiddenLineResult", "project", "edge_classes", "SMOOTH_ANGLE_DEG"]
+__all__ = ["HiddenLineCore", "HiddenLineResult", "project", "edge_classes", "SMOOTH_ANGLE_DEG"]
 
 #: Faces meeting at an edge within this angle meet smoothly: the edge is not drawn.
 SMOOTH_ANGLE_DEG = 0.5
@@ -96,13 +98,13 @@ def _edge_contour(edge: Edge, model: BRepModel) -> _Contour:
                     edge.radius)
 
 
-def _silhouette_contours(model: BRepModel, spec: ViewSpec) -> list[_Contour]:
+def _silhouette_contours(model: BRepModel, spec: ViewSpec, domains: dict) -> list[_Contour]:
     direction = np.asarray(spec.direction, dtype=float)
     contours = []
     for face in model.faces:
         if face.kind is SurfaceKind.PLANE:
             continue
-        for run in silhouettes(face, model, direction):
+        for run in silhouettes(face, model, direction, domains.get(face.id)):
             own = (face.id,)
             if face.kind in (SurfaceKind.CYLINDER, SurfaceKind.CONE):
                 contours.append(_Contour(face.id, run, "line", own))
@@ -129,72 +131,65 @@ def _seen_end_on(face, direction: np.ndarray) -> bool:
     return abs(abs(float(axis @ direction)) / float(np.linalg.norm(axis)) - 1.0) < 1e-9
 
 
-def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[list[float]]:
+def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.ndarray]:
     """Where each projected polyline crosses, touches or overlaps another one.
 
     Returns per polyline the positions (in segment-index units: 2.5 is halfway along its
     third segment) at which visibility may change.
     """
-    starts, ends, owner, index = [], [], [], []
-    for number, points in enumerate(projected):
-        if len(points) < 2:
-            continue
-        starts.append(points[:-1])
-        ends.append(points[1:])
-        owner.append(np.full(len(points) - 1, number))
-        index.append(np.arange(len(points) - 1))
-    splits: list[list[float]] = [[] for _ in projected]
-    if not starts:
-        return splits
-    p0, p1 = np.concatenate(starts), np.concatenate(ends)
-    owner, index = np.concatenate(owner), np.concatenate(index)
-    pairs = _candidate_pairs(p0, p1, tolerance)
-    if len(pairs) == 0:
-        return splits
-    a, b = pairs[:, 0], pairs[:, 1]
-    same = owner[a] == owner[b]
-    keep = ~(same & (np.abs(index[a] - index[b]) <= 1))
+    counts = np.array([max(len(points) - 1, 0) for points in projected], dtype=np.int64)
+    if counts.sum() == 0:
+        return [np.zeros(0) for _ in projected]
+    p0 = np.concatenate([points[:-1] for points in projected if len(points) > 1])
+    p1 = np.concatenate([points[1:] for points in projected if len(points) > 1])
+    owner, index = expand_ranges(np.zeros(len(counts)), counts)
+    a, b = _candidate_pairs(p0, p1, tolerance).T
+    keep = ~((owner[a] == owner[b]) & (np.abs(index[a] - index[b]) <= 1))
     a, b = a[keep], b[keep]
+    found_owner, found_position = [], []
     for first, second in ((a, b), (b, a)):
         positions = _touch_positions(p0[first], p1[first], p0[second], p1[second], tolerance)
-        for column in range(positions.shape[1]):
-            t = positions[:, column]
-            ok = np.isfinite(t)
-            for segment, value in zip(first[ok], t[ok]):
-                splits[owner[segment]].append(float(index[segment] + value))
-    return splits
+        hit_row, hit_column = np.nonzero(np.isfinite(positions))
+        found_owner.append(owner[first[hit_row]])
+        found_position.append(index[first[hit_row]] + positions[hit_row, hit_column])
+    found_owner, found_position = np.concatenate(found_owner), np.concatenate(found_position)
+    order = np.argsort(found_owner, kind="stable")
+    bounds = np.searchsorted(found_owner[order], np.arange(len(projected) + 1))
+    ordered = found_position[order]
+    return [ordered[bounds[i]:bounds[i + 1]] for i in range(len(projected))]
 
 
 def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, tolerance: float) -> np.ndarray:
-    """Segment pairs (i < j) whose boxes share a grid cell."""
+    """Segment pairs (i < j) whose boxes, widened by ``tolerance``, overlap.
+
+    Segments are listed per cell of a grid; a pair is kept only in the cell that holds
+    the lower-left corner of its boxes' overlap, so no pair is found twice.
+    """
     low = np.minimum(p0, p1) - tolerance
     high = np.maximum(p0, p1) + tolerance
     origin = low.min(axis=0)
     extent = max(float((high.max(axis=0) - origin).max()), 1e-9)
     size = int(np.clip(np.sqrt(len(p0)) * 2, 1, 2048))
     cell = extent / size * (1 + 1e-9)
-    c0 = np.floor((low - origin) / cell).astype(np.int64)
-    c1 = np.minimum(np.floor((high - origin) / cell).astype(np.int64), size - 1)
-    nx, ny = c1[:, 0] - c0[:, 0] + 1, c1[:, 1] - c0[:, 1] + 1
-    counts = nx * ny
-    seg = np.repeat(np.arange(len(p0)), counts)
-    local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-    keys = (c0[seg, 1] + local // nx[seg]) * size + c0[seg, 0] + local % nx[seg]
+
+    def cell_of(points):
+        return np.minimum(np.floor((points - origin) / cell).astype(np.int64), size - 1)
+
+    c0, c1 = cell_of(low), cell_of(high)
+    nx = c1[:, 0] - c0[:, 0] + 1
+    segment, local = expand_ranges(np.zeros(len(p0)), nx * (c1[:, 1] - c0[:, 1] + 1))
+    keys = (c0[segment, 1] + local // nx[segment]) * size + c0[segment, 0] + local % nx[segment]
     order = np.argsort(keys, kind="stable")
-    keys, seg = keys[order], seg[order]
-    bounds = np.flatnonzero(np.diff(keys)) + 1
-    groups = np.split(seg, bounds)
-    pairs = [np.stack(np.triu_indices(len(g), 1), axis=1) for g in groups if len(g) > 1]
-    members = [g for g in groups if len(g) > 1]
-    if not pairs:
-        return np.zeros((0, 2), dtype=np.int64)
-    found = np.concatenate([g[p] for g, p in zip(members, pairs)])
-    found = np.sort(found, axis=1)
-    found = np.unique(found, axis=0)
-    # Boxes must really overlap, not only share a cell.
-    overlap = np.all((low[found[:, 0]] <= high[found[:, 1]]) &
-                     (low[found[:, 1]] <= high[found[:, 0]]), axis=1)
-    return found[overlap]
+    keys, segment = keys[order], segment[order]
+    # Each entry pairs with the entries after it in the same cell.
+    group_end = np.searchsorted(keys, keys, side="right")
+    first, second = expand_ranges(np.arange(len(keys)) + 1, group_end - np.arange(len(keys)) - 1)
+    i, j = segment[first], segment[second]
+    overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
+    i, j = i[overlap], j[overlap]
+    corner = cell_of(np.maximum(low[i], low[j]))
+    home = corner[:, 1] * size + corner[:, 0] == keys[first[overlap]]
+    return np.sort(np.stack([i[home], j[home]], axis=1), axis=1)
 
 
 def _touch_positions(a0, a1, b0, b1, tolerance: float) -> np.ndarray:
@@ -333,60 +328,93 @@ def _curve(contour: _Contour, spec: ViewSpec, start: float, stop: float, hidden:
     return Polyline(tuple(tuple(map(float, p)) for p in points), kind, contour.source)
 
 
-def project(model: BRepModel, spec: ViewSpec, hidden: bool = True,
-            tolerance: float | None = None) -> HiddenLineResult:
-    """The visible (and hidden) lines of ``model`` in the view ``spec`` (thesis 8.2).
+class HiddenLineCore:
+    """Our hidden-line core on one model. What does not depend on the view (edge classes,
+    the sharp edges, face domains, the triangles) is worked out once; :meth:`project`
+    then draws any number of views.
 
     ``tolerance`` (mm) is how close projected curves must come to count as touching;
     by default a millionth of the model's size. Faces need their ``mesh``.
     """
-    clock = time.perf_counter()
-    timings = {}
-    low, high = model.bounding_box()
-    size = max(float(np.linalg.norm(np.subtract(high, low))), 1e-9)
-    tolerance = tolerance if tolerance is not None else 1e-6 * size
-    classes = edge_classes(model)
-    contours = [_edge_contour(e, model) for e in model.edges if classes[e.id] == "sharp"]
-    contours += _silhouette_contours(model, spec)
-    projected = [spec.project(c.points) for c in contours]
-    lengths = [float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) for p in projected]
-    keep = [i for i, length in enumerate(lengths) if length > 10 * tolerance]
-    contours = [contours[i] for i in keep]
-    projected = [projected[i] for i in keep]
-    timings["contours"] = time.perf_counter() - clock
 
-    clock = time.perf_counter()
-    splits = _split_fractions(projected, tolerance)
-    for contour, positions in zip(contours, splits):
-        positions.extend(_fold_positions(contour, spec))
-    timings["crossings"] = time.perf_counter() - clock
+    def __init__(self, model: BRepModel, tolerance: float | None = None):
+        self.model = model
+        low, high = model.bounding_box()
+        size = max(float(np.linalg.norm(np.subtract(high, low))), 1e-9)
+        self.tolerance = tolerance if tolerance is not None else 1e-6 * size
+        self.depth_tolerance = 3 * model.mesh_deflection + 10 * self.tolerance
+        self.margin = 2 * model.mesh_deflection + self.tolerance
+        classes = edge_classes(model)
+        self.edge_contours = [_edge_contour(e, model) for e in model.edges
+                              if classes[e.id] == "sharp"]
+        self.tangent_edges = tuple(e for e, c in classes.items() if c == "smooth")
+        self.domains = {f.id: FaceDomain(f, model) for f in model.faces
+                        if f.kind is not SurfaceKind.OTHER}
+        self.triangles = ModelTriangles.of(model)
 
-    clock = time.perf_counter()
-    index = DepthIndex(model, spec, depth_tolerance=3 * model.mesh_deflection + 10 * tolerance,
-                       margin=2 * model.mesh_deflection + tolerance)
-    cut_lists, midpoints, owners = [], [], []
-    for number, (contour, positions) in enumerate(zip(contours, splits)):
-        last = len(contour.points) - 1
-        cuts = sorted({0.0, float(last), *[p for p in positions if 1e-9 < p < last - 1e-9]})
-        cut_lists.append(cuts)
-        middles = [(a + b) / 2 for a, b in zip(cuts[:-1], cuts[1:])]
-        midpoints.extend(_points_on(contour, np.array(middles)))
-        own = [index.face_numbers[f] for f in contour.faces[:2]]
-        owners.extend([own + [-1] * (2 - len(own))] * len(middles))
-    occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2)) \
-        if midpoints else np.zeros(0, dtype=bool)
-    timings["visibility"] = time.perf_counter() - clock
+    def project(self, spec: ViewSpec, hidden: bool = True) -> HiddenLineResult:
+        """The visible (and hidden) lines of the model in the view ``spec`` (thesis 8.2)."""
+        model, tolerance = self.model, self.tolerance
+        clock = time.perf_counter()
+        timings = {}
+        contours = self.edge_contours + _silhouette_contours(model, spec, self.domains)
+        projected = [spec.project(c.points) for c in contours]
+        lengths = [float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) for p in projected]
+        keep = [i for i, length in enumerate(lengths) if length > 10 * tolerance]
+        contours = [contours[i] for i in keep]
+        projected = [projected[i] for i in keep]
+        timings["contours"] = time.perf_counter() - clock
 
-    clock = time.perf_counter()
-    curves = []
-    cursor = 0
-    for contour, cuts in zip(contours, cut_lists):
-        flags = occluded[cursor:cursor + len(cuts) - 1]
-        cursor += len(cuts) - 1
-        for start, stop, is_hidden in _runs(cuts, flags):
-            if is_hidden and not hidden:
-                continue
-            curves.append(_curve(contour, spec, start, stop, bool(is_hidden)))
-    timings["curves"] = time.perf_counter() - clock
-    tangent = tuple(e for e, c in classes.items() if c == "smooth")
-    return HiddenLineResult(tuple(curves), timings, tangent)
+        clock = time.perf_counter()
+        behind_one_face = wholly_hidden([c.points for c in contours], projected, model, spec,
+                                        self.domains, self.depth_tolerance, self.margin)
+        timings["occluders"] = time.perf_counter() - clock
+
+        clock = time.perf_counter()
+        open_contours = np.flatnonzero(~behind_one_face)
+        splits = [np.zeros(0) for _ in contours]
+        for number, positions in zip(open_contours, _split_fractions(
+                [projected[i] for i in open_contours], tolerance)):
+            splits[number] = np.r_[positions, _fold_positions(contours[number], spec)]
+        timings["crossings"] = time.perf_counter() - clock
+
+        clock = time.perf_counter()
+        cut_lists, midpoints, owners = [], [], []
+        faces = self.triangles.face_numbers
+        for number in open_contours:
+            contour, positions = contours[number], splits[number]
+            last = len(contour.points) - 1
+            cuts = sorted({0.0, float(last), *[p for p in positions if 1e-9 < p < last - 1e-9]})
+            cut_lists.append(cuts)
+            middles = [(a + b) / 2 for a, b in zip(cuts[:-1], cuts[1:])]
+            midpoints.extend(_points_on(contour, np.array(middles)))
+            own = [faces[f] for f in contour.faces[:2]]
+            owners.extend([own + [-1] * (2 - len(own))] * len(middles))
+        occluded = np.zeros(0, dtype=bool)
+        if midpoints:
+            index = DepthIndex(self.triangles, spec, self.depth_tolerance, self.margin)
+            occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2))
+        timings["visibility"] = time.perf_counter() - clock
+
+        clock = time.perf_counter()
+        curves = []
+        cursor = 0
+        for number, cuts in zip(open_contours, cut_lists):
+            flags = occluded[cursor:cursor + len(cuts) - 1]
+            cursor += len(cuts) - 1
+            for start, stop, is_hidden in _runs(cuts, flags):
+                if is_hidden and not hidden:
+                    continue
+                curves.append(_curve(contours[number], spec, start, stop, bool(is_hidden)))
+        if hidden:
+            curves += [_curve(contours[number], spec, 0.0,
+                              float(len(contours[number].points) - 1), True)
+                       for number in np.flatnonzero(behind_one_face)]
+        timings["curves"] = time.perf_counter() - clock
+        return HiddenLineResult(tuple(curves), timings, self.tangent_edges)
+
+
+def project(model: BRepModel, spec: ViewSpec, hidden: bool = True,
+            tolerance: float | None = None) -> HiddenLineResult:
+    """One view of ``model`` (see :class:`HiddenLineCore`; build that to draw several)."""
+    return HiddenLineCore(model, tolerance).project(spec, hidden)

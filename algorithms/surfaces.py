@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .brep import BRepModel, Face, SurfaceKind
+from .ragged import expand_ranges
 
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
 
@@ -94,6 +95,8 @@ class FaceDomain:
         self.periodic_v = face.kind is SurfaceKind.TORUS
         self._frame = surface_frame(face)
         self.loops = [self._loop_polygon(loop, model) for loop in face.loops]
+        self._segments = np.vstack([self._shifted_segments(p) for p in self.loops]) \
+            if self.loops else np.zeros((0, 4))
 
     def parameters(self, points: np.ndarray) -> np.ndarray:
         """(u, v) of surface points: angle about the axis and height (or latitude)."""
@@ -129,13 +132,31 @@ class FaceDomain:
         return self.contains_uv(uv)
 
     def contains_uv(self, uv: np.ndarray) -> np.ndarray:
-        crossings = np.zeros(len(uv), dtype=int)
-        for polygon in self.loops:
-            crossings += self._crossings(polygon, uv)
+        """Which (u, v) lie inside: an odd number of loop segments cross the ray to +v.
+
+        Points are sorted by u once, so each segment meets only the points of its own u
+        range, and the cost follows the crossings rather than points x segments.
+        """
+        uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+        u0, v0, u1, v1 = self._segments.T
+        order = np.argsort(uv[:, 0], kind="stable")
+        sorted_u = uv[order, 0]
+        # (u0 <= u) != (u1 <= u) is u in [min, max): a contiguous run of the sorted points.
+        first = np.searchsorted(sorted_u, np.minimum(u0, u1), side="left")
+        last = np.searchsorted(sorted_u, np.maximum(u0, u1), side="left")
+        segment, slot = expand_ranges(first, last - first)
+        point = order[slot]
+        pu, pv = uv[point, 0], uv[point, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            v_at = v0[segment] + (pu - u0[segment]) / (u1[segment] - u0[segment]) \
+                * (v1[segment] - v0[segment])
+        above = v_at > pv
+        crossings = np.bincount(point[above], minlength=len(uv))
         return crossings % 2 == 1
 
-    def _shifted_segments(self, polygon: np.ndarray):
-        """The loop's segments, and their copies shifted by whole turns, as (u0, v0, u1, v1)."""
+    def _shifted_segments(self, polygon: np.ndarray) -> np.ndarray:
+        """The loop's segments, and their copies shifted by whole turns, as rows
+        (u0, v0, u1, v1)."""
         start, end = polygon, np.roll(polygon, -1, axis=0)
         if self.periodic_u and abs(polygon[-1, 0] - polygon[0, 0]) > np.pi:
             start, end = start[:-1], end[:-1]  # the closing segment jumps a whole turn
@@ -145,31 +166,16 @@ class FaceDomain:
             u_shifts = [k * _TURN for k in range(int(np.floor((-np.pi - high) / _TURN)),
                                                  int(np.ceil((np.pi - low) / _TURN)) + 1)]
         v_shifts = [-_TURN, 0.0, _TURN] if self.periodic_v else [0.0]
-        for du in u_shifts:
-            for dv in v_shifts:
-                yield start[:, 0] + du, start[:, 1] + dv, end[:, 0] + du, end[:, 1] + dv
-
-    def _crossings(self, polygon: np.ndarray, uv: np.ndarray) -> np.ndarray:
-        """Crossings of the rays (u, v) -> (u, +inf) with the loop and its shifted copies."""
-        total = np.zeros(len(uv), dtype=int)
-        pu, pv = uv[:, 0:1], uv[:, 1:2]
-        for u0, v0, u1, v1 in self._shifted_segments(polygon):
-            straddles = (u0 <= pu) != (u1 <= pu)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                v_at = v0 + (pu - u0) / (u1 - u0) * (v1 - v0)
-            total += np.count_nonzero(straddles & (v_at > pv), axis=1)
-        return total
+        base = np.hstack([start, end])
+        return np.vstack([base + np.array([du, dv, du, dv]) for du in u_shifts for dv in v_shifts])
 
     def heights_inside(self, u: float) -> list[tuple[float, float]]:
         """The v intervals of the line at angle ``u`` that lie inside the face (exact)."""
-        crossings = []
-        for polygon in self.loops:
-            for u0, v0, u1, v1 in self._shifted_segments(polygon):
-                straddles = (u0 <= u) != (u1 <= u)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    v_at = v0 + (u - u0) / (u1 - u0) * (v1 - v0)
-                crossings.extend(v_at[straddles].tolist())
-        crossings.sort()
+        u0, v0, u1, v1 = self._segments.T
+        straddles = (u0 <= u) != (u1 <= u)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            v_at = v0 + (u - u0) / (u1 - u0) * (v1 - v0)
+        crossings = np.sort(v_at[straddles]).tolist()
         return list(zip(crossings[::2], crossings[1::2]))
 
 
@@ -269,19 +275,21 @@ def _union(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
     return [(a, b) for a, b in merged if b > a]
 
 
-def silhouettes(face: Face, model: BRepModel, direction) -> list[np.ndarray]:
+def silhouettes(face: Face, model: BRepModel, direction,
+                domain: FaceDomain | None = None) -> list[np.ndarray]:
     """The face's outline generators seen along ``-direction``: 3D polylines on the face.
 
     Candidate curves on the whole surface are trimmed to the face's domain; each run
     of inside samples becomes one polyline, its ends refined by bisection onto the
-    boundary. Mesh surfaces (kind other) use the triangulation's rim.
+    boundary. Mesh surfaces (kind other) use the triangulation's rim. ``domain`` is the
+    face's :class:`FaceDomain` when the caller keeps one.
     """
     direction = _unit(np.asarray(direction, dtype=float))
     if face.kind is SurfaceKind.PLANE:
         return []
     if face.kind is SurfaceKind.OTHER:
         return _mesh_silhouettes(face, direction)
-    domain = FaceDomain(face, model)
+    domain = domain or FaceDomain(face, model)
     if face.kind in (SurfaceKind.CYLINDER, SurfaceKind.CONE):
         return _candidate_outlines(face, direction, domain)  # exact, already trimmed
     pieces = []  # (curve, start, stop) of each inside run
@@ -312,10 +320,9 @@ def _inside_either_side(domain: FaceDomain, points: np.ndarray) -> np.ndarray:
     """Inside, or inside a hair away in u or v: an outline along a seam, a boundary
     generator or a tangent boundary (a fillet's rim seen end-on) still belongs to it."""
     uv = domain.parameters(points)
-    inside = np.zeros(len(uv), dtype=bool)
-    for nudge in ((_NUDGE, 0.0), (-_NUDGE, 0.0), (0.0, _NUDGE), (0.0, -_NUDGE)):
-        inside |= domain.contains_uv(uv + np.array(nudge))
-    return inside
+    nudges = np.array([(_NUDGE, 0.0), (-_NUDGE, 0.0), (0.0, _NUDGE), (0.0, -_NUDGE)])
+    nudged = (uv[None, :, :] + nudges[:, None, :]).reshape(-1, 2)
+    return domain.contains_uv(nudged).reshape(len(nudges), len(uv)).any(axis=0)
 
 
 _NUDGE = 1e-7

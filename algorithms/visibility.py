@@ -7,12 +7,15 @@ points x faces. Triangles seen edge-on are dropped: they hide nothing.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .brep import BRepModel
+from .ragged import expand_ranges
 from .views import ViewSpec
 
-__all__ = ["DepthIndex"]
+__all__ = ["DepthIndex", "ModelTriangles"]
 
 _MAX_GRID = 1024
 _COARSE_GRID = 32
@@ -21,30 +24,44 @@ _PAIRS_PER_CHUNK = 2_000_000
 _BARYCENTRIC_SLACK = 1e-7
 
 
+@dataclass(frozen=True)
+class ModelTriangles:
+    """Every face's mesh triangles in one array (t x 3 corners x 3), with each triangle's
+    face number: built once per model, projected once per view."""
+
+    corners: np.ndarray
+    faces: np.ndarray
+    face_numbers: dict
+
+    @classmethod
+    def of(cls, model: BRepModel) -> "ModelTriangles":
+        meshed = [(number, f) for number, f in enumerate(model.faces)
+                  if f.mesh is not None and len(f.mesh[1])]
+        corners = [f.mesh[0][f.mesh[1]] for _, f in meshed]
+        return cls(np.concatenate(corners) if corners else np.zeros((0, 3, 3)),
+                   np.concatenate([np.full(len(f.mesh[1]), number) for number, f in meshed])
+                   if meshed else np.zeros(0, dtype=np.int64),
+                   {f.id: number for number, f in enumerate(model.faces)})
+
+
 class DepthIndex:
     """Projected triangles of a model in one view, bucketed in a grid."""
 
-    def __init__(self, model: BRepModel, spec: ViewSpec, depth_tolerance: float,
+    def __init__(self, triangles: ModelTriangles, spec: ViewSpec, depth_tolerance: float,
                  margin: float = 0.0):
         self.spec = spec
         self.depth_tolerance = depth_tolerance
         self.margin = margin
-        meshed = [(number, f) for number, f in enumerate(model.faces)
-                  if f.mesh is not None and len(f.mesh[1])]
-        self.face_numbers = {f.id: number for number, f in enumerate(model.faces)}
-        corners = [f.mesh[0][f.mesh[1]] for _, f in meshed]
-        triangles = np.concatenate(corners) if corners else np.zeros((0, 3, 3))
-        owners = np.concatenate([np.full(len(f.mesh[1]), number) for number, f in meshed]) \
-            if meshed else np.zeros(0, dtype=np.int64)
+        self.face_numbers = triangles.face_numbers
         basis = np.array([spec.right, spec.up], dtype=float).T
-        xy = triangles @ basis                      # t x 3 x 2
-        z = triangles @ np.asarray(spec.direction)  # t x 3
+        xy = triangles.corners @ basis                      # t x 3 x 2
+        z = triangles.corners @ np.asarray(spec.direction)  # t x 3
         a, b, c = xy[:, 0], xy[:, 1], xy[:, 2]
         area2 = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
         scale = max(float(np.ptp(xy.reshape(-1, 2), axis=0).max()) if len(xy) else 1.0, 1e-9)
         keep = np.abs(area2) > 1e-12 * scale * scale
         self._xy, self._z, self._area2 = xy[keep], z[keep], area2[keep]
-        self._face = owners[keep]
+        self._face = triangles.faces[keep]
         # Slack per corner coordinate that widens each triangle by ``margin`` across each
         # side: meshes are inscribed, and an edge lying right behind a curved outline must
         # count as covered, as the exact surface covers it.
@@ -133,8 +150,7 @@ class _Grid:
             too_big = counts > _MAX_CELLS_PER_TRIANGLE
             self.rejected = members[too_big]
             counts = np.where(too_big, 0, counts)
-        index = np.repeat(np.arange(len(members)), counts)
-        local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+        index, local = expand_ranges(np.zeros(len(counts)), counts)
         keys = (c0[index, 1] + local // nx[index]) * size + c0[index, 0] + local % nx[index]
         order = np.argsort(keys, kind="stable")
         self.members = members[index[order]]
@@ -145,7 +161,6 @@ class _Grid:
         cell = np.floor((p2 - self.origin) / self.cell).astype(np.int64)
         query = np.flatnonzero(np.all((cell >= 0) & (cell < self.size), axis=1))
         keys = cell[query, 1] * self.size + cell[query, 0]
-        starts, stops = self.starts[keys], self.starts[keys + 1]
-        counts = stops - starts
-        offsets = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-        return np.repeat(query, counts), self.members[np.repeat(starts, counts) + offsets]
+        starts = self.starts[keys]
+        rows, slots = expand_ranges(starts, self.starts[keys + 1] - starts)
+        return query[rows], self.members[slots]

@@ -74,7 +74,9 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
         Vertex(id=f"Vertex{i + 1}", point=_vec(v.Point)) for i, v in enumerate(solid.Vertexes)
     )
     edges = tuple(_edge(i, e, vertex_index) for i, e in enumerate(solid.Edges))
-    faces = tuple(_face(i, f, edge_index, mesh_deflection) for i, f in enumerate(solid.Faces))
+    meshes = _face_meshes(solid, mesh_deflection) if mesh_deflection else [None] * len(solid.Faces)
+    faces = tuple(_face(i, f, edge_index, mesh) for i, (f, mesh)
+                  in enumerate(zip(solid.Faces, meshes)))
     return BRepModel(
         faces=faces,
         edges=edges,
@@ -131,14 +133,34 @@ def _surface(face: Part.Face) -> Surface:
     return Surface(kind, type_name=type_name)
 
 
-def _mesh(face: Part.Face, deflection: float):
-    points, triangles = face.tessellate(deflection)
+#: Largest angle (rad) between neighbouring mesh normals. Only the linear deflection
+#: matters to the depth queries; ``tessellate`` also holds 0.1 rad, which meshes a 1 mm
+#: fillet ring in 8,000 triangles instead of 700.
+MESH_ANGULAR_DEFLECTION = 0.5
+
+
+def _face_meshes(solid: Part.Shape, deflection: float) -> list:
+    """(points, triangles) of each face, meshed on a copy so the user's shape keeps its own
+    triangulation. MeshPart controls the angular deflection; without it, ``tessellate``."""
+    faces = solid.copy().Faces
+    try:
+        import MeshPart
+    except ImportError:
+        return [_arrays(*face.tessellate(deflection)) for face in faces]
+    meshes = []
+    for face in faces:
+        mesh = MeshPart.meshFromShape(Shape=face, LinearDeflection=deflection,
+                                      AngularDeflection=MESH_ANGULAR_DEFLECTION, Relative=False)
+        meshes.append(_arrays(*mesh.Topology))
+    return meshes
+
+
+def _arrays(points, triangles) -> tuple[np.ndarray, np.ndarray]:
     return (np.array([_vec(p) for p in points], dtype=float).reshape(-1, 3),
             np.array(triangles, dtype=np.int64).reshape(-1, 3))
 
 
-def _face(index: int, face: Part.Face, edge_index: dict[int, int],
-          mesh_deflection: float | None) -> Face:
+def _face(index: int, face: Part.Face, edge_index: dict[int, int], mesh) -> Face:
     surface = _surface(face)
     u0, u1, v0, v1 = face.ParameterRange
     u, v = _parameter_inside(face, u0, u1, v0, v1)
@@ -166,7 +188,7 @@ def _face(index: int, face: Part.Face, edge_index: dict[int, int],
         centroid=_vec(face.CenterOfMass),
         loops=loops,
         convex=_is_convex(surface, np.array(_vec(point)), np.array(_vec(normal))),
-        mesh=_mesh(face, mesh_deflection) if mesh_deflection else None,
+        mesh=mesh,
     )
 
 

@@ -15,6 +15,7 @@ import FreeCAD
 
 from algorithms.centre_lines import centre_lines
 from algorithms.drawing import Drawing, Sheet, TitleBlock, View, union_bounds
+from algorithms.hidden_lines import HiddenLineCore
 from algorithms.layout import LayoutError, ViewBox, plan_layout
 from algorithms.options import DrawingOptions
 from algorithms.report import ViewDecision, drawing_report
@@ -128,7 +129,10 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
 
     specs = standard_views(opts.projection_method, opts.pictorial)
     budget = TimeBudget()
-    views_hlr = {s.name: own_or_techdraw(solid, model, s, opts.hidden_lines and s.cell is not None,
+    started = time.perf_counter()
+    core = HiddenLineCore(model)
+    budget.spend(time.perf_counter() - started)
+    views_hlr = {s.name: own_or_techdraw(solid, core, s, opts.hidden_lines and s.cell is not None,
                                          budget) for s in specs}
     skipped = [name for name, v in views_hlr.items() if "skipped" in v.record]
     if skipped:

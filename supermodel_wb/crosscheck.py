@@ -62,12 +62,12 @@ _PRINCIPAL = (
 
 def core_projector(solid: Part.Shape) -> ViewProjector:
     """Our hidden-line core on ``solid``'s neutral model (built once)."""
-    from algorithms.hidden_lines import project
+    from algorithms.hidden_lines import HiddenLineCore
 
     from .adapter import model_for_hidden_lines
 
-    model = model_for_hidden_lines(solid)  # the core's depth queries need the face meshes
-    return lambda spec: project(model, spec, hidden=True).curves
+    core = HiddenLineCore(model_for_hidden_lines(solid))  # depth queries need face meshes
+    return lambda spec: core.project(spec, hidden=True).curves
 
 
 def projectex_stand_in(solid: Part.Shape) -> ViewProjector:
@@ -79,7 +79,7 @@ def default_ours() -> tuple[OursFactory | None, str | None]:
     """(our core's factory, its label), or (None, None) while ``algorithms.hidden_lines``
     has no ``project``."""
     try:
-        from algorithms.hidden_lines import project  # noqa: F401
+        from algorithms.hidden_lines import HiddenLineCore  # noqa: F401
     except ImportError:
         return None, None
     return core_projector, "ours"

@@ -18,7 +18,7 @@ from algorithms.agreement import agreement
 from algorithms.brep import BRepModel
 from algorithms.clarification import clarify, merge_superposed
 from algorithms.drawing import LineKind
-from algorithms.hidden_lines import project
+from algorithms.hidden_lines import HiddenLineCore
 from algorithms.views import ViewSpec
 
 from .projection import project_view
@@ -66,7 +66,7 @@ def _share(coverage) -> float | None:
     return None if coverage.total_length < 10 * TOLERANCE_MM else round(coverage.share, 6)
 
 
-def own_or_techdraw(solid, model: BRepModel, spec: ViewSpec, hidden: bool,
+def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
                     budget: TimeBudget) -> ViewLines:
     """Project ``spec`` both ways and choose (see the module docstring)."""
     started = time.perf_counter()
@@ -80,7 +80,7 @@ def own_or_techdraw(solid, model: BRepModel, spec: ViewSpec, hidden: bool,
         return ViewLines(theirs.curves, "techdraw", record, warnings)
     started = time.perf_counter()
     try:
-        ours = list(project(model, spec, hidden).curves)
+        ours = list(core.project(spec, hidden).curves)
         error = None
     except Exception as failure:  # noqa: BLE001  (fall back to TechDraw, say why)
         ours, error = None, f"{type(failure).__name__}: {failure}"

@@ -51,39 +51,21 @@ METHODS = ("ours", "projectex", "dvp_exact", "dvp_coarse")
 HOLE_RADIUS, FILLET_RADIUS, PITCH, THICKNESS = 3.0, 1.0, 10.0, 8.0
 
 
-def hole_tool(radius: float, fillet: float, thickness: float) -> Part.Shape:
-    """The solid a filleted through hole removes: a cylinder flaring into a quarter round
-    at the top, revolved from its profile (cylinder and torus faces, as a fillet leaves)."""
-    v = FreeCAD.Vector
-    top = thickness
-    corner = v(radius + fillet - fillet * math.cos(math.pi / 4),
-               0, top - fillet + fillet * math.sin(math.pi / 4))
-    edges = [
-        Part.LineSegment(v(0, 0, -1), v(radius, 0, -1)).toShape(),
-        Part.LineSegment(v(radius, 0, -1), v(radius, 0, top - fillet)).toShape(),
-        Part.Arc(v(radius, 0, top - fillet), corner, v(radius + fillet, 0, top)).toShape(),
-        Part.LineSegment(v(radius + fillet, 0, top), v(radius + fillet, 0, top + 1)).toShape(),
-        Part.LineSegment(v(radius + fillet, 0, top + 1), v(0, 0, top + 1)).toShape(),
-        Part.LineSegment(v(0, 0, top + 1), v(0, 0, -1)).toShape(),
-    ]
-    face = Part.Face(Part.Wire(edges))
-    return face.revolve(v(0, 0, 0), v(0, 0, 1), 360)
-
-
 def holed_plate(holes: int) -> Part.Shape:
-    """A plate with ``holes`` filleted through holes on a near-square grid: one cut by the
-    compound of all the tools (they do not overlap, so no fuse is needed)."""
+    """A plate with ``holes`` through holes on a near-square grid, their top edges
+    filleted: one cut by the compound of all the cylinders (they do not overlap, so no
+    fuse is needed), then one fillet of all the top circles (toroidal faces, as a CAD
+    fillet leaves)."""
     columns = math.ceil(math.sqrt(holes))
     rows = math.ceil(holes / columns)
     plate = Part.makeBox(columns * PITCH, rows * PITCH, THICKNESS)
-    tool = hole_tool(HOLE_RADIUS, FILLET_RADIUS, THICKNESS)
-    tools = []
-    for index in range(holes):
-        copy = tool.copy()
-        copy.translate(FreeCAD.Vector((index % columns + 0.5) * PITCH,
-                                      (index // columns + 0.5) * PITCH, 0))
-        tools.append(copy)
-    return plate.cut(Part.makeCompound(tools)).Solids[0]
+    cylinders = [Part.makeCylinder(HOLE_RADIUS, THICKNESS + 2, FreeCAD.Vector(
+        (index % columns + 0.5) * PITCH, (index // columns + 0.5) * PITCH, -1))
+        for index in range(holes)]
+    drilled = plate.cut(Part.makeCompound(cylinders))
+    rims = [e for e in drilled.Edges if isinstance(e.Curve, Part.Circle)
+            and abs(e.Curve.Center.z - THICKNESS) < 1e-6]
+    return drilled.makeFillet(FILLET_RADIUS, rims).Solids[0]
 
 
 def corpus_files(folder: str) -> list[str]:

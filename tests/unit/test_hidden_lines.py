@@ -6,7 +6,7 @@ from algorithms.brep import BRepModel
 from algorithms.drawing import Line, LineKind, Projection
 from algorithms.hidden_lines import edge_classes, project
 from algorithms.views import standard_views
-from algorithms.visibility import DepthIndex
+from algorithms.visibility import DepthIndex, ModelTriangles
 
 from .polyhedra import block_with_square_hole, box_points, polyhedron, BOX_FACES
 
@@ -98,7 +98,7 @@ def test_a_crossing_splits_an_edge_into_visible_and_hidden_spans():
 
 def test_depth_index_answers_node_queries():
     box = with_meshes(polyhedron(box_points(0, 0, 0, 10, 10, 10), BOX_FACES))
-    index = DepthIndex(box, views()["Front"], depth_tolerance=1e-6)
+    index = DepthIndex(ModelTriangles.of(box), views()["Front"], depth_tolerance=1e-6)
     nodes = box.nodes()
     hidden = index.occluded(nodes + np.array([0, 1e-3, 0]) * (nodes[:, 1:2] > 5))
     # The four nodes on the far side (y = 10) are behind the front face.

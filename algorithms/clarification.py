@@ -550,60 +550,88 @@ def _distance_to(points: np.ndarray, curve: Curve, tolerance: float) -> np.ndarr
 
 def _merge_sampled(curves: list[Curve], indices: list[int], priority: np.ndarray,
                    ranks: np.ndarray, tolerance: float) -> dict[int, _Outcome]:
-    """Ellipses and polylines: drop the runs of samples lying on a better curve.
-
-    Each is sampled at half the tolerance and tested against every curve of better
-    priority near it (any type); covered runs shorter than about 11.5 tolerances are kept
-    (a crossing is not a superposition) and kept runs shorter than the tolerance dropped.
-    """
-    outcomes: dict[int, _Outcome] = {}
-    if not indices:
-        return outcomes
+    """Ellipses and polylines: drop the runs of samples lying on a better curve of any type."""
     boxes = np.array([c.bounds() for c in curves], float)
+    outcomes = {}
     for k in indices:
-        curve = curves[k]
-        low, high = boxes[k, :2] - tolerance, boxes[k, 2:] + tolerance
-        near = np.all(boxes[:, :2] <= high, axis=1) & np.all(boxes[:, 2:] >= low, axis=1)
-        better = np.flatnonzero(near & (priority < priority[k])).tolist()
-        outcomes[k] = _Outcome([curve])
+        outcomes[k] = _Outcome([curves[k]])
+        _trim_sampled(outcomes[k], curves[k], _better_near(k, boxes, priority, tolerance),
+                      curves, boxes, ranks, int(ranks[k]), tolerance)
+    return outcomes
+
+
+def _merge_across_types(curves: list[Curve], outcomes: dict[int, _Outcome],
+                        priority: np.ndarray, ranks: np.ndarray, tolerance: float) -> None:
+    """Lines and arcs left by the exact merges, trimmed by sampling where they lie on a
+    better curve of another type (a hidden line under a visible polyline or ellipse)."""
+    boxes = np.array([c.bounds() for c in curves], float)
+    for k, curve in enumerate(curves):
+        if not isinstance(curve, (Line, Arc)) or not outcomes[k].pieces:
+            continue
+        better = [o for o in _better_near(k, boxes, priority, tolerance)
+                  if type(curves[o]) is not type(curve)]
         if not better:
             continue
-        points, params = _sample(curve, tolerance / 2)
-        step = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))]
-        covered = np.zeros((len(better), len(points)), bool)
-        for row, o in enumerate(better):
-            near = np.all((points >= boxes[o, :2] - tolerance)
-                          & (points <= boxes[o, 2:] + tolerance), axis=1)
-            if near.any():
-                covered[row, near] = _distance_to(points[near], curves[o], tolerance) <= tolerance
-        hit = covered.any(axis=0)
-        for first, last in _runs(hit):
-            if step[last - 1] - step[first] < _MIN_COVERED_RUN * tolerance:
-                hit[first:last] = False
-        for first, last in _runs(~hit):
-            if step[last - 1] - step[first] < tolerance and (first > 0 or last < len(hit)):
-                hit[first:last] = True
-        if not hit.any():
-            continue
-        outcome = outcomes[k]
-        outcome.intact = False
-        winner_ranks = np.array([ranks[better[w]] for w in np.argmax(covered[:, hit], axis=0)])
-        _record_losses(outcome, int(ranks[k]), winner_ranks)
-        runs = _runs(~hit)
-        closed = curve.is_full if isinstance(curve, Ellipse) \
-            else curve.points[0] == curve.points[-1]
-        if closed and len(runs) > 1 and runs[0][0] == 0 and runs[-1][1] == len(hit):
-            first = runs.pop(0)  # the kept run through the closing point is one piece
-            outcome.pieces = [_piece(curve, params, *run) for run in runs[:-1]]
-            outcome.pieces.append(_wrapped_piece(curve, params, runs[-1][0], first[1]))
-        else:
-            outcome.pieces = [_piece(curve, params, first, last) for first, last in runs]
-    return outcomes
+        pieces = []
+        for piece in outcomes[k].pieces:
+            trimmed = _Outcome([piece])
+            _trim_sampled(trimmed, piece, better, curves, boxes, ranks, int(ranks[k]), tolerance)
+            pieces += trimmed.pieces
+            if not trimmed.intact:
+                outcomes[k].intact = False
+            outcomes[k].lost_to_nearer |= trimmed.lost_to_nearer
+            outcomes[k].lost_to_same |= trimmed.lost_to_same
+        outcomes[k].pieces = pieces
+
+
+def _better_near(k: int, boxes: np.ndarray, priority: np.ndarray, tolerance: float) -> list[int]:
+    low, high = boxes[k, :2] - tolerance, boxes[k, 2:] + tolerance
+    near = np.all(boxes[:, :2] <= high, axis=1) & np.all(boxes[:, 2:] >= low, axis=1)
+    return np.flatnonzero(near & (priority < priority[k])).tolist()
+
+
+def _trim_sampled(outcome: _Outcome, curve: Curve, better: list[int], curves: list[Curve],
+                  boxes: np.ndarray, ranks: np.ndarray, rank: int, tolerance: float) -> None:
+    """Sample ``curve`` at half the tolerance and cut away the runs lying within the
+    tolerance of a ``better`` curve; covered runs shorter than about 11.5 tolerances are
+    kept (a crossing is not a superposition) and kept runs shorter than the tolerance
+    dropped. ``outcome`` gets the pieces."""
+    if not better:
+        return
+    points, params = _sample(curve, tolerance / 2)
+    step = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))]
+    covered = np.zeros((len(better), len(points)), bool)
+    for row, o in enumerate(better):
+        near = np.all((points >= boxes[o, :2] - tolerance)
+                      & (points <= boxes[o, 2:] + tolerance), axis=1)
+        if near.any():
+            covered[row, near] = _distance_to(points[near], curves[o], tolerance) <= tolerance
+    hit = covered.any(axis=0)
+    for first, last in _runs(hit):
+        if step[last - 1] - step[first] < _MIN_COVERED_RUN * tolerance:
+            hit[first:last] = False
+    for first, last in _runs(~hit):
+        if step[last - 1] - step[first] < tolerance and (first > 0 or last < len(hit)):
+            hit[first:last] = True
+    if not hit.any():
+        return
+    outcome.intact = False
+    winner_ranks = np.array([ranks[better[w]] for w in np.argmax(covered[:, hit], axis=0)])
+    _record_losses(outcome, rank, winner_ranks)
+    runs = _runs(~hit)
+    closed = curve.is_full if isinstance(curve, (Arc, Ellipse)) \
+        else not isinstance(curve, Line) and curve.points[0] == curve.points[-1]
+    if closed and len(runs) > 1 and runs[0][0] == 0 and runs[-1][1] == len(hit):
+        first = runs.pop(0)  # the kept run through the closing point is one piece
+        outcome.pieces = [_piece(curve, params, *run) for run in runs[:-1]]
+        outcome.pieces.append(_wrapped_piece(curve, params, runs[-1][0], first[1]))
+    else:
+        outcome.pieces = [_piece(curve, params, first, last) for first, last in runs]
 
 
 def _wrapped_piece(curve: Curve, params: np.ndarray, first: int, last: int) -> Curve:
     """The part of a closed sampled curve from sample ``first`` round to ``last - 1``."""
-    if isinstance(curve, Ellipse):
+    if isinstance(curve, (Arc, Ellipse)):
         t0 = params[first] % 360.0
         return replace(curve, start_deg=float(t0), end_deg=float(params[last - 1] % 360.0))
     tail, head = _piece(curve, params, first, len(params)), _piece(curve, params, 0, last)
@@ -613,7 +641,12 @@ def _wrapped_piece(curve: Curve, params: np.ndarray, first: int, last: int) -> C
 def _piece(curve: Curve, params: np.ndarray, first: int, last: int) -> Curve:
     """The part of a sampled curve between samples ``first`` and ``last - 1``."""
     t0, t1 = params[first], params[last - 1]
-    if isinstance(curve, Ellipse):
+    if isinstance(curve, Line):
+        start, end = np.asarray(curve.start, float), np.asarray(curve.end, float)
+        length = max(curve.length(), 1e-12)
+        return replace(curve, start=tuple((start + (end - start) * t0 / length).tolist()),
+                       end=tuple((start + (end - start) * t1 / length).tolist()))
+    if isinstance(curve, (Arc, Ellipse)):
         return replace(curve, start_deg=float(t0 % 360.0),
                        end_deg=float(t0 % 360.0 + (t1 - t0)))
     vertices = np.asarray(curve.points, float)
@@ -652,6 +685,7 @@ def merge_superposed(curves: Sequence[Curve], tolerance: float,
                 outcomes[k] = outcome
     sampled = [k for k, c in enumerate(subset) if isinstance(c, (Ellipse, Polyline))]
     outcomes.update(_merge_sampled(subset, sampled, priority, ranks, tolerance))
+    _merge_across_types(subset, outcomes, priority, ranks, tolerance)
     by_input = dict(zip(mergeable, (outcomes[k] for k in range(len(subset)))))
     result: list[Curve] = []
     for k, curve in enumerate(curves):

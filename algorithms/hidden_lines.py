@@ -21,7 +21,7 @@ import numpy as np
 
 from .brep import BRepModel, CurveKind, Edge, SurfaceKind
 from .drawing import Arc, Ellipse, Line, LineKind, Polyline
-from .occluders import wholly_hidden
+from .occluders import chord_sagitta, wholly_hidden
 from .ragged import expand_ranges
 from .surfaces import FaceDomain, outward_normals, silhouettes
 from .views import ViewSpec
@@ -135,7 +135,8 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.n
     """Where each projected polyline crosses, touches or overlaps another one.
 
     Returns per polyline the positions (in segment-index units: 2.5 is halfway along its
-    third segment) at which visibility may change.
+    third segment) at which visibility may change. A curve's end touches a polyline when it
+    comes within ``tolerance`` of the true curve, which may lie a chord's sagitta away.
     """
     counts = np.array([max(len(points) - 1, 0) for points in projected], dtype=np.int64)
     if counts.sum() == 0:
@@ -143,12 +144,13 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.n
     p0 = np.concatenate([points[:-1] for points in projected if len(points) > 1])
     p1 = np.concatenate([points[1:] for points in projected if len(points) > 1])
     owner, index = expand_ranges(np.zeros(len(counts)), counts)
-    a, b = _candidate_pairs(p0, p1, tolerance).T
+    reach = tolerance + np.array([chord_sagitta(points) for points in projected])[owner]
+    a, b = _candidate_pairs(p0, p1, reach).T
     keep = ~((owner[a] == owner[b]) & (np.abs(index[a] - index[b]) <= 1))
     a, b = a[keep], b[keep]
     found_owner, found_position = [], []
     for first, second in ((a, b), (b, a)):
-        positions = _touch_positions(p0[first], p1[first], p0[second], p1[second], tolerance)
+        positions = _touch_positions(p0[first], p1[first], p0[second], p1[second], reach[first])
         hit_row, hit_column = np.nonzero(np.isfinite(positions))
         found_owner.append(owner[first[hit_row]])
         found_position.append(index[first[hit_row]] + positions[hit_row, hit_column])
@@ -159,14 +161,14 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.n
     return [ordered[bounds[i]:bounds[i + 1]] for i in range(len(projected))]
 
 
-def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, tolerance: float) -> np.ndarray:
-    """Segment pairs (i < j) whose boxes, widened by ``tolerance``, overlap.
+def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, reach: np.ndarray) -> np.ndarray:
+    """Segment pairs (i < j) whose boxes, widened by ``reach`` (per segment), overlap.
 
     Segments are listed per cell of a grid; a pair is kept only in the cell that holds
     the lower-left corner of its boxes' overlap, so no pair is found twice.
     """
-    low = np.minimum(p0, p1) - tolerance
-    high = np.maximum(p0, p1) + tolerance
+    low = np.minimum(p0, p1) - reach[:, None]
+    high = np.maximum(p0, p1) + reach[:, None]
     origin = low.min(axis=0)
     extent = max(float((high.max(axis=0) - origin).max()), 1e-9)
     size = int(np.clip(np.sqrt(len(p0)) * 2, 1, 2048))
@@ -192,8 +194,9 @@ def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, tolerance: float) -> np.nda
     return np.sort(np.stack([i[home], j[home]], axis=1), axis=1)
 
 
-def _touch_positions(a0, a1, b0, b1, tolerance: float) -> np.ndarray:
-    """Positions t in [0, 1] along segments a where segments b cross, touch or overlap.
+def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
+    """Positions t in [0, 1] along segments a where segments b cross, touch or overlap
+    (b's ends within ``reach`` of a, per pair).
 
     Three columns: a proper crossing, and the projections of b's two ends when they lie
     on a (T-junctions and collinear overlaps); NaN where there is none.
@@ -211,7 +214,7 @@ def _touch_positions(a0, a1, b0, b1, tolerance: float) -> np.ndarray:
         for column, end in ((1, b0), (2, b1)):
             along = np.einsum("ij,ij->i", end - a0, da) / length2
             foot = a0 + along[:, None] * da
-            near = (np.linalg.norm(end - foot, axis=1) <= tolerance) & (along > 0) & (along < 1)
+            near = (np.linalg.norm(end - foot, axis=1) <= reach) & (along > 0) & (along < 1)
             result[near, column] = along[near]
     return result
 
@@ -343,7 +346,7 @@ class HiddenLineCore:
         size = max(float(np.linalg.norm(np.subtract(high, low))), 1e-9)
         self.tolerance = tolerance if tolerance is not None else 1e-6 * size
         self.depth_tolerance = 3 * model.mesh_deflection + 10 * self.tolerance
-        self.margin = 2 * model.mesh_deflection + self.tolerance
+        self.margin = self.tolerance
         classes = edge_classes(model)
         self.edge_contours = [_edge_contour(e, model) for e in model.edges
                               if classes[e.id] == "sharp"]

@@ -26,8 +26,9 @@ _BARYCENTRIC_SLACK = 1e-7
 
 @dataclass(frozen=True)
 class ModelTriangles:
-    """Every face's mesh triangles in one array (t x 3 corners x 3), with each triangle's
-    face number: built once per model, projected once per view."""
+    """Every face's mesh triangles in one array (t x 3 corners x 3), each wound
+    counter-clockwise about its outward normal, with its face number: built once per
+    model, projected once per view."""
 
     corners: np.ndarray
     faces: np.ndarray
@@ -37,11 +38,22 @@ class ModelTriangles:
     def of(cls, model: BRepModel) -> "ModelTriangles":
         meshed = [(number, f) for number, f in enumerate(model.faces)
                   if f.mesh is not None and len(f.mesh[1])]
-        corners = [f.mesh[0][f.mesh[1]] for _, f in meshed]
+        corners = [_outward_wound(f) for _, f in meshed]
         return cls(np.concatenate(corners) if corners else np.zeros((0, 3, 3)),
                    np.concatenate([np.full(len(f.mesh[1]), number) for number, f in meshed])
                    if meshed else np.zeros(0, dtype=np.int64),
                    {f.id: number for number, f in enumerate(model.faces)})
+
+
+def _outward_wound(face) -> np.ndarray:
+    """The face's triangles (k x 3 x 3), reversed if the mesh winds them inwards: one mesh
+    winds all its triangles alike, so the triangle nearest the face's reference point
+    decides against the face's outward normal there."""
+    corners = face.mesh[0][face.mesh[1]]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    nearest = np.argmin(np.linalg.norm(corners.mean(axis=1) - np.asarray(face.normal_point),
+                                       axis=1))
+    return corners[:, ::-1] if np.dot(normals[nearest], face.normal) < 0 else corners
 
 
 class DepthIndex:
@@ -59,7 +71,10 @@ class DepthIndex:
         a, b, c = xy[:, 0], xy[:, 1], xy[:, 2]
         area2 = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
         scale = max(float(np.ptp(xy.reshape(-1, 2), axis=0).max()) if len(xy) else 1.0, 1e-9)
-        keep = np.abs(area2) > 1e-12 * scale * scale
+        # Only triangles facing the viewer: a line of sight from a point towards the viewer
+        # that enters the (closed) solid also leaves it, through a face turned towards the
+        # viewer and nearer still. Triangles seen edge-on hide nothing either.
+        keep = area2 > 1e-12 * scale * scale
         self._xy, self._z, self._area2 = xy[keep], z[keep], area2[keep]
         self._face = triangles.faces[keep]
         # Slack per corner coordinate that widens each triangle by ``margin`` across each
@@ -86,8 +101,10 @@ class DepthIndex:
     def occluded(self, points: np.ndarray, own_faces: np.ndarray | None = None) -> np.ndarray:
         """For model points (n x 3): True where the solid lies nearer the viewer.
 
-        ``own_faces`` (n x 2 face numbers, -1 for none) are the faces each point lies on:
-        a face does not hide its own edges or its own outline.
+        ``own_faces`` (n x 2 face numbers, -1 for none) are the faces each point lies on.
+        A curved face hides its own far side (the back of a cylinder's base circle), but
+        its triangles are not widened for the point: widened, an edge-on triangle next to
+        the face's own outline or edge would hide it.
         """
         points = np.asarray(points, dtype=float).reshape(-1, 3)
         if own_faces is None:
@@ -111,13 +128,13 @@ class DepthIndex:
         v = ((c[:, 0] - p[:, 0]) * (a[:, 1] - p[:, 1]) - (a[:, 0] - p[:, 0]) * (c[:, 1] - p[:, 1]))
         u, v = u / area2, v / area2
         w = 1.0 - u - v
-        slack = self._slack[tri]
+        foreign = (self._face[tri] != own_faces[point_of_pair, 0]) & \
+            (self._face[tri] != own_faces[point_of_pair, 1])
+        slack = np.where(foreign[:, None], self._slack[tri], _BARYCENTRIC_SLACK)
         inside = (u >= -slack[:, 0]) & (v >= -slack[:, 1]) & (w >= -slack[:, 2])
         zt = self._z[tri]
         depth = u * zt[:, 0] + v * zt[:, 1] + w * zt[:, 2]
-        foreign = (self._face[tri] != own_faces[point_of_pair, 0]) & \
-            (self._face[tri] != own_faces[point_of_pair, 1])
-        nearer = inside & foreign & (depth > pz[point_of_pair] + self.depth_tolerance)
+        nearer = inside & (depth > pz[point_of_pair] + self.depth_tolerance)
         np.logical_or.at(result, point_of_pair[nearer], True)
         return result
 

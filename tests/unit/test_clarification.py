@@ -139,6 +139,21 @@ def test_ellipses_and_polylines_merge_by_sampling():
                                              "trimmed"}
 
 
+def test_lines_and_arcs_merge_under_better_curves_of_other_types():
+    """A hidden line under a visible polyline (TechDraw gives some straight edges as
+    B-splines) and a hidden arc under a visible ellipse of the same circle are merged."""
+    outline = Polyline(((0.0, 0.0), (5.0, 0.0), (10.0, 0.0), (10.0, 4.0)), V, "Edge1")
+    under = Line((2.0, 0.01), (10.0, 0.01), H, "Edge2")
+    beyond = Line((-6.0, 0.0), (6.0, 0.0), H, "Edge3")
+    circle = Ellipse((30.0, 0.0), 5.0, 5.0, 0.0, 0.0, 360.0, V, "Edge4")
+    arc = Arc((30.0, 0.0), 5.0, 0.0, 180.0, H, "Edge5")
+    curves, _ = merge_superposed([outline, under, beyond, circle, arc], 0.05)
+    assert by_source(curves, "Edge2") == [] and by_source(curves, "Edge5") == []
+    (rest,) = by_source(curves, "Edge3")
+    assert rest.start == (-6.0, 0.0) and rest.end[0] == pytest.approx(0.0, abs=0.1)
+    assert by_source(curves, "Edge1") == [outline] and by_source(curves, "Edge4") == [circle]
+
+
 def test_other_kinds_pass_through_in_order():
     centre = Line((0, 0), (10, 0), C, "axis")
     visible = Line((0, 0), (10, 0), V, "Edge1")

@@ -1,0 +1,69 @@
+"""Our hidden-line core on curved solids, against TechDraw's projectEx and against geometry."""
+from __future__ import annotations
+
+import math
+
+import pytest
+import FreeCAD
+import Part
+
+from algorithms.clarification import merge_superposed
+from algorithms.drawing import Arc, Ellipse, LineKind, Polyline
+from algorithms.hidden_lines import HiddenLineCore
+from supermodel_wb.adapter import model_for_hidden_lines
+from supermodel_wb.crosscheck import crosscheck_views
+from supermodel_wb.view_lines import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
+
+
+def cone_frustum():
+    return Part.makeCone(10, 4, 20)
+
+
+def capped_sphere():
+    cap = Part.makeBox(30, 30, 30, FreeCAD.Vector(-15, -15, 3))
+    return Part.makeSphere(10).cut(cap).Solids[0]
+
+
+def boss_on_plate():
+    plate = Part.makeBox(60, 40, 6)
+    boss = Part.makeCylinder(8, 14, FreeCAD.Vector(20, 20, 6))
+    hole = Part.makeCylinder(4, 30, FreeCAD.Vector(20, 20, -1))
+    return plate.fuse(boss).cut(hole).removeSplitter().Solids[0]
+
+
+@pytest.mark.parametrize("make", [lambda: Part.makeCylinder(10, 20), cone_frustum,
+                                  capped_sphere, boss_on_plate])
+def test_curved_solids_agree_with_techdraw_in_every_view(make):
+    """The far half of a base circle is hidden by the solid's own curved face; a circle
+    ends exactly where the outline generators touch it (within a chord's sagitta)."""
+    solid = make()
+    core = HiddenLineCore(model_for_hidden_lines(solid))
+    for spec in crosscheck_views():
+        record = own_or_techdraw(solid, core, spec, True, TimeBudget(float("inf"))).record
+        shares = [v for kind in ("visible", "hidden") for v in record[kind].values()
+                  if v is not None]
+        assert min(shares) >= AGREEMENT_NEEDED, (spec.name, record)
+
+
+def test_a_torus_outline_is_visible_where_techdraw_draws_its_seam_hidden():
+    """TechDraw (projectEx and DrawViewPart) draws the outer outline of a torus seen
+    side-on as hidden where the surface's seam circle lies under it. It is the outline of
+    the nearest surface there: visible."""
+    solid = Part.makeTorus(20, 5)
+    spec = next(s for s in crosscheck_views() if s.name == "Front")
+    curves = HiddenLineCore(model_for_hidden_lines(solid)).project(spec).curves
+    # The rings' far halves lie under their near halves: a drawing shows each line once.
+    curves, _ = merge_superposed(curves, 0.05)
+    visible = [c for c in curves if c.kind is LineKind.VISIBLE]
+    outer = [c for c in visible if isinstance(c, (Polyline, Arc, Ellipse))]
+    rightmost = max(max(p[0] for p in c.points) if isinstance(c, Polyline)
+                    else c.centre[0] + c.radius if isinstance(c, Arc) else c.centre[0] + c.major
+                    for c in outer)
+    leftmost = min(min(p[0] for p in c.points) if isinstance(c, Polyline)
+                   else c.centre[0] - c.radius if isinstance(c, Arc) else c.centre[0] - c.major
+                   for c in outer)
+    assert math.isclose(rightmost, 25.0, abs_tol=0.01)
+    assert math.isclose(leftmost, -25.0, abs_tol=0.01)
+    length = sum(c.length() for c in visible)
+    # Two straight lines of 40 mm and the two outer half circles of radius 5.
+    assert length == pytest.approx(2 * 40 + 2 * math.pi * 5, rel=0.01)

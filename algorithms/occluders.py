@@ -9,11 +9,11 @@ of a curve changes only where it passes behind a *visible* contour). Taking thes
 contours out before the crossings are found keeps the crossing work to what can be seen,
 instead of growing with the square of the depth of stacked detail.
 
-A contour is wholly behind face F when at every sample F's plane is nearer the viewer
-by more than the depth tolerance and the sample lies inside F's loops seen along the view
-(or within a margin of them: hidden detail usually runs right up to the outline), and no
-chord of it crosses F's boundary away from its own ends: it cannot leave F's area between
-samples. The margin covers the chords' departure from the true curves.
+A contour is wholly behind face F when at every sample and chord middle F's plane is
+nearer the viewer by more than the depth tolerance and the point lies inside F's loops
+seen along the view (or within a margin of them: hidden detail usually runs right up to
+the outline), and no chord of it crosses F's boundary away from its own ends: it cannot
+leave F's area between samples. The margin covers the chords' departure from the true curves.
 """
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def chord_sagitta(points: np.ndarray) -> float:
     """How far the chords of a sampled curve may lie from the curve (n x 2 or n x 3).
 
     A circle sampled at angle steps t with chords of length L departs from them by
-    r (1 - cos(t/2)), about L t / 4: estimated from the turn between chords.
+    r (1 - cos(t/2)), about L t / 8: estimated from the turn between chords.
     """
     if len(points) < 3:
         return 0.0
@@ -45,7 +45,7 @@ def chord_sagitta(points: np.ndarray) -> float:
     lengths = np.linalg.norm(chords, axis=1)
     unit = chords / np.where(lengths > 0, lengths, 1.0)[:, None]
     turn = np.arccos(np.clip(np.einsum("ij,ij->i", unit[:-1], unit[1:]), -1.0, 1.0))
-    return float((np.maximum(lengths[:-1], lengths[1:]) * turn).max() / 4.0)
+    return float((np.maximum(lengths[:-1], lengths[1:]) * turn).max() / 8.0)
 
 
 def wholly_hidden(contours: list[np.ndarray], projected: list[np.ndarray], model: BRepModel,
@@ -63,8 +63,12 @@ def wholly_hidden(contours: list[np.ndarray], projected: list[np.ndarray], model
         todo = np.flatnonzero(~hidden)
         if len(todo) == 0:
             break
-        points = np.concatenate([contours[i] for i in todo])
-        owner = np.repeat(np.arange(len(todo)), [len(contours[i]) for i in todo])
+        # The chords' middles too: a chord from one part of the outline to another that
+        # crosses nothing between its ends lies wholly inside the face or wholly outside.
+        tested = [np.concatenate([contours[i], (contours[i][:-1] + contours[i][1:]) / 2])
+                  for i in todo]
+        points = np.concatenate(tested)
+        owner = np.repeat(np.arange(len(todo)), [len(t) for t in tested])
         normal = np.asarray(face.normal, dtype=float)
         # Along the line of sight to the face's plane: positive when the plane is nearer.
         towards = ((np.asarray(face.normal_point) - points) @ normal) / (normal @ direction)

@@ -77,6 +77,12 @@ class DepthIndex:
         keep = area2 > 1e-12 * scale * scale
         self._xy, self._z, self._area2 = xy[keep], z[keep], area2[keep]
         self._face = triangles.faces[keep]
+        # How squarely each triangle faces the viewer (cosine of its normal to the view):
+        # depth gaps are measured square to the triangle, so that a steep triangle next
+        # to a point on the curved surface it approximates does not hide the point.
+        corners = triangles.corners[keep]
+        self._facing = self._area2 / np.linalg.norm(
+            np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
         # Slack per corner coordinate that widens each triangle by ``margin`` across each
         # side: meshes are inscribed, and an edge lying right behind a curved outline must
         # count as covered, as the exact surface covers it.
@@ -134,7 +140,8 @@ class DepthIndex:
         inside = (u >= -slack[:, 0]) & (v >= -slack[:, 1]) & (w >= -slack[:, 2])
         zt = self._z[tri]
         depth = u * zt[:, 0] + v * zt[:, 1] + w * zt[:, 2]
-        nearer = inside & (depth > pz[point_of_pair] + self.depth_tolerance)
+        gap = (depth - pz[point_of_pair]) * self._facing[tri]
+        nearer = inside & (gap > self.depth_tolerance)
         np.logical_or.at(result, point_of_pair[nearer], True)
         return result
 

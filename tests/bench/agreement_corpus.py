@@ -1,6 +1,7 @@
 """Agreement of our hidden-line core with TechDraw on every corpus part and example.
 
-Run: ``./supermodel run tests/bench/agreement_corpus.py [--corpus DIR] [--views ALL]``.
+Run: ``./supermodel run tests/bench/agreement_corpus.py [--corpus DIR] [--views all]
+[--only NAME ...]``.
 
 Each view (the drawing's four, or with ``--views all`` also the rest of the six
 principal views) is projected by our core and by ``projectEx`` and compared as the
@@ -77,12 +78,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--corpus", default=os.environ.get("SUPERMODEL_CORPUS", os.path.normpath(
         os.path.join(HERE, "..", "..", "..", "shared", "corpus"))))
     parser.add_argument("--views", choices=("drawing", "all"), default="drawing")
+    parser.add_argument("--only", nargs="*", default=(),
+                        help="parts whose file name contains one of these")
     args = parser.parse_args(argv)
     print("| part | view | vis ours⊂theirs | vis theirs⊂ours | hid ours⊂theirs | "
           "hid theirs⊂ours | worst | ours s | projectEx s |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     rows = []
     for path in part_files(args.corpus):
+        if args.only and not any(word in os.path.basename(path) for word in args.only):
+            continue
         try:
             found = view_rows(path, args.views == "all")
         except SuperModelError as error:

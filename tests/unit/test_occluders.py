@@ -1,0 +1,74 @@
+"""Contours wholly behind one plane face (algorithms.occluders)."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from algorithms.brep import BRepModel
+from algorithms.drawing import Projection
+from algorithms.occluders import chord_sagitta, wholly_hidden
+from algorithms.surfaces import FaceDomain
+from algorithms.views import standard_views
+
+from .polyhedra import polyhedron
+
+#: An L profile in (y, z), counter-clockwise seen from +x.
+PROFILE = [(0, 0), (60, 0), (60, 10), (10, 10), (10, 60), (0, 60)]
+LENGTH = 80
+
+
+def l_prism() -> BRepModel:
+    """The L profile extruded along x from 0 to 80; its end faces carry their true area."""
+    n = len(PROFILE)
+    points = [(0, y, z) for y, z in PROFILE] + [(LENGTH, y, z) for y, z in PROFILE]
+    faces = [[list(range(n))[::-1]], [list(range(n, 2 * n))]]
+    faces += [[[i, (i + 1) % n, n + (i + 1) % n, n + i]] for i in range(n)]
+    model = polyhedron(points, faces)
+    ends = {"Face1", "Face2"}
+    area = 60 * 10 + 10 * 50
+    return dataclasses.replace(model, faces=tuple(
+        dataclasses.replace(f, area=area) if f.id in ends else f for f in model.faces))
+
+
+def left_view():
+    return next(s for s in standard_views(Projection.FIRST_ANGLE) if s.name == "Left")
+
+
+def hidden_flags(model, lines):
+    spec = left_view()
+    assert spec.direction == (-1.0, 0.0, 0.0)  # the face at x = 0 is the near one
+    contours = [np.array(line, dtype=float) for line in lines]
+    domains = {f.id: FaceDomain(f, model) for f in model.faces}
+    return wholly_hidden(contours, [spec.project(c) for c in contours], model, spec, domains,
+                         depth_tolerance=1e-6, margin=1e-3).tolist()
+
+
+def test_lines_behind_the_l_face_are_wholly_hidden_those_across_its_notch_are_not():
+    model = l_prism()
+    along_the_base = [(40, 20, 5), (40, 50, 5)]
+    up_the_flange = [(40, 5, 5), (40, 5, 55)]
+    # A rib's edge from the flange's inner face to the base's: both ends on the L's
+    # outline, the whole chord outside it (the ribbed bracket's side view).
+    across_the_notch = [(40, 10, 40), (40, 40, 10)]
+    in_front = [(-10, 20, 5), (-10, 50, 5)]
+    out_and_back = [(40, 5, 30), (40, 30, 30), (40, 30, 5)]
+    flags = hidden_flags(model, [along_the_base, up_the_flange, across_the_notch, in_front,
+                                 out_and_back])
+    assert flags == [True, True, False, False, False]
+
+
+def test_a_line_running_along_the_outline_behind_the_face_is_hidden():
+    model = l_prism()
+    under_the_outline = [(40, 0, 0), (40, 60, 0)]
+    assert hidden_flags(model, [under_the_outline]) == [True]
+
+
+def test_chord_sagitta_of_a_sampled_circle():
+    radius, samples = 10.0, 48
+    t = np.linspace(0, 2 * np.pi, samples + 1)
+    circle = np.c_[radius * np.cos(t), radius * np.sin(t)]
+    exact = radius * (1 - np.cos(np.pi / samples))
+    assert chord_sagitta(circle) == pytest.approx(exact, rel=0.01)
+    assert chord_sagitta(np.array([[0.0, 0.0], [5.0, 0.0], [9.0, 0.0]])) == 0.0

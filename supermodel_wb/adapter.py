@@ -25,8 +25,9 @@ from algorithms.brep import (
 __all__ = ["model_from_solid", "model_for_hidden_lines", "mesh_deflection_for",
            "SAMPLES_PER_CURVE"]
 
-#: Polyline samples per curved edge (lines keep their two ends).
+#: Polyline samples per curved edge at least (lines keep their two ends), and at most.
 SAMPLES_PER_CURVE = 48
+MAX_SAMPLES_PER_CURVE = 4096
 
 _SURFACE_KINDS = {
     "Plane": SurfaceKind.PLANE,
@@ -73,7 +74,8 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
     vertices = tuple(
         Vertex(id=f"Vertex{i + 1}", point=_vec(v.Point)) for i, v in enumerate(solid.Vertexes)
     )
-    edges = tuple(_edge(i, e, vertex_index) for i, e in enumerate(solid.Edges))
+    curve_deflection = mesh_deflection or mesh_deflection_for(solid)
+    edges = tuple(_edge(i, e, vertex_index, curve_deflection) for i, e in enumerate(solid.Edges))
     meshes = _face_meshes(solid, mesh_deflection) if mesh_deflection else [None] * len(solid.Faces)
     faces = tuple(_face(i, f, edge_index, mesh) for i, (f, mesh)
                   in enumerate(zip(solid.Faces, meshes)))
@@ -88,7 +90,7 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
     )
 
 
-def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int]) -> Edge:
+def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int], deflection: float) -> Edge:
     vertex_ids = tuple(f"Vertex{vertex_index[v.hashCode()] + 1}" for v in edge.Vertexes)
     edge_id = f"Edge{index + 1}"
     if edge.Degenerated:
@@ -100,7 +102,7 @@ def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int]) -> Edge:
         points = np.array([_vec(edge.valueAt(edge.FirstParameter)),
                            _vec(edge.valueAt(edge.LastParameter))])
     else:
-        points = np.array([_vec(p) for p in edge.discretize(Number=SAMPLES_PER_CURVE + 1)])
+        points = np.array([_vec(p) for p in edge.discretize(Number=_sample_count(edge, deflection))])
     common = dict(closed=bool(edge.Closed), length=float(edge.Length), points=points)
     if kind is CurveKind.CIRCLE:
         return Edge(edge_id, kind, vertex_ids, centre=_vec(curve.Center), axis=_vec(curve.Axis),
@@ -110,6 +112,14 @@ def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int]) -> Edge:
                     radius=float(curve.MajorRadius), minor_radius=float(curve.MinorRadius),
                     major_direction=_vec(curve.XAxis), **common)
     return Edge(edge_id, kind, vertex_ids, **common)
+
+
+def _sample_count(edge: Part.Edge, deflection: float) -> int:
+    """Samples along a curved edge: at least ``SAMPLES_PER_CURVE`` + 1, more where the
+    chords would stray further than ``deflection`` (a helix of a modelled thread turns
+    a dozen times along one edge)."""
+    needed = len(edge.discretize(Deflection=deflection))
+    return max(SAMPLES_PER_CURVE + 1, min(needed, MAX_SAMPLES_PER_CURVE))
 
 
 def _surface(face: Part.Face) -> Surface:
@@ -133,10 +143,12 @@ def _surface(face: Part.Face) -> Surface:
     return Surface(kind, type_name=type_name)
 
 
-#: Largest angle (rad) between neighbouring mesh normals. Only the linear deflection
-#: matters to the depth queries; ``tessellate`` also holds 0.1 rad, which meshes a 1 mm
-#: fillet ring in 8,000 triangles instead of 700.
+#: Largest angle (rad) between neighbouring mesh normals. On analytic surfaces only the
+#: linear deflection matters to the depth queries (their outlines are exact), and
+#: ``tessellate``'s 0.1 rad meshes a 1 mm fillet ring in 8,000 triangles instead of 700;
+#: other surfaces (B-splines, a modelled thread) are outlined by their mesh's rim.
 MESH_ANGULAR_DEFLECTION = 0.5
+MESH_ANGULAR_DEFLECTION_OTHER = 0.1
 
 
 def _face_meshes(solid: Part.Shape, deflection: float) -> list:
@@ -149,8 +161,10 @@ def _face_meshes(solid: Part.Shape, deflection: float) -> list:
         return [_arrays(*face.tessellate(deflection)) for face in faces]
     meshes = []
     for face in faces:
+        angular = MESH_ANGULAR_DEFLECTION if type(face.Surface).__name__ in _SURFACE_KINDS \
+            else MESH_ANGULAR_DEFLECTION_OTHER
         mesh = MeshPart.meshFromShape(Shape=face, LinearDeflection=deflection,
-                                      AngularDeflection=MESH_ANGULAR_DEFLECTION, Relative=False)
+                                      AngularDeflection=angular, Relative=False)
         meshes.append(_arrays(*mesh.Topology))
     return meshes
 

@@ -51,6 +51,7 @@ class _Contour:
     centre: np.ndarray | None = None
     axis: np.ndarray | None = None
     radius: float = 0.0
+    frame: tuple | None = None             # a circle's (e1, e2, angles), once asked for
 
 
 def _seam_edges(model: BRepModel) -> set[str]:
@@ -148,13 +149,27 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.n
     a, b = _candidate_pairs(p0, p1, reach).T
     keep = ~((owner[a] == owner[b]) & (np.abs(index[a] - index[b]) <= 1))
     a, b = a[keep], b[keep]
-    found_owner, found_position = [], []
+    found_owner, found_position, found_vertex = [], [], []
     for first, second in ((a, b), (b, a)):
-        positions = _touch_positions(p0[first], p1[first], p0[second], p1[second], reach[first])
+        positions = _touch_positions(p0[first], p1[first], p0[second], p1[second],
+                                     np.maximum(reach[first], reach[second]))
         hit_row, hit_column = np.nonzero(np.isfinite(positions))
         found_owner.append(owner[first[hit_row]])
         found_position.append(index[first[hit_row]] + positions[hit_row, hit_column])
+        # The other polyline's sample that touches (numbered over all polylines), or -1
+        # for a crossing.
+        vertex = second[hit_row] + owner[second[hit_row]] + hit_column - 1
+        found_vertex.append(np.where(hit_column == 0, -1, vertex))
     found_owner, found_position = np.concatenate(found_owner), np.concatenate(found_position)
+    found_vertex = np.concatenate(found_vertex)
+    # A sample of another polyline lying on this one, with both its neighbours on it too,
+    # is inside a stretch where the two run together: no curve ends or turns away there.
+    vertices = int(counts.sum() + len(counts))
+    touching = np.unique(found_owner * vertices + found_vertex)
+    along = (found_vertex >= 0) \
+        & np.isin(found_owner * vertices + found_vertex - 1, touching) \
+        & np.isin(found_owner * vertices + found_vertex + 1, touching)
+    found_owner, found_position = found_owner[~along], found_position[~along]
     order = np.argsort(found_owner, kind="stable")
     bounds = np.searchsorted(found_owner[order], np.arange(len(projected) + 1))
     ordered = found_position[order]
@@ -208,7 +223,19 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         t = (offset[:, 0] * db[:, 1] - offset[:, 1] * db[:, 0]) / cross
         s = (offset[:, 0] * da[:, 1] - offset[:, 1] * da[:, 0]) / cross
-        proper = (np.abs(cross) > 1e-15) & (t > 0) & (t < 1) & (s >= 0) & (s <= 1)
+        # Segments lying along each other within reach (two samplings of one circle, a
+        # circle seen edge-on) cross at no meaningful point: where they part is found
+        # from their ends below.
+        length_a, length_b = np.linalg.norm(da, axis=1), np.linalg.norm(db, axis=1)
+        b_off_a = np.maximum(np.abs(da[:, 0] * offset[:, 1] - da[:, 1] * offset[:, 0]),
+                             np.abs(da[:, 0] * (b1 - a0)[:, 1] - da[:, 1] * (b1 - a0)[:, 0])) \
+            / length_a
+        a_off_b = np.maximum(np.abs(db[:, 0] * offset[:, 1] - db[:, 1] * offset[:, 0]),
+                             np.abs(db[:, 0] * (a1 - b0)[:, 1] - db[:, 1] * (a1 - b0)[:, 0])) \
+            / length_b
+        superposed = (b_off_a <= reach) & (a_off_b <= reach)
+        proper = (np.abs(cross) > 1e-9 * length_a * length_b) & ~superposed \
+            & (t > 0) & (t < 1) & (s >= 0) & (s <= 1)
         result[proper, 0] = t[proper]
         length2 = np.einsum("ij,ij->i", da, da)
         for column, end in ((1, b0), (2, b1)):
@@ -219,9 +246,10 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
     return result
 
 
-def _point_at(points: np.ndarray, position: float) -> np.ndarray:
-    k = min(int(math.floor(position)), len(points) - 2)
-    f = position - k
+def _point_at(points: np.ndarray, position):
+    """The polyline's point at a position (or an array of them) in segment-index units."""
+    k = np.minimum(np.floor(position).astype(int), len(points) - 2)
+    f = np.asarray(position - k)[..., None]
     return points[k] * (1 - f) + points[k + 1] * f
 
 
@@ -250,7 +278,7 @@ def _fold_positions(contour: _Contour, spec: ViewSpec) -> list[float]:
 def _points_on(contour: _Contour, positions: np.ndarray) -> np.ndarray:
     """Points of the true curve at sample positions: on the circle, not on its chords."""
     if contour.shape != "circle":
-        return np.array([_point_at(contour.points, p) for p in positions]).reshape(-1, 3)
+        return _point_at(contour.points, np.asarray(positions, dtype=float)).reshape(-1, 3)
     e1, e2, angles = _circle_frame(contour)
     theta = np.interp(positions, np.arange(len(angles)), angles)
     return contour.centre + contour.radius * (np.outer(np.cos(theta), e1)
@@ -270,6 +298,12 @@ def _runs(cuts: list[float], hidden_flags: np.ndarray):
 
 def _circle_frame(contour: _Contour) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(e1, e2, angles): the circle's plane frame and the unwrapped angle of each sample."""
+    if contour.frame is None:
+        contour.frame = _frame_of_circle(contour)
+    return contour.frame
+
+
+def _frame_of_circle(contour: _Contour) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     axis = contour.axis / np.linalg.norm(contour.axis)
     e1 = contour.points[0] - contour.centre
     e1 = e1 - np.dot(e1, axis) * axis
@@ -318,11 +352,12 @@ def _conic(contour: _Contour, spec: ViewSpec, start: float, stop: float, kind: L
                    contour.source)
 
 
-def _curve(contour: _Contour, spec: ViewSpec, start: float, stop: float, hidden: bool):
+def _curve(contour: _Contour, projected: np.ndarray, spec: ViewSpec, start: float, stop: float,
+           hidden: bool):
+    """One span of a contour (``projected`` is its samples in the view) as a drawn curve."""
     kind = LineKind.HIDDEN if hidden else LineKind.VISIBLE
     if contour.shape == "circle":
         return _conic(contour, spec, start, stop, kind)
-    projected = spec.project(contour.points)
     if contour.shape == "line":
         return Line(tuple(_point_at(projected, start)), tuple(_point_at(projected, stop)), kind,
                     contour.source)
@@ -408,9 +443,10 @@ class HiddenLineCore:
             for start, stop, is_hidden in _runs(cuts, flags):
                 if is_hidden and not hidden:
                     continue
-                curves.append(_curve(contours[number], spec, start, stop, bool(is_hidden)))
+                curves.append(_curve(contours[number], projected[number], spec, start, stop,
+                                     bool(is_hidden)))
         if hidden:
-            curves += [_curve(contours[number], spec, 0.0,
+            curves += [_curve(contours[number], projected[number], spec, 0.0,
                               float(len(contours[number].points) - 1), True)
                        for number in np.flatnonzero(behind_one_face)]
         timings["curves"] = time.perf_counter() - clock

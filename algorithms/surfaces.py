@@ -241,19 +241,18 @@ def _torus_outlines(face: Face, theta: np.ndarray, frame, direction) -> list[np.
     g = (np.outer(np.cos(theta), e1) + np.outer(np.sin(theta), e2)) @ direction
     base_phi = np.unwrap(np.arctan2(-g, np.full(len(theta), axis @ direction)))
     curves = []
+    jumps = np.flatnonzero(np.abs(np.diff(base_phi)) > _TUBE_JUMP)
     for offset in (0.0, np.pi):
         phi = base_phi + offset
-        thetas, phis = [theta[:1]], [phi[:1]]
-        for i in range(len(theta) - 1):
-            if abs(phi[i + 1] - phi[i]) > _TUBE_JUMP:
-                root = theta[i] - g[i] * (theta[i + 1] - theta[i]) / (g[i + 1] - g[i]) \
-                    if g[i + 1] != g[i] else theta[i]
-                fill = np.linspace(phi[i], phi[i + 1], _TUBE_FILL)[1:-1]
-                thetas.append(np.full(len(fill), root))
-                phis.append(fill)
-            thetas.append(theta[i + 1:i + 2])
-            phis.append(phi[i + 1:i + 2])
-        t, p = np.concatenate(thetas), np.concatenate(phis)
+        thetas, phis, last = [], [], 0
+        for i in jumps:
+            root = theta[i] - g[i] * (theta[i + 1] - theta[i]) / (g[i + 1] - g[i]) \
+                if g[i + 1] != g[i] else theta[i]
+            fill = np.linspace(phi[i], phi[i + 1], _TUBE_FILL)[1:-1]
+            thetas += [theta[last:i + 1], np.full(len(fill), root)]
+            phis += [phi[last:i + 1], fill]
+            last = i + 1
+        t, p = np.concatenate(thetas + [theta[last:]]), np.concatenate(phis + [phi[last:]])
         radial = np.outer(np.cos(t), e1) + np.outer(np.sin(t), e2)
         ring = big + small * np.cos(p)
         curves.append(origin + radial * ring[:, None] + np.outer(small * np.sin(p), axis))

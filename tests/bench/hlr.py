@@ -10,7 +10,8 @@ other on the same solid and view; DrawViewPart's clock stops when its edges are 
 The table gives seconds per view and the ratios projectEx/ours and DrawViewPart/ours; the
 summary gives the median view's ratios and each method's growth exponent in the number of
 faces (least-squares slope of log time over log faces, 100 to 800 holes, summed over the
-four views).
+four views). "ours model s" is the one-off cost of our neutral model (adapter, face meshes,
+the core's view-independent set-up); "ours_with_model" spreads it over the four views.
 
 "ours" is our core (``algorithms.hidden_lines.project``) when it is there; until then the
 column is blank, or with ``--stand-in`` projectEx stands in and the column says so.
@@ -104,13 +105,24 @@ def bench_solid(name: str, solid: Part.Shape, ours_factory, args) -> list[dict]:
             row["ours"] = _timed(projector, spec)[1] if projector else None
             row["dvp_exact"] = row["dvp_coarse"] = row["agreement"] = None
             if args.drawviewpart:
-                exact, row["dvp_exact"] = session.project(spec)
-                _, row["dvp_coarse"] = session.project(spec, coarse=True)
-                if args.agreement:
+                exact, row["dvp_exact"] = _drawviewpart(session, spec, False)
+                _, row["dvp_coarse"] = _drawviewpart(session, spec, True)
+                if args.agreement and exact is not None:
                     row["agreement"] = _min_share(theirs.curves, exact)
+            if row["ours"] is not None:
+                row["ours_with_model"] = row["ours"] + model_s / len(specs)
             rows.append(row)
             print(_row_text(row), flush=True)
     return rows
+
+
+def _drawviewpart(session: DrawViewPartSession, spec, coarse: bool):
+    """(curves, seconds), or (None, None) when DrawViewPart gives up or times out."""
+    try:
+        return session.project(spec, coarse=coarse)
+    except TimeoutError as error:
+        print(f"|  {error} | | | | | | | | |", flush=True)
+        return None, None
 
 
 def _seconds(value: float | None) -> str:
@@ -122,7 +134,7 @@ def _ratio(top: float | None, bottom: float | None) -> str:
 
 
 def _row_text(row: dict) -> str:
-    cells = [row["part"][:44], str(row["faces"]), row["view"]]
+    cells = [row["part"][:44], str(row["faces"]), row["view"], _seconds(row["model_s"])]
     cells += [_seconds(row[m]) for m in METHODS]
     cells += [_ratio(row["projectex"], row["ours"]), _ratio(row["dvp_exact"], row["ours"])]
     if row.get("agreement") is not None:
@@ -146,11 +158,11 @@ def summary(rows: list[dict], hole_rows: dict[int, list[dict]]) -> list[str]:
     span = f"{in_range[0]}-{in_range[-1]}" if in_range else "none"
     lines = ["", "| method | median s per view | median ratio to ours | growth exponent "
              f"({span} holes) |", "|---|---:|---:|---:|"]
-    for method in METHODS:
-        times = [r[method] for r in rows if r[method] is not None]
-        ratios = [r[method] / r["ours"] for r in rows if r[method] is not None and r["ours"]]
+    for method in ("ours_with_model",) + METHODS:
+        times = [r[method] for r in rows if r.get(method) is not None]
+        ratios = [r[method] / r["ours"] for r in rows if r.get(method) is not None and r["ours"]]
         faces = [hole_rows[n][0]["faces"] for n in in_range]
-        totals = [sum(r[method] or 0.0 for r in hole_rows[n]) for n in in_range]
+        totals = [sum(r.get(method) or 0.0 for r in hole_rows[n]) for n in in_range]
         exponent = growth_exponent(faces, totals) if all(totals) else None
         lines.append(f"| {method} | {_seconds(statistics.median(times) if times else None)} | "
                      f"{'-' if not ratios else f'{statistics.median(ratios):.2f}'} | "
@@ -180,9 +192,9 @@ def main(argv: list[str] | None = None) -> int:
     if ours_factory is None and args.stand_in:
         ours_factory, label = projectex_stand_in, "STAND-IN: projectEx, not our core"
     print(f"ours = {label or 'none (algorithms.hidden_lines.project is not there yet)'}")
-    print("| part | faces | view | ours s | projectEx s | DVP exact s | DVP coarse s | "
-          "pEx/ours | DVP/ours |" + (" pEx~DVP |" if args.agreement else ""))
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|" + ("---:|" if args.agreement else ""))
+    print("| part | faces | view | ours model s | ours s | projectEx s | DVP exact s | "
+          "DVP coarse s | pEx/ours | DVP/ours |" + (" pEx~DVP |" if args.agreement else ""))
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if args.agreement else ""))
     rows, hole_rows = [], {}
     counts = QUICK_HOLE_COUNTS if args.quick else HOLE_COUNTS
     for holes in [n for n in counts if n <= args.max_holes]:

@@ -119,12 +119,21 @@ class FaceDomain:
         for use in loop.uses:
             points = model.edge(use.edge).points
             chain.append(points[::-1] if use.reversed else points)
-        uv = self.parameters(np.vstack(chain))
+        points = np.vstack(chain)
+        uv = self.parameters(points)
         if self.periodic_u:
-            uv[:, 0] = np.unwrap(uv[:, 0])
+            uv[:, 0] = _unwrapped_angles(uv[:, 0], self._on_axis(points))
         if self.periodic_v:
             uv[:, 1] = np.unwrap(uv[:, 1])
         return uv
+
+    def _on_axis(self, points: np.ndarray) -> np.ndarray:
+        """Which points lie on the surface's axis (a cone's apex, a sphere's poles), where
+        the angle about the axis means nothing."""
+        origin, _, _, axis = self._frame
+        offset = points - origin
+        radial = np.linalg.norm(offset - np.outer(offset @ axis, axis), axis=1)
+        return radial <= 1e-9 * max(float(np.abs(offset).max()), 1.0)
 
     def contains(self, points: np.ndarray) -> np.ndarray:
         """Which surface points (n x 3) lie inside the face's loops."""
@@ -177,6 +186,31 @@ class FaceDomain:
             v_at = v0 + (u - u0) / (u1 - u0) * (v1 - v0)
         crossings = np.sort(v_at[straddles]).tolist()
         return list(zip(crossings[::2], crossings[1::2]))
+
+
+def _unwrapped_angles(u: np.ndarray, undefined: np.ndarray) -> np.ndarray:
+    """A loop's angles made continuous; at points where the angle is undefined (the
+    apex, a pole) the loop runs along the apex line: the first half of each such run
+    keeps the angle it came with, the second half takes the one it leaves with.
+
+    Across the apex the angle may jump by anything (half a turn on a half cone), so each
+    stretch after an apex is shifted by the whole turns that close the loop: a loop
+    through the apex returns along the apex line and makes no net turn."""
+    defined = np.flatnonzero(~undefined)
+    if len(defined) == 0 or len(defined) == len(u):
+        return np.unwrap(u)
+    result = np.empty_like(u)
+    result[defined] = np.unwrap(u[defined])
+    gaps = np.flatnonzero(np.diff(defined) > 1) + 1     # stretches begin after an apex
+    for start in defined[gaps]:
+        turns = np.round((result[defined[-1]] - result[defined[0]]) / _TURN)
+        result[start:] -= turns * _TURN
+    for start, stop in _runs(undefined):
+        before = result[start - 1] if start > 0 else result[defined[-1]]
+        after = result[stop] if stop < len(u) else result[defined[0]]
+        middle = (start + stop + 1) // 2
+        result[start:middle], result[middle:stop] = before, after
+    return result
 
 
 def face_domain(face: Face, model: BRepModel) -> FaceDomain:
@@ -335,14 +369,21 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def _refine(domain: FaceDomain, outside: np.ndarray, inside: np.ndarray,
-            steps: int = 14) -> np.ndarray:
-    """Boundary points between outside and inside samples (k x 3 each), by bisection."""
+            steps: int = 5, split: int = 8) -> np.ndarray:
+    """Boundary points between outside and inside samples (k x 3 each): each step tests
+    ``split - 1`` points between the two and keeps the piece where inside begins, so five
+    steps narrow the gap 32,768-fold in five domain tests."""
     a, b = outside.copy(), inside.copy()
+    fractions = np.arange(1, split) / split
     for _ in range(steps):
-        middle = (a + b) / 2
-        now_inside = _inside_either_side(domain, middle)
-        b[now_inside] = middle[now_inside]
-        a[~now_inside] = middle[~now_inside]
+        trial = a[:, None, :] + fractions[None, :, None] * (b - a)[:, None, :]
+        now_inside = _inside_either_side(domain, trial.reshape(-1, 3)).reshape(len(a), -1)
+        # The first trial point inside (from the outside end), or b itself.
+        first = np.where(now_inside.any(axis=1), now_inside.argmax(axis=1), split - 1)
+        rows = np.arange(len(a))
+        low = np.where((first > 0)[:, None], trial[rows, np.maximum(first - 1, 0)], a)
+        high = np.where((first < split - 1)[:, None], trial[rows, np.minimum(first, split - 2)], b)
+        a, b = low, high
     return b
 
 

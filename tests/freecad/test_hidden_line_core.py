@@ -19,6 +19,13 @@ def cone_frustum():
     return Part.makeCone(10, 4, 20)
 
 
+def half_cone_point():
+    """A drill point halved: each cone face runs from its seam to its apex, where the
+    angle about the axis means nothing (its loop steps half a turn across the apex)."""
+    point = Part.makeCone(10, 0, 12)
+    return point.cut(Part.makeBox(30, 30, 30, FreeCAD.Vector(-15, 0, -5))).Solids[0]
+
+
 def capped_sphere():
     cap = Part.makeBox(30, 30, 30, FreeCAD.Vector(-15, -15, 3))
     return Part.makeSphere(10).cut(cap).Solids[0]
@@ -32,7 +39,7 @@ def boss_on_plate():
 
 
 @pytest.mark.parametrize("make", [lambda: Part.makeCylinder(10, 20), cone_frustum,
-                                  capped_sphere, boss_on_plate])
+                                  half_cone_point, capped_sphere, boss_on_plate])
 def test_curved_solids_agree_with_techdraw_in_every_view(make):
     """The far half of a base circle is hidden by the solid's own curved face; a circle
     ends exactly where the outline generators touch it (within a chord's sagitta)."""

@@ -37,7 +37,7 @@ from .views import ViewSpec
 
 __all__ = [
     "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "ThreadSpec", "WeightChoice",
-    "ThreadDrawing", "clarify", "superposition_tolerance", "merge_superposed",
+    "ThreadDrawing", "clarify", "superposition_tolerance", "merge_superposed", "remove_covered",
     "edge_continuity", "choose_line_weights", "parse_thread", "thread_curves",
     "SHEET_TOLERANCE_MM", "ROOT_ARC_START_DEG", "ROOT_ARC_END_DEG", "THREAD_DEPTH_FACTOR",
     "COARSE_PITCH", "MIN_THREAD_GAP_MM",
@@ -558,6 +558,32 @@ def _merge_sampled(curves: list[Curve], indices: list[int], priority: np.ndarray
         _trim_sampled(outcomes[k], curves[k], _better_near(k, boxes, priority, tolerance),
                       curves, boxes, ranks, int(ranks[k]), tolerance)
     return outcomes
+
+
+def remove_covered(curves: Sequence[Curve], covers: Sequence[Curve], tolerance: float,
+                   same_kind: bool = True) -> list[Curve]:
+    """``curves`` with the parts lying within ``tolerance`` of a curve of ``covers`` (of
+    the same kind, unless ``same_kind`` is false) cut away, by sampling as the merge of
+    8.3.1 does (a crossing is not a cover). Used to leave tangent edges out of a
+    comparison."""
+    pool = list(covers) + list(curves)
+    if not covers or not curves:
+        return list(curves)
+    boxes = np.array([c.bounds() for c in pool], float)
+    ranks = np.zeros(len(pool), dtype=np.int64)
+    kinds = np.array([c.kind.value for c in covers])
+    result: list[Curve] = []
+    for k in range(len(covers), len(pool)):
+        curve = pool[k]
+        low, high = boxes[k, :2] - tolerance, boxes[k, 2:] + tolerance
+        near = np.all(boxes[:len(covers), :2] <= high, axis=1) \
+            & np.all(boxes[:len(covers), 2:] >= low, axis=1) \
+            & ((kinds == curve.kind.value) | (not same_kind))
+        outcome = _Outcome([curve])
+        _trim_sampled(outcome, curve, np.flatnonzero(near).tolist(), pool, boxes, ranks, 0,
+                      tolerance)
+        result += outcome.pieces
+    return result
 
 
 def _merge_across_types(curves: list[Curve], outcomes: dict[int, _Outcome],

@@ -35,11 +35,16 @@ SMOOTH_ANGLE_DEG = 0.5
 
 @dataclass(frozen=True)
 class HiddenLineResult:
-    """The curves of one view (view coordinates, model mm) and where the time went."""
+    """The curves of one view (view coordinates, model mm) and where the time went.
+
+    ``tangent_curves`` are the visible and hidden spans of the tangent (C1) edges, kept
+    apart: a drawing omits them or draws them thin (8.3.4), and they hide nothing.
+    """
 
     curves: tuple
     timings: dict = field(default_factory=dict)
     tangent_edges: tuple[str, ...] = ()
+    tangent_curves: tuple = ()
 
 
 @dataclass
@@ -52,6 +57,7 @@ class _Contour:
     axis: np.ndarray | None = None
     radius: float = 0.0
     frame: tuple | None = None             # a circle's (e1, e2, angles), once asked for
+    tangent: bool = False                  # a tangent edge: drawn apart, splits nothing
 
 
 def _seam_edges(model: BRepModel) -> set[str]:
@@ -91,12 +97,12 @@ def edge_classes(model: BRepModel) -> dict[str, str]:
     return classes
 
 
-def _edge_contour(edge: Edge, model: BRepModel) -> _Contour:
+def _edge_contour(edge: Edge, model: BRepModel, tangent: bool = False) -> _Contour:
     shape = {CurveKind.LINE: "line", CurveKind.CIRCLE: "circle"}.get(edge.kind, "other")
     return _Contour(edge.id, edge.points, shape, model.faces_of_edge(edge.id),
                     None if edge.centre is None else np.asarray(edge.centre, dtype=float),
                     None if edge.axis is None else np.asarray(edge.axis, dtype=float),
-                    edge.radius)
+                    edge.radius, tangent=tangent)
 
 
 def _silhouette_contours(model: BRepModel, spec: ViewSpec, domains: dict) -> list[_Contour]:
@@ -132,12 +138,14 @@ def _seen_end_on(face, direction: np.ndarray) -> bool:
     return abs(abs(float(axis @ direction)) / float(np.linalg.norm(axis)) - 1.0) < 1e-9
 
 
-def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.ndarray]:
+def _split_fractions(projected: list[np.ndarray], tolerance: float,
+                     splitters: np.ndarray | None = None) -> list[np.ndarray]:
     """Where each projected polyline crosses, touches or overlaps another one.
 
     Returns per polyline the positions (in segment-index units: 2.5 is halfway along its
     third segment) at which visibility may change. A curve's end touches a polyline when it
     comes within ``tolerance`` of the true curve, which may lie a chord's sagitta away.
+    Only polylines flagged in ``splitters`` (all by default) split others.
     """
     counts = np.array([max(len(points) - 1, 0) for points in projected], dtype=np.int64)
     if counts.sum() == 0:
@@ -151,6 +159,8 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float) -> list[np.n
     a, b = a[keep], b[keep]
     found_owner, found_position, found_vertex = [], [], []
     for first, second in ((a, b), (b, a)):
+        if splitters is not None:
+            first, second = first[splitters[owner[second]]], second[splitters[owner[second]]]
         positions = _touch_positions(p0[first], p1[first], p0[second], p1[second],
                                      np.maximum(reach[first], reach[second]))
         hit_row, hit_column = np.nonzero(np.isfinite(positions))
@@ -385,6 +395,8 @@ class HiddenLineCore:
         classes = edge_classes(model)
         self.edge_contours = [_edge_contour(e, model) for e in model.edges
                               if classes[e.id] == "sharp"]
+        self.edge_contours += [_edge_contour(e, model, tangent=True) for e in model.edges
+                               if classes[e.id] == "smooth"]
         self.tangent_edges = tuple(e for e, c in classes.items() if c == "smooth")
         self.domains = {f.id: FaceDomain(f, model) for f in model.faces
                         if f.kind is not SurfaceKind.OTHER}
@@ -411,8 +423,9 @@ class HiddenLineCore:
         clock = time.perf_counter()
         open_contours = np.flatnonzero(~behind_one_face)
         splits = [np.zeros(0) for _ in contours]
+        splitters = np.array([not contours[i].tangent for i in open_contours], dtype=bool)
         for number, positions in zip(open_contours, _split_fractions(
-                [projected[i] for i in open_contours], tolerance)):
+                [projected[i] for i in open_contours], tolerance, splitters)):
             splits[number] = np.r_[positions, _fold_positions(contours[number], spec)]
         timings["crossings"] = time.perf_counter() - clock
 
@@ -435,7 +448,7 @@ class HiddenLineCore:
         timings["visibility"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
-        curves = []
+        drawn = {False: [], True: []}   # sharp edges and outlines; tangent edges
         cursor = 0
         for number, cuts in zip(open_contours, cut_lists):
             flags = occluded[cursor:cursor + len(cuts) - 1]
@@ -443,14 +456,16 @@ class HiddenLineCore:
             for start, stop, is_hidden in _runs(cuts, flags):
                 if is_hidden and not hidden:
                     continue
-                curves.append(_curve(contours[number], projected[number], spec, start, stop,
-                                     bool(is_hidden)))
+                drawn[contours[number].tangent].append(_curve(
+                    contours[number], projected[number], spec, start, stop, bool(is_hidden)))
         if hidden:
-            curves += [_curve(contours[number], projected[number], spec, 0.0,
-                              float(len(contours[number].points) - 1), True)
-                       for number in np.flatnonzero(behind_one_face)]
+            for number in np.flatnonzero(behind_one_face):
+                drawn[contours[number].tangent].append(_curve(
+                    contours[number], projected[number], spec, 0.0,
+                    float(len(contours[number].points) - 1), True))
         timings["curves"] = time.perf_counter() - clock
-        return HiddenLineResult(tuple(curves), timings, self.tangent_edges)
+        return HiddenLineResult(tuple(drawn[False]), timings, self.tangent_edges,
+                                tuple(drawn[True]))
 
 
 def project(model: BRepModel, spec: ViewSpec, hidden: bool = True,

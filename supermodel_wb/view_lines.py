@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 from algorithms.agreement import agreement
 from algorithms.brep import BRepModel
-from algorithms.clarification import clarify, merge_superposed
+from algorithms.clarification import clarify, merge_superposed, remove_covered
 from algorithms.drawing import LineKind
 from algorithms.hidden_lines import HiddenLineCore
 from algorithms.views import ViewSpec
@@ -53,6 +53,7 @@ class ViewLines:
     source: str
     record: dict
     warnings: list[str] = field(default_factory=list)
+    tangent_curves: list = field(default_factory=list)
 
 
 def _shares(ours, theirs, kind: LineKind) -> dict:
@@ -80,10 +81,10 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         return ViewLines(theirs.curves, "techdraw", record, warnings)
     started = time.perf_counter()
     try:
-        ours = list(core.project(spec, hidden).curves)
-        error = None
+        result = core.project(spec, hidden)
+        ours, tangent, error = list(result.curves), list(result.tangent_curves), None
     except Exception as failure:  # noqa: BLE001  (fall back to TechDraw, say why)
-        ours, error = None, f"{type(failure).__name__}: {failure}"
+        ours, tangent, error = None, [], f"{type(failure).__name__}: {failure}"
     time_ours = time.perf_counter() - started
     budget.spend(time_ours)
     record = {"time_ours_s": round(time_ours, 4), "time_projectex_s": round(time_theirs, 4),
@@ -95,7 +96,12 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         return ViewLines(theirs.curves, "techdraw", record, warnings)
     kinds = [("visible", LineKind.VISIBLE)] + ([("hidden", LineKind.HIDDEN)] if hidden else [])
     drawn_ours = merge_superposed(ours, TOLERANCE_MM)[0]
-    drawn_theirs = merge_superposed(theirs.curves, TOLERANCE_MM)[0]
+    # OCCT calls a tangent edge sharp unless the shape records its continuity (booleans
+    # of tangent faces do not): a drawing leaves tangent edges out, so the check does too,
+    # where no edge or outline of ours lies on them.
+    tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
+    drawn_theirs = merge_superposed(remove_covered(theirs.curves, tangent_only, TOLERANCE_MM),
+                                    TOLERANCE_MM)[0]
     for name, kind in kinds:
         record[name] = _shares(drawn_ours, drawn_theirs, kind)
     shares = [v for name, _ in kinds for v in record[name].values() if v is not None]
@@ -106,13 +112,13 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         warnings.append(f"our hidden-line core agrees with TechDraw on only {100 * worst:.1f}% "
                         f"of the {spec.name} view's lines; TechDraw's projection is drawn")
         return ViewLines(theirs.curves, "techdraw", record, warnings)
-    return ViewLines(ours, "ours", record, warnings)
+    return ViewLines(ours, "ours", record, warnings, tangent)
 
 
 def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> list:
     """Algorithm F on our core's lines at the view's scale; TechDraw's lines as they are."""
     if lines.source != "ours":
         return lines.curves
-    result = clarify(lines.curves, model, spec, scale)
+    result = clarify(lines.curves, model, spec, scale, tangent_curves=lines.tangent_curves)
     lines.record["clarification"] = result.counts()
     return list(result.curves)

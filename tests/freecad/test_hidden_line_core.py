@@ -26,6 +26,17 @@ def half_cone_point():
     return point.cut(Part.makeBox(30, 30, 30, FreeCAD.Vector(-15, 0, -5))).Solids[0]
 
 
+def slotted_plate():
+    """A plate with a through slot (a box and two cylinders cut out): the slot's flat
+    sides meet its round ends tangentially, but the boolean records no continuity, so
+    TechDraw draws those tangent edges as sharp ones."""
+    plate = Part.makeBox(60, 30, 8)
+    slot = Part.makeBox(20, 10, 10, FreeCAD.Vector(20, 10, -1))
+    for x in (20, 40):
+        slot = slot.fuse(Part.makeCylinder(5, 10, FreeCAD.Vector(x, 15, -1)))
+    return plate.cut(slot.removeSplitter()).removeSplitter().Solids[0]
+
+
 def capped_sphere():
     cap = Part.makeBox(30, 30, 30, FreeCAD.Vector(-15, -15, 3))
     return Part.makeSphere(10).cut(cap).Solids[0]
@@ -39,7 +50,7 @@ def boss_on_plate():
 
 
 @pytest.mark.parametrize("make", [lambda: Part.makeCylinder(10, 20), cone_frustum,
-                                  half_cone_point, capped_sphere, boss_on_plate])
+                                  half_cone_point, capped_sphere, boss_on_plate, slotted_plate])
 def test_curved_solids_agree_with_techdraw_in_every_view(make):
     """The far half of a base circle is hidden by the solid's own curved face; a circle
     ends exactly where the outline generators touch it (within a chord's sagitta)."""
@@ -74,3 +85,16 @@ def test_a_torus_outline_is_visible_where_techdraw_draws_its_seam_hidden():
     length = sum(c.length() for c in visible)
     # Two straight lines of 40 mm and the two outer half circles of radius 5.
     assert length == pytest.approx(2 * 40 + 2 * math.pi * 5, rel=0.01)
+
+
+def test_tangent_edges_come_apart_with_their_visibility():
+    solid = slotted_plate()
+    core = HiddenLineCore(model_for_hidden_lines(solid))
+    spec = next(s for s in crosscheck_views() if s.name == "Isometric")
+    result = core.project(spec)
+    sources = {c.source for c in result.tangent_curves}
+    assert sources and sources <= set(result.tangent_edges)
+    assert not sources & {c.source for c in result.curves}
+    kinds = {c.kind for c in result.tangent_curves}
+    # Four tangent lines at the top of the slot are seen, those at its bottom are not.
+    assert kinds == {LineKind.VISIBLE, LineKind.HIDDEN}

@@ -1,7 +1,9 @@
 """Cross-check a hidden-line projection against TechDraw's two (issue 3).
 
 For a solid and a list of views, three projections of each view are compared, per line
-kind, with :func:`algorithms.agreement.agreement` at 0.05 mm (1:1):
+kind, with :func:`algorithms.agreement.agreement` at 0.05 mm (1:1), as a drawing shows
+them (:func:`.view_lines.as_drawn`: superposed lines merged, TechDraw's lines on our
+tangent edges left out), which is also how the drawing decides whose lines to draw:
 
 * *ours*: a pluggable projector, by default our core (``algorithms.hidden_lines.project``
   on the neutral model); ``None`` leaves the ours columns blank;
@@ -34,6 +36,7 @@ from algorithms.views import ViewSpec, standard_views, view_frame
 
 from .projection import project_view
 from .techdraw_page import template_path
+from .view_lines import as_drawn
 
 __all__ = [
     "ViewProjector", "OursFactory", "core_projector", "projectex_stand_in",
@@ -41,7 +44,8 @@ __all__ = [
     "crosscheck", "hlr_summary", "write_overlays",
 ]
 
-#: Given one view, the curves (view frame, model mm at 1:1, kinds VISIBLE/HIDDEN).
+#: Given one view, the curves (view frame, model mm at 1:1, kinds VISIBLE/HIDDEN), or a
+#: result with ``curves`` and ``tangent_curves`` as our core gives.
 ViewProjector = Callable[[ViewSpec], Sequence[Curve]]
 #: Given a solid, its projector (builds whatever it needs, e.g. the neutral model, once).
 OursFactory = Callable[[Part.Shape], ViewProjector]
@@ -67,7 +71,7 @@ def core_projector(solid: Part.Shape) -> ViewProjector:
     from .adapter import model_for_hidden_lines
 
     core = HiddenLineCore(model_for_hidden_lines(solid))  # depth queries need face meshes
-    return lambda spec: core.project(spec, hidden=True).curves
+    return lambda spec: core.project(spec, hidden=True)
 
 
 def projectex_stand_in(solid: Part.Shape) -> ViewProjector:
@@ -303,11 +307,12 @@ def crosscheck(solid: Part.Shape, specs: list[ViewSpec], ours: OursFactory | Non
                 theirs = list(result.curves)
                 if result.warning:
                     warnings.append(result.warning)
-            mine, time_mine = (None, None)
+            mine, time_mine, tangent = (None, None, [])
             if projector is not None:
                 try:
                     mine, time_mine = _timed(projector, spec)
-                    mine = list(mine)
+                    tangent = list(getattr(mine, "tangent_curves", ()))
+                    mine = list(getattr(mine, "curves", mine))
                 except Exception as error:  # noqa: BLE001  (a core under test may fail)
                     mine, time_mine = None, None
                     warnings.append(f"ours failed on {spec.name}: "
@@ -315,6 +320,10 @@ def crosscheck(solid: Part.Shape, specs: list[ViewSpec], ours: OursFactory | Non
             dvp, time_dvp = (None, None)
             if session is not None:
                 dvp, time_dvp = session.project(spec)
+            raw = mine or []
+            theirs, dvp = as_drawn(raw, tangent, theirs)[1], as_drawn(raw, tangent, dvp)[1]
+            if mine is not None:
+                mine = as_drawn(mine, tangent, None)[0]
             check = ViewCheck(spec, mine, theirs, dvp, time_mine, time_theirs, time_dvp,
                               warnings=warnings)
             check.agreements = {

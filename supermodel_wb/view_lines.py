@@ -23,7 +23,8 @@ from algorithms.views import ViewSpec
 
 from .projection import project_view
 
-__all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "AGREEMENT_NEEDED",
+__all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "as_drawn",
+           "AGREEMENT_NEEDED",
            "TOLERANCE_MM", "TIME_BUDGET_S"]
 
 AGREEMENT_NEEDED = 0.995
@@ -54,6 +55,17 @@ class ViewLines:
     record: dict
     warnings: list[str] = field(default_factory=list)
     tangent_curves: list = field(default_factory=list)
+
+
+def as_drawn(ours: list, tangent: list, theirs: list | None) -> tuple[list, list | None]:
+    """Our curves and another projection's, as a drawing compares them: superposed lines
+    merged (8.3.1) in both, and the other's lines left out where they lie only on our
+    tangent edges. OCCT calls a tangent edge sharp unless the shape records its continuity
+    (booleans of tangent faces do not), but a drawing leaves tangent edges out."""
+    tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
+    drawn_theirs = None if theirs is None else merge_superposed(
+        remove_covered(theirs, tangent_only, TOLERANCE_MM), TOLERANCE_MM)[0]
+    return merge_superposed(ours, TOLERANCE_MM)[0], drawn_theirs
 
 
 def _shares(ours, theirs, kind: LineKind) -> dict:
@@ -95,13 +107,7 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         record.update(drawn="techdraw", error=error)
         return ViewLines(theirs.curves, "techdraw", record, warnings)
     kinds = [("visible", LineKind.VISIBLE)] + ([("hidden", LineKind.HIDDEN)] if hidden else [])
-    drawn_ours = merge_superposed(ours, TOLERANCE_MM)[0]
-    # OCCT calls a tangent edge sharp unless the shape records its continuity (booleans
-    # of tangent faces do not): a drawing leaves tangent edges out, so the check does too,
-    # where no edge or outline of ours lies on them.
-    tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
-    drawn_theirs = merge_superposed(remove_covered(theirs.curves, tangent_only, TOLERANCE_MM),
-                                    TOLERANCE_MM)[0]
+    drawn_ours, drawn_theirs = as_drawn(ours, tangent, theirs.curves)
     for name, kind in kinds:
         record[name] = _shares(drawn_ours, drawn_theirs, kind)
     shares = [v for name, _ in kinds for v in record[name].values() if v is not None]

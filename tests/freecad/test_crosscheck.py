@@ -55,9 +55,12 @@ def test_projectex_and_drawviewpart_agree_in_our_frame(make):
     assert [c.spec.name for c in checks] == list(VIEWS)
     for check in checks:
         record = check.as_dict()["projectex_vs_drawviewpart"]
+        assert record["visible"]["projectex_length"] > 0
         for kind in ("visible", "hidden"):
             shares = record[kind]
-            assert shares["projectex_length"] > 0 and shares["drawviewpart_length"] > 0
+            # As drawn: a hidden line under a visible one is merged away in both.
+            if shares["projectex_length"] == shares["drawviewpart_length"] == 0:
+                continue
             assert shares["projectex_in_drawviewpart"] >= 0.995, (check.spec.name, kind, shares)
             assert shares["drawviewpart_in_projectex"] >= 0.995, (check.spec.name, kind, shares)
         assert check.time_projectex_s > 0 and check.time_drawviewpart_s > 0

@@ -29,9 +29,10 @@ __all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "as_drawn"
 
 AGREEMENT_NEEDED = 0.995
 TOLERANCE_MM = 0.05
-#: Seconds our core may spend on one drawing. It is numpy and, on large parts of many
-#: B-spline or toroidal faces, 10-50 times slower than TechDraw's OCCT projection; beyond
-#: this budget the remaining views are drawn from TechDraw's projection and say so.
+#: Seconds our core may spend on one drawing (its set-up and every view). On the corpus it
+#: needs well under a second per view (tests/bench/hlr.py), but a model of thousands of
+#: B-spline faces could take longer: beyond this budget the remaining views are drawn
+#: from TechDraw's projection and say so.
 TIME_BUDGET_S = 8.0
 
 

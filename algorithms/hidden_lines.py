@@ -138,14 +138,15 @@ def _seen_end_on(face, direction: np.ndarray) -> bool:
     return abs(abs(float(axis @ direction)) / float(np.linalg.norm(axis)) - 1.0) < 1e-9
 
 
-def _split_fractions(projected: list[np.ndarray], tolerance: float,
+def _split_fractions(projected: list[np.ndarray], tolerance: float, sagittas: np.ndarray,
                      splitters: np.ndarray | None = None) -> list[np.ndarray]:
     """Where each projected polyline crosses, touches or overlaps another one.
 
     Returns per polyline the positions (in segment-index units: 2.5 is halfway along its
     third segment) at which visibility may change. A curve's end touches a polyline when it
-    comes within ``tolerance`` of the true curve, which may lie a chord's sagitta away.
-    Only polylines flagged in ``splitters`` (all by default) split others.
+    comes within ``tolerance`` of the true curve, which may lie a chord's sagitta away
+    (``sagittas``, per polyline). Only polylines flagged in ``splitters`` (all by
+    default) split others.
     """
     counts = np.array([max(len(points) - 1, 0) for points in projected], dtype=np.int64)
     if counts.sum() == 0:
@@ -153,7 +154,7 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float,
     p0 = np.concatenate([points[:-1] for points in projected if len(points) > 1])
     p1 = np.concatenate([points[1:] for points in projected if len(points) > 1])
     owner, index = expand_ranges(np.zeros(len(counts)), counts)
-    reach = tolerance + np.array([chord_sagitta(points) for points in projected])[owner]
+    reach = tolerance + np.asarray(sagittas, dtype=float)[owner]
     a, b = _candidate_pairs(p0, p1, reach).T
     keep = ~((owner[a] == owner[b]) & (np.abs(index[a] - index[b]) <= 1))
     a, b = a[keep], b[keep]
@@ -416,8 +417,10 @@ class HiddenLineCore:
         timings["contours"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
+        sagittas = np.array([chord_sagitta(p) for p in projected])
         behind_one_face = wholly_hidden([c.points for c in contours], projected, model, spec,
-                                        self.domains, self.depth_tolerance, self.margin)
+                                        self.domains, self.depth_tolerance, self.margin,
+                                        sagittas)
         timings["occluders"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
@@ -425,7 +428,8 @@ class HiddenLineCore:
         splits = [np.zeros(0) for _ in contours]
         splitters = np.array([not contours[i].tangent for i in open_contours], dtype=bool)
         for number, positions in zip(open_contours, _split_fractions(
-                [projected[i] for i in open_contours], tolerance, splitters)):
+                [projected[i] for i in open_contours], tolerance, sagittas[open_contours],
+                splitters)):
             splits[number] = np.r_[positions, _fold_positions(contours[number], spec)]
         timings["crossings"] = time.perf_counter() - clock
 

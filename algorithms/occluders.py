@@ -50,15 +50,14 @@ def chord_sagitta(points: np.ndarray) -> float:
 
 def wholly_hidden(contours: list[np.ndarray], projected: list[np.ndarray], model: BRepModel,
                   spec: ViewSpec, domains: dict[str, FaceDomain], depth_tolerance: float,
-                  margin: float) -> np.ndarray:
-    """Which contours (3D samples, and the same projected) lie wholly behind one plane
-    face; ``margin`` (view mm) is how near its outline they may pass. ``domains`` holds
-    the plane faces' :class:`FaceDomain` by face id."""
+                  margin: float, sagittas: np.ndarray) -> np.ndarray:
+    """Which contours (3D samples, and the same projected, with its :func:`chord_sagitta`)
+    lie wholly behind one plane face; ``margin`` (view mm) is how near its outline they
+    may pass. ``domains`` holds the plane faces' :class:`FaceDomain` by face id."""
     hidden = np.zeros(len(contours), dtype=bool)
     if not contours:
         return hidden
     direction = np.asarray(spec.direction, dtype=float)
-    sagittas = np.array([chord_sagitta(p) for p in projected])
     for face in _plane_occluders(model, spec, projected):
         todo = np.flatnonzero(~hidden)
         if len(todo) == 0:

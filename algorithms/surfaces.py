@@ -13,6 +13,8 @@ by whole turns (the surface is periodic in those parameters).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .brep import BRepModel, Face, SurfaceKind
@@ -95,8 +97,9 @@ class FaceDomain:
         self.periodic_v = face.kind is SurfaceKind.TORUS
         self._frame = surface_frame(face)
         self.loops = [self._loop_polygon(loop, model) for loop in face.loops]
-        self._segments = np.vstack([self._shifted_segments(p) for p in self.loops]) \
-            if self.loops else np.zeros((0, 4))
+        self._pieces = [piece for p in self.loops for piece in self._shifted_pieces(p)]
+        self._segments = np.vstack([piece.segments for piece in self._pieces]) \
+            if self._pieces else np.zeros((0, 4))
 
     def parameters(self, points: np.ndarray) -> np.ndarray:
         """(u, v) of surface points: angle about the axis and height (or latitude)."""
@@ -143,32 +146,39 @@ class FaceDomain:
     def contains_uv(self, uv: np.ndarray) -> np.ndarray:
         """Which (u, v) lie inside: an odd number of loop segments cross the ray to +v.
 
-        Points are sorted by u once, so each segment meets only the points of its own u
-        range, and the cost follows the crossings rather than points x segments.
+        A closed loop changes the count's parity only for points inside it, so each loop
+        (and each copy shifted by whole turns) meets only the points of its own box; a
+        loop running once round the axis (a cylinder's rim) those below it. Points are
+        sorted by u once, and within a loop each segment meets only the points of its u
+        range: the cost follows the crossings, not points x segments.
         """
         uv = np.asarray(uv, dtype=float).reshape(-1, 2)
-        u0, v0, u1, v1 = self._segments.T
         order = np.argsort(uv[:, 0], kind="stable")
         sorted_u = uv[order, 0]
-        # (u0 <= u) != (u1 <= u) is u in [min, max): a contiguous run of the sorted points.
-        first = np.searchsorted(sorted_u, np.minimum(u0, u1), side="left")
-        last = np.searchsorted(sorted_u, np.maximum(u0, u1), side="left")
-        segment, slot = expand_ranges(first, last - first)
-        point = order[slot]
-        pu, pv = uv[point, 0], uv[point, 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            v_at = v0[segment] + (pu - u0[segment]) / (u1[segment] - u0[segment]) \
-                * (v1[segment] - v0[segment])
-        above = v_at > pv
-        crossings = np.bincount(point[above], minlength=len(uv))
+        crossings = np.zeros(len(uv), dtype=np.int64)
+        for piece in self._pieces:
+            lo = np.searchsorted(sorted_u, piece.low[0], side="left")
+            hi = np.searchsorted(sorted_u, piece.high[0], side="right")
+            near = order[lo:hi]
+            v = uv[near, 1]
+            if piece.kind == "closed":
+                near = near[(v >= piece.low[1]) & (v <= piece.high[1])]
+            elif piece.kind == "round":
+                near = near[v <= piece.high[1]]
+            if len(near):
+                crossings[near] += _ray_crossings(piece.segments, uv[near])
         return crossings % 2 == 1
 
-    def _shifted_segments(self, polygon: np.ndarray) -> np.ndarray:
-        """The loop's segments, and their copies shifted by whole turns, as rows
-        (u0, v0, u1, v1)."""
+    def _shifted_pieces(self, polygon: np.ndarray) -> list["_LoopPiece"]:
+        """The loop's segments as rows (u0, v0, u1, v1), and their copies shifted by whole
+        turns, one piece each."""
         start, end = polygon, np.roll(polygon, -1, axis=0)
+        kind = "closed"
         if self.periodic_u and abs(polygon[-1, 0] - polygon[0, 0]) > np.pi:
             start, end = start[:-1], end[:-1]  # the closing segment jumps a whole turn
+            kind = "round"
+        elif self.periodic_v and abs(polygon[-1, 1] - polygon[0, 1]) > np.pi:
+            kind = "open"                       # round the tube: no box bounds its effect
         u_shifts = [0.0]
         if self.periodic_u:
             low, high = polygon[:, 0].min(), polygon[:, 0].max()
@@ -176,7 +186,13 @@ class FaceDomain:
                                                  int(np.ceil((np.pi - low) / _TURN)) + 1)]
         v_shifts = [-_TURN, 0.0, _TURN] if self.periodic_v else [0.0]
         base = np.hstack([start, end])
-        return np.vstack([base + np.array([du, dv, du, dv]) for du in u_shifts for dv in v_shifts])
+        pieces = []
+        for du in u_shifts:
+            for dv in v_shifts:
+                segments = base + np.array([du, dv, du, dv])
+                corners = segments.reshape(-1, 2)
+                pieces.append(_LoopPiece(segments, kind, corners.min(axis=0), corners.max(axis=0)))
+        return pieces
 
     def heights_inside(self, u: float) -> list[tuple[float, float]]:
         """The v intervals of the line at angle ``u`` that lie inside the face (exact)."""
@@ -211,6 +227,36 @@ def _unwrapped_angles(u: np.ndarray, undefined: np.ndarray) -> np.ndarray:
         middle = (start + stop + 1) // 2
         result[start:middle], result[middle:stop] = before, after
     return result
+
+
+@dataclass(frozen=True)
+class _LoopPiece:
+    """One loop of a face domain (or a copy shifted by whole turns) and its box.
+
+    ``kind``: "closed" (a ring of segments: only points in its box can be inside it),
+    "round" (once round the axis: it counts for the points below it), "open" (round the
+    tube of a torus: it counts for every point of its u range).
+    """
+
+    segments: np.ndarray
+    kind: str
+    low: np.ndarray
+    high: np.ndarray
+
+
+def _ray_crossings(segments: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """For points (u, v) sorted by u: how many segments cross the ray from each to +v."""
+    u0, v0, u1, v1 = segments.T
+    sorted_u = uv[:, 0]
+    # (u0 <= u) != (u1 <= u) is u in [min, max): a contiguous run of the sorted points.
+    first = np.searchsorted(sorted_u, np.minimum(u0, u1), side="left")
+    last = np.searchsorted(sorted_u, np.maximum(u0, u1), side="left")
+    segment, point = expand_ranges(first, last - first)
+    pu, pv = uv[point, 0], uv[point, 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v_at = v0[segment] + (pu - u0[segment]) / (u1[segment] - u0[segment]) \
+            * (v1[segment] - v0[segment])
+    return np.bincount(point[v_at > pv], minlength=len(uv))
 
 
 def face_domain(face: Face, model: BRepModel) -> FaceDomain:
@@ -369,10 +415,10 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def _refine(domain: FaceDomain, outside: np.ndarray, inside: np.ndarray,
-            steps: int = 5, split: int = 8) -> np.ndarray:
+            steps: int = 3, split: int = 16) -> np.ndarray:
     """Boundary points between outside and inside samples (k x 3 each): each step tests
-    ``split - 1`` points between the two and keeps the piece where inside begins, so five
-    steps narrow the gap 32,768-fold in five domain tests."""
+    ``split - 1`` points between the two and keeps the piece where inside begins, so three
+    steps narrow the gap 4,096-fold in three domain tests."""
     a, b = outside.copy(), inside.copy()
     fractions = np.arange(1, split) / split
     for _ in range(steps):

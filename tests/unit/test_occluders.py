@@ -41,8 +41,10 @@ def hidden_flags(model, lines):
     assert spec.direction == (-1.0, 0.0, 0.0)  # the face at x = 0 is the near one
     contours = [np.array(line, dtype=float) for line in lines]
     domains = {f.id: FaceDomain(f, model) for f in model.faces}
-    return wholly_hidden(contours, [spec.project(c) for c in contours], model, spec, domains,
-                         depth_tolerance=1e-6, margin=1e-3).tolist()
+    projected = [spec.project(c) for c in contours]
+    return wholly_hidden(contours, projected, model, spec, domains, depth_tolerance=1e-6,
+                         margin=1e-3, sagittas=np.array([chord_sagitta(p) for p in projected]))\
+        .tolist()
 
 
 def test_lines_behind_the_l_face_are_wholly_hidden_those_across_its_notch_are_not():

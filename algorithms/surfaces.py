@@ -191,8 +191,22 @@ class FaceDomain:
             for dv in v_shifts:
                 segments = base + np.array([du, dv, du, dv])
                 corners = segments.reshape(-1, 2)
-                pieces.append(_LoopPiece(segments, kind, corners.min(axis=0), corners.max(axis=0)))
+                piece = _LoopPiece(segments, kind, corners.min(axis=0), corners.max(axis=0))
+                if self._may_count(piece):
+                    pieces.append(piece)
         return pieces
+
+    def _may_count(self, piece: "_LoopPiece") -> bool:
+        """Whether a copy of a loop can cross the ray of any point :meth:`parameters`
+        gives: angles lie within half a turn of zero (a hair more, for nudged points)."""
+        reach = np.pi + 1e-6
+        if piece.high[0] < -reach or piece.low[0] > reach:
+            return False
+        if not self.periodic_v or piece.kind == "open":
+            return True
+        if piece.kind == "round":
+            return piece.high[1] >= -reach
+        return piece.high[1] >= -reach and piece.low[1] <= reach
 
     def heights_inside(self, u: float) -> list[tuple[float, float]]:
         """The v intervals of the line at angle ``u`` that lie inside the face (exact)."""

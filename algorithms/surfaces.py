@@ -200,7 +200,7 @@ class FaceDomain:
         """Whether a copy of a loop can cross the ray of any point :meth:`parameters`
         gives: angles lie within half a turn of zero (a hair more, for nudged points)."""
         reach = np.pi + 1e-6
-        if piece.high[0] < -reach or piece.low[0] > reach:
+        if self.periodic_u and (piece.high[0] < -reach or piece.low[0] > reach):
             return False
         if not self.periodic_v or piece.kind == "open":
             return True

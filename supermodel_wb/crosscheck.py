@@ -115,8 +115,9 @@ class DrawViewPartSession:
     Use as a context manager; the document is closed on exit.
     """
 
-    def __init__(self, solid: Part.Shape, tolerance: float = DEFAULT_TOLERANCE) -> None:
-        self.solid, self.tolerance = solid, tolerance
+    def __init__(self, solid: Part.Shape, tolerance: float = DEFAULT_TOLERANCE,
+                 wait_s: float = _WAIT_S) -> None:
+        self.solid, self.tolerance, self.wait_s = solid, tolerance, wait_s
         self.doc = None
         self._count = 0
 
@@ -155,8 +156,9 @@ class DrawViewPartSession:
         started = time.perf_counter()
         self.doc.recompute()
         while not view.getVisibleEdges():
-            if time.perf_counter() - started > _WAIT_S:
-                raise TimeoutError(f"DrawViewPart did not project {spec.name} in {_WAIT_S:.0f} s")
+            if time.perf_counter() - started > self.wait_s:
+                raise TimeoutError(f"DrawViewPart did not project {spec.name} in "
+                                   f"{self.wait_s:.0f} s")
             time.sleep(0.01)
         elapsed = time.perf_counter() - started
         curves = drawviewpart_curves(view, self.tolerance * _DISCRETISE_FRACTION)

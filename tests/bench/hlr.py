@@ -1,7 +1,10 @@
 """Benchmark hidden-line removal: ours, projectEx, DrawViewPart exact and CoarseView.
 
 Run: ``./supermodel run tests/bench/hlr.py [--quick] [--max-holes N] [--no-corpus]
-[--no-drawviewpart] [--stand-in] [--agreement] [--corpus DIR]``.
+[--no-drawviewpart] [--no-coarse] [--dvp-timeout S] [--stand-in] [--agreement]
+[--corpus DIR]`` (``--max-holes 0``: the corpus only). A CoarseView that times out keeps
+computing in TechDraw's thread and makes the next ones time out too: on the corpus, run
+with ``--no-coarse``.
 
 Parts: every part of the shared corpus (the two assemblies that reference other files are
 skipped) and a generated plate with 50, 100, 200, 400 and 800 filleted through holes. Views:
@@ -97,7 +100,7 @@ def bench_solid(name: str, solid: Part.Shape, ours_factory, args) -> list[dict]:
     if ours_factory is not None:
         projector, model_s = _timed(ours_factory, solid)
     rows = []
-    with DrawViewPartSession(solid) as session:
+    with DrawViewPartSession(solid, wait_s=args.dvp_timeout) as session:
         for spec in specs:
             row = {"part": name, "faces": len(solid.Faces), "view": spec.name,
                    "model_s": model_s}
@@ -106,7 +109,8 @@ def bench_solid(name: str, solid: Part.Shape, ours_factory, args) -> list[dict]:
             row["dvp_exact"] = row["dvp_coarse"] = row["agreement"] = None
             if args.drawviewpart:
                 exact, row["dvp_exact"] = _drawviewpart(session, spec, False)
-                _, row["dvp_coarse"] = _drawviewpart(session, spec, True)
+                if args.coarse:
+                    _, row["dvp_coarse"] = _drawviewpart(session, spec, True)
                 if args.agreement and exact is not None:
                     row["agreement"] = _min_share(theirs.curves, exact)
             if row["ours"] is not None:
@@ -180,6 +184,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-holes", type=int, default=max(HOLE_COUNTS))
     parser.add_argument("--no-corpus", action="store_true")
     parser.add_argument("--no-drawviewpart", dest="drawviewpart", action="store_false")
+    parser.add_argument("--no-coarse", dest="coarse", action="store_false",
+                        help="leave out DrawViewPart's CoarseView")
+    parser.add_argument("--dvp-timeout", type=float, default=600.0,
+                        help="seconds to wait for one DrawViewPart before giving it up")
     parser.add_argument("--stand-in", action="store_true",
                         help="time projectEx in the ours column when our core is missing")
     parser.add_argument("--agreement", action="store_true",

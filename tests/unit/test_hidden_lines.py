@@ -108,3 +108,18 @@ def test_depth_index_answers_node_queries():
 def test_edge_classes_of_a_box_are_all_sharp():
     box = polyhedron(box_points(0, 0, 0, 1, 1, 1), BOX_FACES)
     assert set(edge_classes(box).values()) == {"sharp"}
+
+
+def test_plane_face_domains_know_holes_far_from_the_face_s_origin():
+    """Plane parameters are lengths, not angles: a hole 20 mm from the face's reference
+    point must not be dropped as if it lay beyond half a turn."""
+    from algorithms.surfaces import FaceDomain
+
+    points = box_points(0, 0, 0, 60, 60, 10) + box_points(45, 45, 0, 55, 55, 10)
+    bottom = [[0, 3, 2, 1], [8, 9, 10, 11]]
+    top = [[4, 5, 6, 7], [12, 15, 14, 13]]
+    walls = [[[8, 12, 13, 9]], [[9, 13, 14, 10]], [[10, 14, 15, 11]], [[11, 15, 12, 8]]]
+    plate = polyhedron(points, [bottom, top] + BOX_FACES[2:] + walls)
+    domain = FaceDomain(plate.faces[1], plate)
+    points = np.array([[50.0, 50.0, 10.0], [20.0, 20.0, 10.0], [70.0, 50.0, 10.0]])
+    assert domain.contains(points).tolist() == [False, True, False]

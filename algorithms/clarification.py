@@ -411,6 +411,23 @@ def _record_losses(outcome: _Outcome, rank: int, winner_ranks: np.ndarray) -> No
     outcome.lost_to_same |= bool(np.any(winner_ranks >= rank))
 
 
+def _losers(covered: np.ndarray, group: list[int], priority: np.ndarray, ranks: np.ndarray,
+            outcomes: list[_Outcome]):
+    """For curves sharing a supporting line or circle, cut into the intervals ``covered``
+    (members x intervals): each member that loses some interval to a better one, as
+    (member, its outcome marked not intact, the intervals it keeps)."""
+    winners = _winners(covered, priority[group])
+    for m, k in enumerate(group):
+        mine = covered[m]
+        won = mine & (winners == m)
+        if np.array_equal(won, mine):
+            continue
+        outcome = outcomes[k]
+        outcome.intact = False
+        _record_losses(outcome, ranks[k], ranks[group[winners[mine & ~won]]])
+        yield m, outcome, won
+
+
 def _merge_lines(lines: list[Line], priority: np.ndarray, ranks: np.ndarray,
                  tolerance: float) -> list[_Outcome]:
     """Interval arithmetic along each shared supporting line (exact for lines on lines)."""
@@ -426,15 +443,8 @@ def _merge_lines(lines: list[Line], priority: np.ndarray, ranks: np.ndarray,
         breaks = np.unique(np.r_[lo, hi])
         mids = (breaks[:-1] + breaks[1:]) / 2
         covered = (lo[:, None] <= mids) & (mids <= hi[:, None])
-        winners = _winners(covered, priority[group])
-        for m, (member, k) in enumerate(zip(members, group)):
-            mine = covered[m]
-            won = mine & (winners == m)
-            if np.array_equal(won, mine):
-                continue
-            outcome = outcomes[k]
-            outcome.intact = False
-            _record_losses(outcome, ranks[k], ranks[group[winners[mine & ~won]]])
+        for m, outcome, won in _losers(covered, group, priority, ranks, outcomes):
+            member = members[m]
             outcome.pieces = []
             span = tb[m] - ta[m]
             for first, last in _runs(won):
@@ -461,15 +471,8 @@ def _merge_arcs(arcs: list[Arc], priority: np.ndarray, ranks: np.ndarray,
         breaks = np.unique(np.r_[0.0, start, (start + sweep) % 360.0, 360.0])
         mids = (breaks[:-1] + breaks[1:]) / 2
         covered = full[:, None] | (np.mod(mids - start[:, None], 360.0) < sweep[:, None])
-        winners = _winners(covered, priority[group])
-        for m, (member, k) in enumerate(zip(members, group)):
-            mine = covered[m]
-            won = mine & (winners == m)
-            if np.array_equal(won, mine):
-                continue
-            outcome = outcomes[k]
-            outcome.intact = False
-            _record_losses(outcome, ranks[k], ranks[group[winners[mine & ~won]]])
+        for m, outcome, won in _losers(covered, group, priority, ranks, outcomes):
+            member = members[m]
             runs = _runs(won)
             if len(runs) > 1 and runs[0][0] == 0 and runs[-1][1] == len(won):
                 first = runs.pop(0)  # join the run through 360 degrees with the one from 0

@@ -6,10 +6,12 @@ of segments, so the cost follows the crossings, not edges x faces; between cross
 visibility cannot change (a curve can only pass behind something at a contour), so each
 span is classed visible or hidden by one depth query at its middle (``DepthIndex``).
 
-Edges without a slope discontinuity are no contours (3.4.2): seams of full cylinders and
-tangent (C1) edges between faces that meet smoothly. Lines stay lines; circles become
-exact circular or elliptic arcs; other curves polylines. Every curve keeps the id of the
-edge or face it came from.
+Contours wholly behind one plane face are hidden whole, before any crossing is sought
+(``occluders``). Edges without a slope discontinuity are no contours (3.4.2): seams of
+full cylinders are not drawn, and tangent (C1) edges are projected apart, split by the
+contours but splitting nothing, for Algorithm F to omit or thin. Lines stay lines; circles
+become exact circular or elliptic arcs; other curves polylines. Every curve keeps the id
+of the edge or face it came from.
 """
 from __future__ import annotations
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from .drawing import Arc, Curve, Ellipse, Line, LineKind, Point, Polyline
 from .ragged import expand_ranges
+from .segments import point_segment_distance
 
 __all__ = [
     "DEFAULT_TOLERANCE", "Disagreement", "Coverage", "Agreement",
@@ -239,16 +240,6 @@ class _GridIndex:
         return np.concatenate(point_parts), np.concatenate(chord_parts)
 
 
-def _point_chord_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Exact distance from each point p to the segment a-b (row-wise)."""
-    ab = b - a
-    denom = np.einsum("ij,ij->i", ab, ab)
-    t = np.einsum("ij,ij->i", p - a, ab) / np.where(denom > 0.0, denom, 1.0)
-    t = np.clip(t, 0.0, 1.0)
-    closest = a + t[:, None] * ab
-    return np.hypot(*(p - closest).T)
-
-
 def _covered(points: np.ndarray, index: _GridIndex | None, tolerance: float) -> np.ndarray:
     """Whether each point lies within ``tolerance`` of some chord."""
     covered = np.zeros(len(points), dtype=bool)
@@ -258,7 +249,7 @@ def _covered(points: np.ndarray, index: _GridIndex | None, tolerance: float) -> 
         chunk = points[begin:begin + _BATCH]
         pi, ci = index.candidates(chunk)
         if len(pi):
-            d = _point_chord_distance(chunk[pi], index.starts[ci], index.ends[ci])
+            d = point_segment_distance(chunk[pi], index.starts[ci], index.ends[ci])
             covered[pi[d <= tolerance] + begin] = True
     return covered
 
@@ -270,7 +261,7 @@ def _nearest_distances(points: np.ndarray, index: _GridIndex | None) -> np.ndarr
         return nearest
     pi, ci = index.candidates(points)
     if len(pi):
-        np.minimum.at(nearest, pi, _point_chord_distance(points[pi], index.starts[ci],
+        np.minimum.at(nearest, pi, point_segment_distance(points[pi], index.starts[ci],
                                                          index.ends[ci]))
     return nearest
 

@@ -394,7 +394,6 @@ class HiddenLineCore:
         size = max(float(np.linalg.norm(np.subtract(high, low))), 1e-9)
         self.tolerance = tolerance if tolerance is not None else 1e-6 * size
         self.depth_tolerance = 3 * model.mesh_deflection + 10 * self.tolerance
-        self.margin = self.tolerance
         classes = edge_classes(model)
         self.edge_contours = [_edge_contour(e, model) for e in model.edges
                               if classes[e.id] == "sharp"]
@@ -421,7 +420,7 @@ class HiddenLineCore:
         clock = time.perf_counter()
         sagittas = np.array([chord_sagitta(p) for p in projected])
         behind_one_face = wholly_hidden([c.points for c in contours], projected, model, spec,
-                                        self.domains, self.depth_tolerance, self.margin,
+                                        self.domains, self.depth_tolerance, tolerance,
                                         sagittas)
         timings["occluders"] = time.perf_counter() - clock
 
@@ -449,7 +448,7 @@ class HiddenLineCore:
             owners.extend([own + [-1] * (2 - len(own))] * len(middles))
         occluded = np.zeros(0, dtype=bool)
         if midpoints:
-            index = DepthIndex(self.triangles, spec, self.depth_tolerance, self.margin)
+            index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance)
             occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2))
         timings["visibility"] = time.perf_counter() - clock
 

@@ -21,6 +21,7 @@ import numpy as np
 
 from .brep import BRepModel, Face, SurfaceKind
 from .ragged import expand_ranges
+from .segments import point_segment_distance
 from .surfaces import FaceDomain
 from .views import ViewSpec
 
@@ -116,7 +117,7 @@ def _near(points: np.ndarray, boundary: tuple[np.ndarray, np.ndarray],
     b0, b1 = boundary
     i, j = _box_pairs(points - clear[:, None], points + clear[:, None],
                       np.minimum(b0, b1), np.maximum(b0, b1))
-    close = _point_segment_distances(points[i], b0[j], b1[j]) <= clear[i]
+    close = point_segment_distance(points[i], b0[j], b1[j]) <= clear[i]
     return np.bincount(i[close], minlength=len(points)) > 0
 
 
@@ -132,8 +133,8 @@ def _crosses_boundary(lines: list[np.ndarray], boundary: tuple[np.ndarray, np.nd
     i, j = _box_pairs(np.minimum(a0, a1), np.maximum(a0, a1), np.minimum(b0, b1),
                       np.maximum(b0, b1))
     a0, a1, b0, b1 = a0[i], a1[i], b0[j], b1[j]
-    away = (_point_segment_distances(a0, b0, b1) > clear[owner[i]]) & \
-        (_point_segment_distances(a1, b0, b1) > clear[owner[i]])
+    away = (point_segment_distance(a0, b0, b1) > clear[owner[i]]) & \
+        (point_segment_distance(a1, b0, b1) > clear[owner[i]])
     leaving = away & _cross(a0, a1, b0, b1)
     return np.bincount(owner[i[leaving]], minlength=len(lines)) > 0
 
@@ -164,13 +165,6 @@ def _box_pairs(low_a, high_a, low_b, high_b) -> tuple[np.ndarray, np.ndarray]:
     i, j = pair // len(low_b), pair % len(low_b)
     overlap = np.all((low_a[i] <= high_b[j]) & (low_b[j] <= high_a[i]), axis=1)
     return i[overlap], j[overlap]
-
-
-def _point_segment_distances(p, s0, s1) -> np.ndarray:
-    along = s1 - s0
-    length2 = np.einsum("ij,ij->i", along, along)
-    t = np.clip(np.einsum("ij,ij->i", p - s0, along) / np.where(length2 > 0, length2, 1.0), 0, 1)
-    return np.linalg.norm(p - (s0 + t[:, None] * along), axis=1)
 
 
 def _cross(a0, a1, b0, b1) -> np.ndarray:

@@ -84,8 +84,7 @@ class DepthIndex:
         self._facing = self._area2 / np.linalg.norm(
             np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
         # Slack per corner coordinate that widens each triangle by ``margin`` across each
-        # side: meshes are inscribed, and an edge lying right behind a curved outline must
-        # count as covered, as the exact surface covers it.
+        # side: a point on a triangle's side, within the touching tolerance, is covered.
         a, b, c = self._xy[:, 0], self._xy[:, 1], self._xy[:, 2]
         sides = np.stack([np.linalg.norm(c - b, axis=1), np.linalg.norm(a - c, axis=1),
                           np.linalg.norm(b - a, axis=1)], axis=1)

@@ -322,10 +322,8 @@ def crosscheck(solid: Part.Shape, specs: list[ViewSpec], ours: OursFactory | Non
             dvp, time_dvp = (None, None)
             if session is not None:
                 dvp, time_dvp = session.project(spec)
-            raw = mine or []
-            theirs, dvp = as_drawn(raw, tangent, theirs)[1], as_drawn(raw, tangent, dvp)[1]
-            if mine is not None:
-                mine = as_drawn(mine, tangent, None)[0]
+            drawn_mine, theirs, dvp = as_drawn(mine or [], tangent, theirs, dvp)
+            mine = None if mine is None else drawn_mine
             check = ViewCheck(spec, mine, theirs, dvp, time_mine, time_theirs, time_dvp,
                               warnings=warnings)
             check.agreements = {

@@ -58,15 +58,16 @@ class ViewLines:
     tangent_curves: list = field(default_factory=list)
 
 
-def as_drawn(ours: list, tangent: list, theirs: list | None) -> tuple[list, list | None]:
-    """Our curves and another projection's, as a drawing compares them: superposed lines
-    merged (8.3.1) in both, and the other's lines left out where they lie only on our
+def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...]:
+    """Our curves and other projections', as a drawing compares them: superposed lines
+    merged (8.3.1) in all, and the others' lines left out where they lie only on our
     tangent edges. OCCT calls a tangent edge sharp unless the shape records its continuity
-    (booleans of tangent faces do not), but a drawing leaves tangent edges out."""
+    (booleans of tangent faces do not), but a drawing leaves tangent edges out. An other
+    that is None stays None."""
     tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
-    drawn_theirs = None if theirs is None else merge_superposed(
-        remove_covered(theirs, tangent_only, TOLERANCE_MM), TOLERANCE_MM)[0]
-    return merge_superposed(ours, TOLERANCE_MM)[0], drawn_theirs
+    drawn = [None if other is None else merge_superposed(
+        remove_covered(other, tangent_only, TOLERANCE_MM), TOLERANCE_MM)[0] for other in others]
+    return (merge_superposed(ours, TOLERANCE_MM)[0], *drawn)
 
 
 def _shares(ours, theirs, kind: LineKind) -> dict:

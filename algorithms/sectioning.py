@@ -23,7 +23,7 @@ from .surface_functions import DEFAULT_CLASS, precedence
 from .view_selection import normal_planes, relative_distances
 from .views import ViewSpec
 
-__all__ = ["SectionDecision", "SectionPlane", "algorithm_d", "section_break_even",
+__all__ = ["SectionCut", "SectionDecision", "SectionPlane", "algorithm_d", "section_break_even",
            "section_planes", "choose_plane", "CLASS_WEIGHTS",
            "VISIBLE_SHARE_Q", "SUPERPOSED_SHARE_R", "G_MAX"]
 
@@ -82,6 +82,38 @@ class SectionDecision:
                 "plane_normal": None if self.plane_normal is None else list(self.plane_normal),
                 "steps": list(self.steps), "evidence": self.evidence,
                 "candidates": [c.as_dict() for c in self.candidates]}
+
+
+@dataclass(frozen=True)
+class SectionCut:
+    """A section as drawn (ISO 128-40/-44): the view drawn in section, the parent view
+    that carries the cutting-plane line and its letter, the cutting planes and the
+    hatching on the sheet.
+
+    ``planes`` are (point, normal) pairs in model coordinates, the normal towards the
+    viewer of the section (the section view's direction). One plane is a single-plane
+    section; several, in order along ``profile``, an offset (stepped) section (7.4 S2).
+    ``profile`` is the cutting line as seen on the parent view, in model coordinates: its
+    ends and its changes of direction.
+    """
+
+    view: str
+    parent: str
+    letter: str
+    planes: tuple[tuple[tuple[float, float, float], tuple[float, float, float]], ...]
+    profile: tuple[tuple[float, float, float], ...]
+    hatch_angle_deg: float
+    hatch_pitch_mm: float
+
+    @property
+    def offset(self) -> bool:
+        return len(self.planes) > 1
+
+    def as_dict(self) -> dict:
+        return {"view": self.view, "parent": self.parent, "letter": self.letter,
+                "planes": [{"point": list(p), "normal": list(n)} for p, n in self.planes],
+                "profile": [list(p) for p in self.profile],
+                "hatch_angle_deg": self.hatch_angle_deg, "hatch_pitch_mm": self.hatch_pitch_mm}
 
 
 def _reversed(spec: ViewSpec) -> ViewSpec:

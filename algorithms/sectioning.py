@@ -11,6 +11,17 @@ G_max = 100 and the class weights 10, 6, 4, 3, 2, 1 (Boundary when a face has no
 Nodes and Centres are the points counted (7.3.2). A point "superposed" on surface N and
 the surfaces beyond it (7.3.4) is a point nearer than N with material behind it along the
 line of sight: seen from the opposite side, something hides it.
+
+The thesis's steps look only at normal surfaces, so they never section a plate for its
+counterbored bore, which is the commonest reason a draughtsman draws a section. 7.2 names
+the evidence that does: P2, the surfaces that must be dimensioned and are hidden, against
+P5, those that are visible. :func:`hidden_bores_step` weighs them, by class, over the
+surfaces this view would dimension: the normal surfaces turned to it, and the bores seen
+side-on whose profile is more than a plain hole (a step, a cone, a bottom, a crossing):
+their diameters and depths are dimensioned in this view. The visible share of that weight
+estimates the probability that the exterior view is of class M1, and a section is drawn
+when it falls below 7.3's break-even ``1 - 0.5/U(X22)`` with the thesis's U(X22) = 0.9:
+4/9 (ADR 0006).
 """
 from __future__ import annotations
 
@@ -20,10 +31,11 @@ import numpy as np
 
 from .brep import BRepModel, SurfaceKind
 from .surface_functions import DEFAULT_CLASS, precedence
-from .view_selection import normal_planes, relative_distances
+from .view_selection import normal_planes, relative_distances, whole_surfaces
 from .views import ViewSpec
 
-__all__ = ["SectionCut", "SectionDecision", "SectionPlane", "algorithm_d", "section_break_even",
+__all__ = ["Bore", "bores", "hidden_bores_step", "SectionCut", "SectionDecision",
+           "SectionPlane", "algorithm_d", "section_break_even",
            "section_planes", "choose_plane", "CLASS_WEIGHTS",
            "VISIBLE_SHARE_Q", "SUPERPOSED_SHARE_R", "G_MAX"]
 
@@ -33,6 +45,8 @@ SUPERPOSED_SHARE_R = 2 / 3
 G_MAX = 100
 CLASS_WEIGHTS = {"HardInterface": 10, "SoftInterface": 6, "Guide": 4, "Dam": 3,
                  "Boundary": 2, "Signal": 1}
+#: U(X22) of 7.3, the utility of a section of a class-M2 model: the thesis's example value.
+SECTION_UTILITY = 0.9
 #: How far before surface N the section plane lies, as a share of the part's depth.
 _BEFORE_SHARE = 1e-3
 
@@ -74,6 +88,7 @@ class SectionDecision:
     steps: tuple[str, ...]
     evidence: dict = field(default_factory=dict)
     candidates: tuple[SectionPlane, ...] = ()
+    reveals: tuple[str, ...] = ()
 
     def as_dict(self) -> dict:
         return {"view": self.view, "section": self.section, "mode": self.mode,
@@ -81,7 +96,8 @@ class SectionDecision:
                 "plane_point": None if self.plane_point is None else list(self.plane_point),
                 "plane_normal": None if self.plane_normal is None else list(self.plane_normal),
                 "steps": list(self.steps), "evidence": self.evidence,
-                "candidates": [c.as_dict() for c in self.candidates]}
+                "candidates": [c.as_dict() for c in self.candidates],
+                "reveals": list(self.reveals)}
 
 
 @dataclass(frozen=True)
@@ -129,11 +145,21 @@ def _choose_surface(towards, classes, distance) -> str:
 
 
 def algorithm_d(model: BRepModel, core, spec: ViewSpec, face_classes: dict | None = None,
-                online: bool = True) -> SectionDecision:
+                online: bool = True, shown: frozenset = frozenset()) -> SectionDecision:
     """Algorithm D (7.3) for the view ``spec``; ``core`` is the hidden-line core (its
     ``hidden_points`` query). On-line: steps 7.3.2-7.3.5; off-line: 7.3.8, 7.3.9, then
-    7.3.4-7.3.5."""
-    classes = face_classes or {}
+    7.3.4-7.3.5. When those steps keep the exterior view, the evidence of 7.2 on the
+    bores seen side-on decides (:func:`hidden_bores_step`), leaving out the bores whose
+    faces are in ``shown``: another view already shows them in section."""
+    decision = _thesis_steps(model, core, spec, face_classes or {}, online)
+    if decision.section:
+        return decision
+    return hidden_bores_step(model, core, spec, face_classes or {}, decision, shown)
+
+
+def _thesis_steps(model: BRepModel, core, spec: ViewSpec, classes: dict,
+                  online: bool) -> SectionDecision:
+    """Steps 7.3.1-7.3.9 as the thesis writes them."""
     d = np.asarray(spec.direction, dtype=float)
     towards, _ = normal_planes(model, d)
     steps: list[str] = []
@@ -182,26 +208,157 @@ def algorithm_d(model: BRepModel, core, spec: ViewSpec, face_classes: dict | Non
     point = np.asarray(model.face(surface).normal_point, dtype=float) \
         + d * (chosen.depth - depth)
     return SectionDecision(spec.name, True, mode, surface, tuple(map(float, point)),
-                           tuple(map(float, d)), tuple(steps), evidence, tuple(candidates))
+                           tuple(map(float, d)), tuple(steps), evidence, tuple(candidates),
+                           chosen.holes)
+
+
+@dataclass(frozen=True)
+class Bore:
+    """A bore: the whole concave cylinders and cones about one axis line (7.1's interior
+    surfaces). ``plain`` when it is one cylinder from one outside plane face to another,
+    square to it: a plain hole, which its circle and "THRU" dimension in the view along
+    its axis; anything else has a profile (steps, cones, a bottom, a crossing) that only a
+    view across the axis can dimension."""
+
+    axis: tuple[float, float, float]
+    point: tuple[float, float, float]
+    faces: tuple[str, ...]
+    plain: bool
+    profile: str
+
+    def as_dict(self) -> dict:
+        return {"axis": [round(c, 6) for c in self.axis],
+                "point": [round(c, 6) for c in self.point], "faces": list(self.faces),
+                "plain": self.plain, "profile": self.profile}
+
+
+def bores(model: BRepModel) -> list[Bore]:
+    """The model's bores, grouping its whole concave surfaces of revolution by axis line."""
+    groups: dict[tuple, list] = {}
+    for axis, face_ids in whole_surfaces(model):
+        faces = [model.face(f) for f in face_ids]
+        if any(f.convex is not False for f in faces):
+            continue
+        origin = np.asarray(faces[0].surface.origin, dtype=float)
+        foot = origin - np.dot(origin, axis) * axis
+        key = next((k for k in groups if np.allclose(k[0], axis, atol=1e-6)
+                    and np.allclose(k[1], foot, atol=1e-4)), (tuple(axis), tuple(foot)))
+        groups.setdefault(key, []).extend(faces)
+    return [_bore(model, np.asarray(axis), np.asarray(foot), faces)
+            for (axis, foot), faces in groups.items()]
+
+
+def _bore(model: BRepModel, axis: np.ndarray, foot: np.ndarray, faces: list) -> Bore:
+    ids = {f.id for f in faces}
+    surfaces = {(f.kind, round(f.surface.radius, 4), round(f.surface.semi_angle, 6))
+                for f in faces}
+    neighbours = {n for f in faces for e in f.edge_ids() for n in model.faces_of_edge(e)} - ids
+    if len(surfaces) > 1:
+        profile = f"{len(surfaces)} surfaces (steps or cones)"
+    elif next(iter(surfaces))[0] is not SurfaceKind.CYLINDER:
+        profile = "a cone"
+    else:
+        profile = _plain_ends(model, axis, ids, neighbours)
+    return Bore(tuple(map(float, axis)), tuple(map(float, foot)), tuple(sorted(ids)),
+                profile == "plain", profile)
+
+
+def _plain_ends(model: BRepModel, axis: np.ndarray, ids: set, neighbours: set) -> str:
+    """"plain" when every face the cylinder meets is an outside plane square to it (one
+    with edges of its own, not the disc at the bottom of a blind hole), else why not."""
+    for face_id in sorted(neighbours):
+        face = model.face(face_id)
+        if face.kind is not SurfaceKind.PLANE \
+                or abs(abs(float(np.dot(face.normal, axis))) - 1.0) > 1e-6:
+            return f"meets {face_id}, a {face.kind.value} (a crossing or a fillet)"
+        if all(set(model.faces_of_edge(e)) & ids for e in face.edge_ids()):
+            return f"blind: {face_id} is its bottom"
+    return "plain"
+
+
+def _dimensioned_surfaces(model: BRepModel, d: np.ndarray, towards: list[str],
+                          shown: frozenset):
+    """7.2's P2 and P5 range over the surfaces this view dimensions: the normal surfaces
+    turned to it, and the surfaces of the bores it sees side-on that are not plain and
+    not already shown in section (``shown``)."""
+    side_on = [b for b in bores(model) if abs(float(np.dot(b.axis, d))) < 1e-6
+               and not b.plain and not set(b.faces) <= shown]
+    return [(f, None) for f in towards] + [(f, b) for b in side_on for f in b.faces], side_on
+
+
+def hidden_bores_step(model: BRepModel, core, spec: ViewSpec, classes: dict,
+                      exterior: SectionDecision, shown: frozenset = frozenset()
+                      ) -> SectionDecision:
+    """7.2's evidence after the thesis's steps kept ``exterior``: the weight (7.3's class
+    weights) of the surfaces this view dimensions that are clear (more than Q of their
+    Nodes/Centres visible, as 7.3.3 judges surface N) over the weight of all of them is
+    the probability of class M1; below 7.3's break-even the view is drawn in section, on
+    the plane through the axes of the hidden bores that carries most of their weight."""
+    d = np.asarray(spec.direction, dtype=float)
+    towards, _ = normal_planes(model, d)
+    surfaces, side_on = _dimensioned_surfaces(model, d, towards, shown)
+    steps = list(exterior.steps)
+    evidence = dict(exterior.evidence)
+    if not side_on:
+        steps.append("7.2 (ADR 0006): no bore with more than a plain hole's profile is seen "
+                     f"side-on{' that no other view shows in section' if shown else ''}: "
+                     "the exterior view stands")
+        return _with(exterior, steps, evidence)
+    rows, clear_weight, total_weight = [], 0, 0
+    for face_id, bore in surfaces:
+        points = model.nodes_and_centres([face_id])
+        visible = int((~core.hidden_points(spec, points, (face_id,))).sum()) if len(points) else 0
+        clear = visible > VISIBLE_SHARE_Q * len(points)
+        weight = CLASS_WEIGHTS[classes.get(face_id, DEFAULT_CLASS)]
+        total_weight += weight
+        clear_weight += weight * clear
+        rows.append({"face": face_id, "role": "normal surface" if bore is None else "bore",
+                     "weight": weight, "P": len(points), "V": visible, "clear": clear})
+    p_m1 = clear_weight / total_weight
+    break_even = section_break_even(SECTION_UTILITY)
+    evidence.update(dimensioned=rows, bores=[b.as_dict() for b in side_on],
+                    P_M1=round(p_m1, 4), break_even=round(break_even, 4))
+    steps.append(f"7.2 (ADR 0006): of the weight {total_weight} of the surfaces this view "
+                 f"dimensions ({len(towards)} normal, {len(surfaces) - len(towards)} on "
+                 f"{len(side_on)} profiled bores seen side-on), {clear_weight} is clear: "
+                 f"P(M1) = {p_m1:.3f} against the break-even {break_even:.3f} "
+                 f"(U(X22) = {SECTION_UTILITY})")
+    if p_m1 >= break_even:
+        steps.append("7.3.7: an exterior view")
+        return _with(exterior, steps, evidence)
+    hidden = {r["face"]: r["weight"] for r in rows if r["role"] == "bore" and not r["clear"]}
+    candidates = section_planes(model, d)
+    chosen = max(candidates, key=lambda c: (sum(hidden.get(f, 0) for f in c.holes),
+                                             "symmetry plane" in c.kinds, c.depth))
+    steps.append(f"7.3.5: the model is cut by a plane normal to the view through the axes of "
+                 f"{', '.join(chosen.holes)} ({' and '.join(chosen.kinds)}), which carries "
+                 f"the most weight of the hidden bores, the nearest the viewer of equals")
+    point = tuple(map(float, d * chosen.depth))
+    return SectionDecision(spec.name, True, exterior.mode, exterior.surface, point,
+                           tuple(map(float, d)), tuple(steps), evidence, tuple(candidates),
+                           chosen.holes)
+
+
+def _with(decision: SectionDecision, steps: list[str], evidence: dict) -> SectionDecision:
+    return SectionDecision(decision.view, decision.section, decision.mode, decision.surface,
+                           decision.plane_point, decision.plane_normal, tuple(steps),
+                           evidence, decision.candidates)
 
 
 def section_planes(model: BRepModel, direction) -> list[SectionPlane]:
     """The planes normal to ``direction`` a draughtsman usually cuts on: through the axes
-    of holes square to the view (one plane per depth, naming its holes), and the part's
-    plane of symmetry across the view, if it has one."""
+    of bores square to the view (one plane per depth, naming the bores' faces), and the
+    part's plane of symmetry across the view, if it has one."""
     d = np.asarray(direction, dtype=float)
     every = model.nodes_and_centres([f.id for f in model.faces])
     slack = 1e-6 * max(float(np.ptp(every @ d)), 1.0)
     planes: dict[float, list[str]] = {}
-    for face in model.faces:
-        if face.kind is not SurfaceKind.CYLINDER or face.convex is not False:
+    for bore in bores(model):
+        if abs(float(np.dot(bore.axis, d))) > 1e-6:
             continue
-        axis = np.asarray(face.surface.axis, dtype=float)
-        if abs(float(np.dot(axis, d))) > 1e-6 * float(np.linalg.norm(axis)):
-            continue
-        depth = float(np.dot(face.surface.origin, d))
+        depth = float(np.dot(bore.point, d))
         key = next((k for k in planes if abs(k - depth) <= slack), depth)
-        planes.setdefault(key, []).append(face.id)
+        planes.setdefault(key, []).extend(bore.faces)
     result = {k: SectionPlane(k, ("through hole axes",), tuple(v)) for k, v in planes.items()}
     middle = _symmetry_depth(every, d, slack)
     if middle is not None:

@@ -31,7 +31,8 @@ from .views import ViewSpec, standard_views, view_frame, view_spec
 __all__ = [
     "ARROWS", "arrow_name", "select_views", "SelectedView", "ViewSelection", "ParallelSet",
     "DirectionChoice", "AlgorithmA", "AuxiliaryVerdict",
-    "parallel_sets", "normal_components", "normal_planes", "relative_distances",
+    "parallel_sets", "whole_surfaces", "normal_components", "normal_planes",
+    "relative_distances",
     "view_selection_matrix",
     "visibility_matrix", "algorithm_a", "choose_direction", "algorithm_c",
     "ODDS_THRESHOLD", "ELLIPSE_QUOTIENT",
@@ -113,7 +114,7 @@ class ParallelSet:
                 "faces": list(self.faces)}
 
 
-def _whole_surfaces(model: BRepModel) -> list[tuple[np.ndarray, tuple[str, ...]]]:
+def whole_surfaces(model: BRepModel) -> list[tuple[np.ndarray, tuple[str, ...]]]:
     """Cylinders and cones that go all the way round their axis, as (axis, faces): a
     kernel may split one hole into two half faces. A part-turn face (a fillet, a slot's
     rounded end) is left out: a view along its axis shows no circle in true shape."""
@@ -158,7 +159,7 @@ def parallel_sets(model: BRepModel) -> list[ParallelSet]:
         group = group_of(_unit(face.normal))
         group["planes"].append(face.id)
         group["area"] += face.area
-    for axis, faces in _whole_surfaces(model):
+    for axis, faces in whole_surfaces(model):
         group_of(axis)["revolutions"].append(faces)
     sets = [ParallelSet(tuple(map(float, g["d"])), tuple(g["planes"]), tuple(g["revolutions"]),
                         g["area"]) for g in groups]

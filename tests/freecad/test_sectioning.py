@@ -102,7 +102,8 @@ def test_the_drawing_reports_algorithm_d_for_each_orthographic_view():
                 assert "section" not in view
                 continue
             assert view["section"]["section"] is False
-            assert view["section"]["steps"][-1].startswith("7.3.7")
+            assert any(step.startswith("7.3.7") for step in view["section"]["steps"])
+            assert view["section"]["steps"][-1].startswith("7.2 (ADR 0006): no bore")
         assert not any("Algorithm D" in w for w in result.report["warnings"])
     finally:
         FreeCAD.closeDocument(document.Name)

@@ -1,0 +1,227 @@
+"""What else a sectional view needs (thesis 7.4: Algorithm E).
+
+Algorithm D cuts the model on one plane. Algorithm E looks at what the cut still hides:
+the other hard interfaces this view dimensions, which the thesis sorts into five classes
+of model (M1 none, M2 one unclear, M3 one clear, M4 several with at least half their Nodes
+visible, M5 several with fewer), and picks from Table 7.1's column for that class the
+strategy of highest utility (the class is known with certainty, so no criterion of
+chapter 5 is needed). A strategy that cannot be carried out on this model (an offset
+section whose step no line of the view can separate, say) is passed over for the next,
+and the reason recorded.
+
+The thesis never built Algorithm E, and leaves two things open, read here as follows
+(ADR 0006):
+
+- A "hard interface" is a face of class Hard Interface when the part's faces have classes;
+  when none has one, the bores seen side-on with a profile (``sectioning.bores``) stand in,
+  being where fits and screw seats are.
+- One interface is one feature: the faces of a bore, and bores that meet (a cross hole
+  into a bore), count once, as a draughtsman sees one passage.
+
+S4, the revolved section, is never drawn: it turns the cut of a plane square to the view
+through 90 degrees onto the view itself, but every plane Algorithm D and E choose among is
+normal to the viewing direction (parallel to the view), which turned would lie on the
+view's own lines; and Table 7.1 ranks S4 last or joint last in every column.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .brep import BRepModel, SurfaceKind
+from .sectioning import Bore, bores
+from .views import ViewSpec
+
+__all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
+           "model_class", "algorithm_e", "interfaces", "offset_step"]
+
+#: 7.4's strategies.
+STRATEGIES = {
+    "S1": "do nothing: leave the sectioned model as it is",
+    "S2": "remove another part of the model: an offset section through the hidden interface",
+    "S3": "generate an additional sectional view",
+    "S4": "draw a revolved section on the view",
+    "S5": "draw a removed section beside the view",
+    "S6": "make an irregular break: a broken-out section",
+}
+MODEL_CLASSES = ("M1", "M2", "M3", "M4", "M5")
+#: Table 7.1: the utility of each strategy (rows) for each class of model (columns M1-M5).
+TABLE_7_1 = {
+    "S1": (1.0, 0.5, 1.0, 0.9, 0.5),
+    "S2": (0.0, 0.8, 0.1, 0.6, 0.6),
+    "S3": (0.0, 0.7, 0.1, 0.2, 0.5),
+    "S4": (0.0, 0.1, 0.1, 0.2, 0.2),
+    "S5": (0.0, 0.2, 0.1, 0.2, 0.2),
+    "S6": (0.0, 0.6, 0.2, 0.4, 0.7),
+}
+_NEVER_DRAWN = {"S4": "a revolved section of a plane parallel to the view would lie on the "
+                      "view's own lines (module docstring)"}
+
+
+@dataclass(frozen=True)
+class Interface:
+    """One hard interface still to be dimensioned in the sectioned view: its faces, its
+    Nodes and Centres (P) and how many of them the cut model shows (V), its depth along
+    the viewing direction, and its extent in the view (u0, v0, u1, v1)."""
+
+    name: str
+    faces: tuple[str, ...]
+    nodes: int
+    visible: int
+    depth: float
+    extent: tuple[float, float, float, float]
+
+    @property
+    def clear(self) -> bool:
+        """Clear as 6.4 and 7.3.3 judge a surface: at least half its Nodes visible."""
+        return 2 * self.visible >= self.nodes
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "faces": list(self.faces), "P": self.nodes,
+                "V": self.visible, "clear": self.clear, "depth": round(self.depth, 6),
+                "extent": [round(c, 4) for c in self.extent]}
+
+
+@dataclass(frozen=True)
+class SectionStrategy:
+    """Algorithm E's decision for one sectional view, with its evidence."""
+
+    model_class: str
+    strategy: str
+    utility: float
+    interfaces: tuple[Interface, ...]
+    passed_over: tuple[tuple[str, str], ...]
+    sentence: str
+
+    def as_dict(self) -> dict:
+        return {"algorithm": "E", "model_class": self.model_class, "strategy": self.strategy,
+                "utility": self.utility, "meaning": STRATEGIES[self.strategy],
+                "column": {s: TABLE_7_1[s][MODEL_CLASSES.index(self.model_class)]
+                           for s in TABLE_7_1},
+                "interfaces": [i.as_dict() for i in self.interfaces],
+                "passed_over": [{"strategy": s, "why": why} for s, why in self.passed_over],
+                "sentence": self.sentence}
+
+
+def model_class(interfaces: list[Interface]) -> str:
+    """7.4's class of model from the interfaces the cut leaves to dimension."""
+    if not interfaces:
+        return "M1"
+    if len(interfaces) == 1:
+        return "M3" if interfaces[0].clear else "M2"
+    nodes = sum(i.nodes for i in interfaces)
+    visible = sum(i.visible for i in interfaces)
+    return "M4" if 2 * visible >= nodes else "M5"
+
+
+def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str]) -> SectionStrategy:
+    """7.4: the strategy of highest utility in Table 7.1's column for the model's class
+    that can be carried out; ``infeasible`` names the strategies that cannot, and why
+    (ties go to the lower-numbered, simpler strategy)."""
+    cls = model_class(interfaces)
+    column = MODEL_CLASSES.index(cls)
+    ranked = sorted(TABLE_7_1, key=lambda s: (-TABLE_7_1[s][column], s))
+    passed_over = []
+    for strategy in ranked:
+        why = infeasible.get(strategy) or _NEVER_DRAWN.get(strategy)
+        if why is None:
+            break
+        passed_over.append((strategy, why))
+    utility = TABLE_7_1[strategy][column]
+    hidden = ", ".join(i.name for i in interfaces if not i.clear) or "none"
+    sentence = (f"Class {cls} ({len(interfaces)} hard interface(s) left to dimension, unclear: "
+                f"{hidden}): {strategy}, {STRATEGIES[strategy]} (utility {utility:g})")
+    if passed_over:
+        sentence += "; passed over " + "; ".join(f"{s} ({why})" for s, why in passed_over)
+    return SectionStrategy(cls, strategy, utility, tuple(interfaces), tuple(passed_over),
+                           sentence)
+
+
+def _meeting_groups(model: BRepModel, found: list[Bore]) -> list[list[Bore]]:
+    """Bores that share an edge (one runs into the other) as one group each."""
+    group = list(range(len(found)))
+
+    def root(i: int) -> int:
+        while group[i] != i:
+            i = group[i]
+        return i
+
+    owner = {f: i for i, b in enumerate(found) for f in b.faces}
+    for i, bore in enumerate(found):
+        for face in bore.faces:
+            for edge in model.face(face).edge_ids():
+                for other in model.faces_of_edge(edge):
+                    if other in owner:
+                        group[root(owner[other])] = root(i)
+    groups: dict[int, list[Bore]] = {}
+    for i, bore in enumerate(found):
+        groups.setdefault(root(i), []).append(bore)
+    return list(groups.values())
+
+
+def _extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[tuple, float]:
+    points = np.concatenate([model.edge(e).points for f in faces
+                             for e in model.face(f).edge_ids()])
+    seen = spec.project(points)
+    depth = float(np.mean(points @ np.asarray(spec.direction, dtype=float)))
+    return (float(seen[:, 0].min()), float(seen[:, 1].min()),
+            float(seen[:, 0].max()), float(seen[:, 1].max())), depth
+
+
+def _same_surface(a, b) -> bool:
+    """Two faces (of the model and of its cut) on one surface: same kind, same plane or
+    axis line, same radius."""
+    if a.kind is not b.kind:
+        return False
+    if a.kind is SurfaceKind.PLANE:
+        return bool(np.allclose(a.normal, b.normal, atol=1e-6)
+                    and abs(float(np.dot(np.subtract(a.normal_point, b.normal_point),
+                                         a.normal))) < 1e-6)
+    axis_a, axis_b = np.asarray(a.surface.axis), np.asarray(b.surface.axis)
+    offset = np.subtract(b.surface.origin, a.surface.origin)
+    return bool(abs(abs(float(np.dot(axis_a, axis_b))) - 1.0) < 1e-6
+                and np.linalg.norm(np.cross(offset, axis_a)) < 1e-4
+                and abs(a.surface.radius - b.surface.radius) < 1e-6)
+
+
+def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
+               face_classes: dict | None) -> list[Interface]:
+    """7.4's "other normal hard interfaces" of the cut model ``cut`` seen along ``spec``:
+    with face classes, the features of ``cut`` on a surface of a Hard Interface face of
+    ``model`` (normal planes turned to the view, bores seen side-on); without, the bores
+    seen side-on with a profile. A bore the plane cut through is no longer whole, so it
+    is revealed and not counted; bores in front of the plane are gone with the material."""
+    d = np.asarray(spec.direction, dtype=float)
+    hard = [model.face(f) for f, c in (face_classes or {}).items() if c == "HardInterface"]
+    side_on = [b for b in bores(cut) if abs(float(np.dot(b.axis, d))) < 1e-6
+               and (not b.plain if not face_classes else
+                    any(_same_surface(h, cut.face(b.faces[0])) for h in hard))]
+    features = [[f for b in g for f in b.faces] for g in _meeting_groups(cut, side_on)]
+    if face_classes:
+        features += [[f.id] for f in cut.faces if f.kind is SurfaceKind.PLANE
+                     and float(np.dot(f.normal, d)) > 1 - 1e-9
+                     and any(_same_surface(h, f) for h in hard)]
+    found = []
+    for faces in features:
+        points = cut.nodes_and_centres(faces)
+        visible = int((~cut_core.hidden_points(spec, points, tuple(faces))).sum())
+        extent, depth = _extent(cut, spec, faces)
+        found.append(Interface("+".join(faces), tuple(faces), len(points), visible, depth,
+                               extent))
+    return found
+
+
+def offset_step(revealed: list[tuple], hidden: list[tuple]) -> tuple[int, float, bool] | None:
+    """Where an offset section (S2) can step from the first plane to the second: a line
+    across the view (axis 0: u = constant, 1: v = constant) with every ``revealed``
+    extent (u0, v0, u1, v1) on one side and every ``hidden`` one on the other, and
+    whether the revealed side is the low one; None when no such line exists (the features
+    overlap in the view)."""
+    for axis in (0, 1):
+        for first, second, revealed_low in ((revealed, hidden, True), (hidden, revealed, False)):
+            gap0 = max(e[axis + 2] for e in first)
+            gap1 = min(e[axis] for e in second)
+            if gap0 < gap1:
+                return axis, (gap0 + gap1) / 2, revealed_low
+    return None

@@ -1,0 +1,41 @@
+"""Algorithm D with 7.2's evidence on bores seen side-on (ADR 0006), on the examples."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from algorithms.sectioning import algorithm_d, bores, section_break_even
+
+from .test_sectioning import view_along
+from .test_view_selection import example
+
+
+def test_the_mounting_plate_is_sectioned_through_its_counterbored_bore_only_side_on():
+    model, core = example("mounting_plate.FCStd")
+    profiled = [b for b in bores(model) if not b.plain]
+    assert len(profiled) == 1 and len(profiled[0].faces) == 2       # counterbore + bore
+    assert sum(b.plain for b in bores(model)) == 4                  # the corner holes
+    front = algorithm_d(model, core, view_along((0, -1, 0)))
+    assert front.section, front.steps
+    # The plane passes through the bore's axis (x = y = 0), square to the view.
+    assert front.plane_normal == pytest.approx((0.0, -1.0, 0.0))
+    assert np.dot(front.plane_point, front.plane_normal) == pytest.approx(0.0, abs=1e-9)
+    assert set(front.reveals) == set(profiled[0].faces)
+    assert front.evidence["P_M1"] < section_break_even(0.9)
+    # In plan the bore is seen end-on: its circles dimension it, no section.
+    plan = algorithm_d(model, core, view_along((0, 0, 1)))
+    assert not plan.section
+    # Once a view shows the bore in section, the side view needs none for it.
+    side = algorithm_d(model, core, view_along((1, 0, 0)), shown=frozenset(front.reveals))
+    assert not side.section and "no other view shows in section" in side.steps[-1]
+
+
+def test_fig_7_3_is_sectioned_on_a_plane_of_its_bores_and_the_plain_examples_are_not():
+    model, core = example("fig7_3_section_block.FCStd")
+    decision = algorithm_d(model, core, view_along((1, 0, 0)))
+    assert decision.section
+    assert decision.plane_point[0] in (pytest.approx(30.0), pytest.approx(70.0))
+    # The ribbed bracket's holes are plain: its views stay exterior.
+    model, core = example("ribbed_bracket.FCStd")
+    for arrow in ((1, 0, 0), (0, -1, 0), (0, 0, 1)):
+        assert not algorithm_d(model, core, view_along(arrow)).section

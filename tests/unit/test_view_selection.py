@@ -110,3 +110,27 @@ def test_viewing_arrow_stands_outside_the_parent_on_the_viewers_side():
     widened = room_for_arrow(front, (1.0, 0.0, 0.0), bounds, 2.0)
     assert widened[:2] == bounds[:2] and widened[3] == bounds[3]
     assert widened[2] >= letter[0]
+
+
+def test_cutting_plane_runs_past_the_outline_with_arrows_towards_the_kept_material():
+    from algorithms.drawing import LineKind, Projection
+    from algorithms.viewing_arrows import CUTTING_PLANE_OVERHANG_MM, cutting_plane
+    from algorithms.views import standard_views
+
+    top = next(s for s in standard_views(Projection.FIRST_ANGLE) if s.name == "Top")
+    # A plane y = 0 seen edge-on in the plan (right = +x, up = +y), the section seen from
+    # -y (normal (0, -1, 0)): the line runs along x, the arrows point to +y.
+    bounds = (-60.0, -40.0, 60.0, 40.0)
+    curves, letters = cutting_plane(top, [(-60.0, 0.0, 0.0), (60.0, 0.0, 0.0)],
+                                    (0.0, -1.0, 0.0), bounds, 1.0, "section A")
+    line = curves[0]
+    assert line.kind is LineKind.CUTTING_PLANE
+    assert line.points[0] == pytest.approx((-60.0 - CUTTING_PLANE_OVERHANG_MM, 0.0))
+    assert line.points[-1] == pytest.approx((60.0 + CUTTING_PLANE_OVERHANG_MM, 0.0))
+    heads = [c for c in curves[1:] if c.kind is LineKind.VISIBLE and hasattr(c, "points")]
+    assert len(heads) == 2
+    for head, end in zip(heads, (line.points[0], line.points[-1])):
+        tip = head.points[0]
+        assert tip == pytest.approx(end)
+        assert all(p[1] <= tip[1] + 1e-9 for p in head.points)     # points up, to +y
+    assert all(l[1] < 0 for l in letters)                          # on the viewer's side

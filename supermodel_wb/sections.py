@@ -17,6 +17,7 @@ import Part
 from algorithms.drawing import Arc, Line, LineKind
 from algorithms.hatching import HatchDecision, hatch_angle, hatch_extent, hatch_lines, hatch_pitch
 from algorithms.hidden_lines import HiddenLineCore
+from algorithms.ribs import find_ribs
 from algorithms.views import ViewSpec
 
 from .adapter import model_for_hidden_lines
@@ -27,13 +28,16 @@ __all__ = ["SectionView", "cut_behind", "cut_faces", "section_view"]
 
 @dataclass(frozen=True)
 class SectionView:
-    """The lines of a sectional view (view coordinates), its hatching, and the evidence."""
+    """The lines of a sectional view (view coordinates), its hatching, and the evidence;
+    ``ribs`` holds the evidence of the putative ribs of 8.3.3 as plain records, the ribs
+    cut lengthwise (left unhatched, ``"rib": True``) first."""
 
     curves: tuple
     hatching: tuple
     angle: HatchDecision
     pitch: float
     cut_area: float
+    ribs: tuple = ()
 
 
 def cut_behind(solid: Part.Shape, point, normal) -> Part.Shape:
@@ -91,19 +95,24 @@ def _view_curves(edge, spec: ViewSpec, deflection: float) -> list:
 def section_view(solid: Part.Shape, spec: ViewSpec, point, scale: float) -> SectionView:
     """The sectional view of ``solid`` cut square to ``spec`` through ``point``: the cut
     solid's visible lines (ISO 128-50 leaves hidden lines out of sections) and the cut
-    faces hatched by 8.5 at the drawing's ``scale``."""
+    faces hatched by 8.5 at the drawing's ``scale``. Ribs cut lengthwise (8.3.3) are left
+    out of the hatching, and the lines where they meet the hatched material, hidden behind
+    the cut face, are drawn continuous."""
     cut = cut_behind(solid, point, spec.direction)
     faces = cut_faces(cut, point, spec.direction)
     if not faces:
         raise SuperModelError("the section plane cuts no material: choose a plane through "
                               "the part")
     model = model_for_hidden_lines(cut)
-    curves = HiddenLineCore(model).project(spec, hidden=False).curves
     deflection = max(model.mesh_deflection, 1e-3)
     loops = [[c for edge in wire.Edges for c in _view_curves(edge, spec, deflection)]
              for face in faces for wire in face.Wires]
+    ribs = find_ribs(model, spec, float(np.dot(point, spec.direction)), loops)
+    curves = (tuple(HiddenLineCore(model).project(spec, hidden=False).curves)
+              + tuple(ribs.junction_lines()))
     angle = hatch_angle([c for c in curves if isinstance(c, Line)])
     pitch = hatch_pitch(hatch_extent(loops, angle.angle_deg), scale)
-    hatching = hatch_lines(loops, angle.angle_deg, pitch, source="section")
-    return SectionView(tuple(curves), tuple(hatching), angle, pitch,
-                       float(sum(f.Area for f in faces)))
+    hatching = hatch_lines(loops + ribs.outline_loops(), angle.angle_deg, pitch,
+                           source="section")
+    return SectionView(curves, tuple(hatching), angle, pitch,
+                       float(sum(f.Area for f in faces)), ribs.records())

@@ -146,3 +146,76 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
         cut_faces_area, rel=0.05)
     with pytest.raises(SuperModelError, match="leaves nothing|cuts no material"):
         section_view(solid, spec, (-10.0, 0.0, 0.0), scale=1.0)
+
+
+def _section_of_example(name, direction, point):
+    import os
+
+    import FreeCAD
+
+    from supermodel_wb.sections import section_view
+
+    from .test_view_selection import EXAMPLES
+
+    document = FreeCAD.openDocument(os.path.join(EXAMPLES, name))
+    try:
+        solid = document.getObject(MANIFEST[name]["object"]).Shape.copy()
+    finally:
+        FreeCAD.closeDocument(document.Name)
+    spec = view_along(direction)
+    return spec, section_view(solid, spec, point, scale=1.0)
+
+
+def _inside_triangle(point, corners, margin):
+    """Whether ``point`` lies inside the triangle, at least ``margin`` from its sides."""
+    signs = []
+    for a, b in zip(corners, np.roll(corners, -1, axis=0)):
+        edge = b - a
+        signs.append((edge[0] * (point[1] - a[1]) - edge[1] * (point[0] - a[0]))
+                     / np.linalg.norm(edge))
+    return all(s > margin for s in signs) or all(s < -margin for s in signs)
+
+
+@pytest.mark.parametrize("direction", [(1, 0, 0), (-1, 0, 0)])
+def test_the_rib_of_the_ribbed_bracket_cut_lengthwise_is_not_hatched(direction):
+    """8.3.3: the section on the bracket's middle plane x = 40 cuts its 8 mm rib
+    lengthwise; the rib's far side, 4 behind the plane (r = 4/40), passes the three tests.
+    Its triangle (30 mm legs in the inside corner) is left clear, the flanges hatched, and
+    the rib's junctions with the flanges drawn continuous."""
+    from algorithms.drawing import Line, LineKind
+
+    entry = MANIFEST["ribbed_bracket.FCStd"]
+    x = entry["key_dimensions"]["rib_plane_x"]
+    spec, section = _section_of_example("ribbed_bracket.FCStd", direction, (x, 0.0, 0.0))
+    (rib,) = [record for record in section.ribs if record["rib"]]
+    assert rib["tests"]["c"]["depth_behind_plane"] == pytest.approx(4.0)
+    assert rib["tests"]["c"]["relative_distance"] == pytest.approx(0.1)
+    corners = spec.project(np.array([[x, 30.0, 10.0], [x, 60.0, 10.0], [x, 60.0, 40.0]]))
+    for line in section.hatching:
+        for t in (0.25, 0.5, 0.75):
+            point = np.add(line.start, t * np.subtract(line.end, line.start))
+            assert not _inside_triangle(point, corners, 1e-6), (line.start, line.end)
+    rib_area = 30.0 * 30.0 / 2
+    hatched = sum(l.length() for l in section.hatching) * section.pitch
+    assert hatched == pytest.approx(section.cut_area - rib_area, rel=0.03)
+
+    # The junctions on the base's top (z = 10) and the upright's face (y = 60), hidden
+    # behind the cut face, are drawn as visible lines; the hypotenuse is the cut's outline.
+    def ends(points):
+        return frozenset(tuple(np.round(p, 6)) for p in points)
+
+    visible = {ends([c.start, c.end]) for c in section.curves
+               if isinstance(c, Line) and c.kind is LineKind.VISIBLE}
+    assert {ends(corners[[0, 1]]), ends(corners[[1, 2]]), ends(corners[[2, 0]])} <= visible
+    assert rib["junction_lines"] == 2 and rib["junction_length"] == pytest.approx(60.0)
+
+
+def test_the_fig_7_3_block_has_no_rib():
+    """The block cut on plane P-P: its far end, a plane facing away, lies at relative
+    distance 1 (and the through bore leaves part of it outside the cut area); the bores
+    are curved: nothing passes all three tests of 8.3.3."""
+    _, section = _section_of_example("fig7_3_section_block.FCStd", (1, 0, 0), (30.0, 0.0, 0.0))
+    assert section.ribs and not any(record["rib"] for record in section.ribs)
+    failed = [(record["tests"]["a"]["surface"], record["failed"]) for record in section.ribs]
+    assert [f for surface, f in failed if surface == "plane"] == [["b", "c"]]
+    assert all("a" in f for surface, f in failed if surface != "plane")

@@ -22,8 +22,16 @@ def _round_key(point: np.ndarray, tolerance: float) -> tuple:
     return tuple(np.round(np.asarray(point) / tolerance).astype(int))
 
 
-def centre_lines(model: BRepModel, spec: ViewSpec, scale: float) -> list[Line]:
+def centre_lines(model: BRepModel, spec: ViewSpec, scale: float,
+                 cutting_depths: tuple[float, ...] | None = None,
+                 cut: BRepModel | None = None) -> list[Line]:
     """Centre crosses of full circles facing the viewer and axes of full cylinders across it.
+
+    In a section, ``cutting_depths`` are the depths (along the view direction) of its
+    cutting planes: only the features they pass through get centre lines, those in front
+    are cut away and those behind lie under the cut material. The crosses then come from
+    the ``cut`` solid's model, whose circles include those the planes cut out of bores
+    seen end-on; the axes from the whole ``model``, whose cut bores still close round.
 
     Kernels split circles into arcs and cylinders into half-cylinders, so arcs of one 3D
     circle and faces of one cylinder are summed before asking whether they close. Circles
@@ -36,10 +44,12 @@ def centre_lines(model: BRepModel, spec: ViewSpec, scale: float) -> list[Line]:
     tolerance = max(model.tolerance * 10, 1e-4)
     direction = np.asarray(spec.direction)
     circles: dict[tuple, list] = {}
-    for edge in model.edges:
+    for edge in (cut or model).edges:
         if edge.kind is not CurveKind.CIRCLE or edge.degenerate or edge.radius <= 0:
             continue
         if abs(abs(np.dot(edge.axis, direction)) - 1.0) > _PARALLEL:
+            continue
+        if not _on_cut(float(np.dot(edge.centre, direction)), cutting_depths, tolerance):
             continue
         key = _round_key(np.append(edge.centre, edge.radius), tolerance)
         circles.setdefault(key, [np.asarray(edge.centre), edge.radius, 0.0])[2] += \
@@ -58,11 +68,17 @@ def centre_lines(model: BRepModel, spec: ViewSpec, scale: float) -> list[Line]:
         cx, cy = map(float, centre)
         lines.append(Line((cx - reach, cy), (cx + reach, cy), LineKind.CENTRE, "centre"))
         lines.append(Line((cx, cy - reach), (cx, cy + reach), LineKind.CENTRE, "centre"))
-    return lines + _axis_lines(model, spec, overshoot, tolerance)
+    return lines + _axis_lines(model, spec, overshoot, tolerance, cutting_depths)
+
+
+def _on_cut(depth: float, cutting_depths: tuple[float, ...] | None, tolerance: float) -> bool:
+    """Whether a feature at ``depth`` gets a centre line: always in an exterior view, in a
+    section only on a cutting plane."""
+    return cutting_depths is None or any(abs(depth - c) <= tolerance for c in cutting_depths)
 
 
 def _axis_lines(model: BRepModel, spec: ViewSpec, overshoot: float,
-                tolerance: float) -> list[Line]:
+                tolerance: float, cutting_depths: tuple[float, ...] | None) -> list[Line]:
     """Axis lines of cylinders whose axis lies across the view and that close round."""
     direction = np.asarray(spec.direction)
     cylinders: dict[tuple, list] = {}
@@ -75,6 +91,8 @@ def _axis_lines(model: BRepModel, spec: ViewSpec, overshoot: float,
         axis = axis if _is_canonical(axis) else -axis
         origin = np.asarray(face.surface.origin)
         foot = origin - np.dot(origin, axis) * axis
+        if not _on_cut(float(np.dot(foot, direction)), cutting_depths, tolerance):
+            continue
         edges = [model.edge(e) for e in face.edge_ids()]
         along = np.concatenate([(e.points - foot) @ axis for e in edges])
         key = _round_key(np.concatenate([foot, axis, [face.surface.radius]]), tolerance)

@@ -124,6 +124,8 @@ def report_markdown(report: dict) -> str:
             verdict = "a section is called for" if view["section"]["section"] else "no section"
             lines.append(f"  Algorithm D ({view['section']['mode']}): {verdict}; "
                          f"{view['section']['steps'][-1]}.")
+        if "sectional_view" in view:
+            lines += _section_lines(view["sectional_view"])
         if decision.get("criterion"):
             runner_up = f"; runner-up {decision['runner_up']}" if decision.get("runner_up") else ""
             lines.append(f"  Decided by {decision['algorithm']}: {decision['criterion']}"
@@ -146,6 +148,23 @@ def report_markdown(report: dict) -> str:
     lines += ["", "## Timings", ""]
     lines += [f"- {name}: {seconds:.3f} s" for name, seconds in report["timings_s"].items()]
     return "\n".join(lines) + "\n"
+
+
+def _section_lines(section: dict) -> list[str]:
+    """A sectional view in words: its title and plane, Algorithm E, hatching, ribs."""
+    hatching = section["hatching"]
+    depths = ", ".join(f"{r['depth']:g}" for r in section["removals"])
+    lines = [f"  {section['label']} ({section['role']}), cutting plane on the "
+             f"{section['parent']} view at depth {depths}; hatched at "
+             f"{hatching['angle_deg']:g} degrees ({hatching['view_class']}), pitch "
+             f"{hatching['pitch_mm']:g} mm ({hatching['lines']} lines)."]
+    if section.get("algorithm_e"):
+        lines.append(f"  Algorithm E: {section['algorithm_e']['sentence']}.")
+    ribs = [r for r in section.get("ribs", []) if r.get("rib")]
+    if ribs:
+        lines.append(f"  Ribs cut lengthwise, left unhatched (8.3.3): "
+                     f"{', '.join(r['face'] for r in ribs)}.")
+    return lines
 
 
 def _hlr_sentence(hlr: dict) -> str:

@@ -62,8 +62,9 @@ _NEVER_DRAWN = {"S4": "a revolved section of a plane parallel to the view would 
 @dataclass(frozen=True)
 class Interface:
     """One hard interface still to be dimensioned in the sectioned view: its faces, its
-    Nodes and Centres (P) and how many of them the cut model shows (V), its depth along
-    the viewing direction, and its extent in the view (u0, v0, u1, v1)."""
+    Nodes and Centres (P) and how many of them the cut model shows (V), the depth along
+    the viewing direction of the plane that would show it, and its extent in the view
+    (u0, v0, u1, v1)."""
 
     name: str
     faces: tuple[str, ...]
@@ -160,13 +161,12 @@ def _meeting_groups(model: BRepModel, found: list[Bore]) -> list[list[Bore]]:
     return list(groups.values())
 
 
-def _extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[tuple, float]:
-    points = np.concatenate([model.edge(e).points for f in faces
-                             for e in model.face(f).edge_ids()])
-    seen = spec.project(points)
-    depth = float(np.mean(points @ np.asarray(spec.direction, dtype=float)))
+def _extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[float, float, float, float]:
+    """The faces' extent in the view, (u0, v0, u1, v1)."""
+    seen = spec.project(np.concatenate([model.edge(e).points for f in faces
+                                        for e in model.face(f).edge_ids()]))
     return (float(seen[:, 0].min()), float(seen[:, 1].min()),
-            float(seen[:, 0].max()), float(seen[:, 1].max())), depth
+            float(seen[:, 0].max()), float(seen[:, 1].max()))
 
 
 def _same_surface(a, b) -> bool:
@@ -197,18 +197,23 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
     side_on = [b for b in bores(cut) if abs(float(np.dot(b.axis, d))) < 1e-6
                and (not b.plain if not face_classes else
                     any(_same_surface(h, cut.face(b.faces[0])) for h in hard))]
-    features = [[f for b in g for f in b.faces] for g in _meeting_groups(cut, side_on)]
+    span = float(np.ptp(np.concatenate([e.points for e in cut.edges]) @ d))
+    # A feature's plane: a bore group's through the axis of its largest bore; a normal
+    # plane's just in front of it (7.3.5), as cutting on a face leaves no cut face.
+    features = [([f for b in g for f in b.faces],
+                 float(np.dot(max(g, key=lambda b: len(b.faces)).point, d)))
+                for g in _meeting_groups(cut, side_on)]
     if face_classes:
-        features += [[f.id] for f in cut.faces if f.kind is SurfaceKind.PLANE
+        features += [([f.id], float(np.dot(f.normal_point, d)) + 1e-3 * span)
+                     for f in cut.faces if f.kind is SurfaceKind.PLANE
                      and float(np.dot(f.normal, d)) > 1 - 1e-9
                      and any(_same_surface(h, f) for h in hard)]
     found = []
-    for faces in features:
+    for faces, depth in features:
         points = cut.nodes_and_centres(faces)
         visible = int((~cut_core.hidden_points(spec, points, tuple(faces))).sum())
-        extent, depth = _extent(cut, spec, faces)
         found.append(Interface("+".join(faces), tuple(faces), len(points), visible, depth,
-                               extent))
+                               _extent(cut, spec, faces)))
     return found
 
 

@@ -34,8 +34,9 @@ from .surface_functions import DEFAULT_CLASS, precedence
 from .view_selection import normal_planes, relative_distances, whole_surfaces
 from .views import ViewSpec
 
-__all__ = ["Bore", "bores", "hidden_bores_step", "SectionCut", "SectionDecision",
-           "SectionPlane", "algorithm_d", "section_break_even",
+__all__ = ["Bore", "bores", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
+           "SectionPlane", "algorithm_d", "section_parent", "cutting_profile",
+           "section_letters", "section_break_even",
            "section_planes", "choose_plane", "CLASS_WEIGHTS",
            "VISIBLE_SHARE_Q", "SUPERPOSED_SHARE_R", "G_MAX"]
 
@@ -107,8 +108,9 @@ class SectionCut:
     hatching on the sheet.
 
     ``planes`` are (point, normal) pairs in model coordinates, the normal towards the
-    viewer of the section (the section view's direction). One plane is a single-plane
-    section; several, in order along ``profile``, an offset (stepped) section (7.4 S2).
+    viewer of the section (the section view's direction). ``kind`` is "section" (one
+    plane), "offset" (7.4 S2: several planes in order along ``profile``), "additional"
+    (S3), "removed" (S5: the cut faces alone) or "broken-out" (S6).
     ``profile`` is the cutting line as seen on the parent view, in model coordinates: its
     ends and its changes of direction.
     """
@@ -120,17 +122,89 @@ class SectionCut:
     profile: tuple[tuple[float, float, float], ...]
     hatch_angle_deg: float
     hatch_pitch_mm: float
+    kind: str = "section"
 
     @property
     def offset(self) -> bool:
-        return len(self.planes) > 1
+        return self.kind == "offset"
 
     def as_dict(self) -> dict:
         return {"view": self.view, "parent": self.parent, "letter": self.letter,
                 "planes": [{"point": list(p), "normal": list(n)} for p, n in self.planes],
                 "profile": [list(p) for p in self.profile],
-                "hatch_angle_deg": self.hatch_angle_deg, "hatch_pitch_mm": self.hatch_pitch_mm}
+                "hatch_angle_deg": self.hatch_angle_deg, "hatch_pitch_mm": self.hatch_pitch_mm,
+                "kind": self.kind}
 
+
+@dataclass(frozen=True)
+class Removal:
+    """Material taken away for a section (7.3.5's half-space, 7.4's S2 and S6): all that
+    lies in front of ``depth`` (along the section view's direction, towards its viewer)
+    and, when ``region`` is given, inside it ((u0, v0, u1, v1) in the view's coordinates).
+    One removal without a region is a single-plane section."""
+
+    depth: float
+    region: tuple[float, float, float, float] | None = None
+
+    def as_dict(self) -> dict:
+        return {"depth": round(self.depth, 6),
+                "region": None if self.region is None else [round(c, 4) for c in self.region]}
+
+
+def section_parent(spec: ViewSpec, others: list[ViewSpec], along=None,
+                   sectioned=frozenset()) -> ViewSpec | None:
+    """The view that carries ``spec``'s cutting plane (ISO 128-40): an orthographic view
+    that sees the plane edge-on; an exterior one before one drawn in section (names in
+    ``sectioned``: two sections must not carry each other's planes), then one beside
+    ``spec`` in the arrangement; ``along`` (a model direction) asks for a view on which
+    the plane's trace runs that way, as an offset section's step must be seen."""
+    n = np.asarray(spec.direction, dtype=float)
+    fitting = []
+    for other in others:
+        q = np.asarray(other.direction, dtype=float)
+        if other.cell is None or other.name == spec.name or abs(float(n @ q)) > 1e-6:
+            continue
+        if along is not None and abs(float(np.cross(n, q) @ np.asarray(along))) < 1 - 1e-6:
+            continue
+        fitting.append(other)
+    if not fitting:
+        return None
+
+    def beside(other: ViewSpec) -> bool:
+        return spec.cell is not None and (other.cell[0] == spec.cell[0]
+                                          or other.cell[1] == spec.cell[1])
+    return min(fitting, key=lambda o: (o.name in sectioned, not beside(o), others.index(o)))
+
+
+def cutting_profile(spec: ViewSpec, parent: ViewSpec, points: np.ndarray,
+                    removals: list[Removal], step: tuple[int, float] | None = None
+                    ) -> tuple[tuple[float, float, float], ...]:
+    """The cutting line in model coordinates, as the parent sees it: for one plane its
+    two ends across the part's ``points``; for an offset section (two removals split at
+    ``step``, (axis, position) in ``spec``'s coordinates) the first plane up to the step,
+    the step, and the second plane on."""
+    n = np.asarray(spec.direction, dtype=float)
+    trace = np.cross(n, np.asarray(parent.direction, dtype=float))
+    if step is None:
+        depth = removals[0].depth
+        t = points @ trace
+        return tuple(tuple(map(float, n * depth + trace * v)) for v in (t.min(), t.max()))
+    axis, position = step
+    along = np.asarray(spec.right if axis == 0 else spec.up, dtype=float)
+    c = points @ along
+    low, high = sorted(removals, key=lambda r: r.region[axis])
+    corners = [(low.depth, c.min()), (low.depth, position), (high.depth, position),
+               (high.depth, c.max())]
+    return tuple(tuple(map(float, n * depth + along * v)) for depth, v in corners)
+
+
+def section_letters(count: int, taken) -> list[str]:
+    """Letters for ``count`` sections, skipping those auxiliary views use and I, O, Q
+    (which read as figures)."""
+    free = [c for c in "ABCDEFGHJKLMNPRSTUVWXYZ" if c not in set(taken)]
+    if count > len(free):
+        raise ValueError(f"{count} sections need more letters than the {len(free)} free")
+    return free[:count]
 
 def _reversed(spec: ViewSpec) -> ViewSpec:
     d = -np.asarray(spec.direction, dtype=float)

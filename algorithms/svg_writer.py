@@ -42,7 +42,8 @@ from .line_types import fitted_dash_array
 from .sheet_svg import FONT_FAMILY, FONT_SIZE_PER_HEIGHT, sheet_svg_fragment, svg_number
 
 __all__ = [
-    "write_svg", "ARROW_LENGTH", "ARROW_ANGLE_DEG", "CUTTING_PLANE_END_LENGTH",
+    "write_svg", "cutting_plane_ends", "ARROW_LENGTH", "ARROW_ANGLE_DEG",
+    "CUTTING_PLANE_END_LENGTH",
     "VIEW_LABEL_HEIGHT", "VIEW_LABEL_GAP",
 ]
 
@@ -113,14 +114,14 @@ def _points_svg(canvas: _Canvas, points: tuple[Point, ...] | list[Point]) -> str
     return " ".join(canvas.xy(p) for p in points)
 
 
-def _cutting_plane_ends(points: tuple[Point, ...]) -> list[list[Point]]:
-    """The thick pieces of a cutting plane: at both ends and around each change of direction."""
+def cutting_plane_ends(points, half: float = CUTTING_PLANE_END_LENGTH) -> list[list[Point]]:
+    """The wide pieces of a cutting plane through ``points`` (ISO 128-40): ``half`` long at
+    both ends and on each side of each change of direction."""
     def along(p: Point, q: Point, distance: float) -> Point:
         length = math.dist(p, q)
         t = min(1.0, distance / length) if length else 0.0
         return (p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]))
 
-    half = CUTTING_PLANE_END_LENGTH
     pieces = [[points[0], along(points[0], points[1], half)],
               [points[-1], along(points[-1], points[-2], half)]]
     for prev, here, nxt in zip(points, points[1:], points[2:]):
@@ -154,7 +155,7 @@ def _curve_svg(canvas: _Canvas, curve: Curve, weights: LineWeights) -> str:
     ends = "".join(
         f'<polyline points="{_points_svg(canvas, piece)}"'
         f'{_stroke_attrs(curve.kind, weights, 0.0, False, None, weights.thick, "end")}/>'
-        for piece in _cutting_plane_ends(points))
+        for piece in cutting_plane_ends(points))
     source = f" data-source={quoteattr(curve.source)}" if curve.source else ""
     return f'<g class="cutting_plane"{source}>{element}{ends}</g>'
 

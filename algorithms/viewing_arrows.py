@@ -22,8 +22,9 @@ __all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OV
 SHAFT_MM, HEAD_MM, HEAD_HALF_WIDTH_MM, GAP_MM = 12.0, 3.5, 0.95, 5.0
 
 
-#: How far a cutting plane runs beyond the view's outline, sheet mm.
-CUTTING_PLANE_OVERHANG_MM = 6.0
+#: How far a cutting plane runs beyond the view's outline, and its letters beyond its
+#: ends, sheet mm.
+CUTTING_PLANE_OVERHANG_MM, LETTER_GAP_MM = 6.0, 4.0
 
 #: How far beyond the view the arrow and its letter reach, sheet mm.
 REACH_MM = GAP_MM + SHAFT_MM + 4.0 + 5.0
@@ -77,7 +78,7 @@ def cutting_plane(parent: ViewSpec, profile, normal, bounds: Bounds, scale: floa
     of direction, as seen on the parent), its ends carried beyond ``bounds`` by
     :data:`CUTTING_PLANE_OVERHANG_MM`; at each end an arrow on the side the section's
     viewer stands, pointing along the section's line of sight (``-normal``), touching the
-    line's wide end; a letter position beyond each arrow's tail."""
+    line's wide end; a letter position beside each arrow, beyond the line's end."""
     points = parent.project(np.asarray(profile, dtype=float))
     sight = _sight(parent, normal)
     mm = 1.0 / scale
@@ -87,10 +88,13 @@ def cutting_plane(parent: ViewSpec, profile, normal, bounds: Bounds, scale: floa
     line = np.vstack([ends[0], points[1:-1], ends[1]])
     curves = [Polyline(tuple(map(tuple, line)), LineKind.CUTTING_PLANE, source)]
     letters = []
-    for end in ends:
-        arrow, tail = _arrow(end, sight, mm, source)
+    for end, before in ((ends[0], points[1]), (ends[1], points[-2])):
+        arrow, _ = _arrow(end, sight, mm, source)
         curves += arrow
-        letter = tail - sight * 4.0 * mm
+        # Beside the arrow's shaft, beyond the line's end: parallel planes close together
+        # keep their letters apart.
+        outwards = (end - before) / np.linalg.norm(end - before)
+        letter = end + outwards * LETTER_GAP_MM * mm - sight * SHAFT_MM / 2 * mm
         letters.append((float(letter[0]), float(letter[1])))
     return tuple(curves), letters
 

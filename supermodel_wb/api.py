@@ -21,18 +21,19 @@ from algorithms.layout import LayoutError, ViewBox, plan_layout
 from algorithms.options import DrawingOptions
 from algorithms.report import ViewDecision, drawing_report
 from algorithms.scales import format_scale
-from algorithms.sectioning import algorithm_d
 from algorithms.validation import validate
-from algorithms.view_selection import select_views
-from algorithms.viewing_arrows import room_for_arrow, viewing_arrow
+from algorithms.view_selection import SelectedView, select_views
+from algorithms.viewing_arrows import cutting_plane, room_for_arrow, viewing_arrow
 
 from .adapter import model_for_hidden_lines
+from .drawn_sections import DrawnSection, hatch_alike, plan_sections
 from .errors import SuperModelError
 from .objects import SuperModel, largest_solid
-from .view_lines import TimeBudget, clarified, own_or_techdraw
+from .view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 from .history import extract as extract_history, history_note
 from .taxonomy import DEFAULT_CLASS, face_class_records, get_face_classes, supermodel_of
-from .techdraw_page import add_centre_lines, add_viewing_arrows, build_page, wait_for_views
+from .techdraw_page import (add_centre_lines, add_cutting_planes, add_section_hatching,
+                            add_viewing_arrows, build_page, wait_for_views)
 
 __all__ = ["make_drawing", "build_drawing", "DrawingResult"]
 
@@ -144,17 +145,20 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     face_classes, faces = _function_classes(obj, model, opts.face_classes)
     selection = select_views(model, core, opts.projection_method, opts.view_selection,
                              opts.auxiliary_views, opts.pictorial, face_classes)
-    chosen = {v.spec.name: v for v in selection.views}
-    specs = [v.spec for v in selection.views]
     clock.lap("view_selection")
-    sections = {s.name: algorithm_d(model, core, s, face_classes) for s in specs
-                if s.cell is not None}
-    warnings += [f"Algorithm D calls for a section of the {name} view ({d.steps[-1]}); "
-                 "sections are not drawn yet, the exterior view is"
-                 for name, d in sections.items() if d.section]
+    plan = plan_sections(solid, model, core, [v.spec for v in selection.views], face_classes,
+                         [v.letter for v in selection.views if v.letter])
+    warnings += plan.warnings
+    sectioned = plan.by_view()
+    chosen = {v.spec.name: v for v in selection.views}
+    chosen.update({s.spec.name: SelectedView(s.spec, _section_decision(s))
+                   for s in plan.sections if s.spec.cell is None})
+    specs = [sectioned[v.spec.name].spec if v.spec.name in sectioned else v.spec
+             for v in selection.views] + plan.extra_specs
     clock.lap("sectioning")
-    views_hlr = {s.name: own_or_techdraw(solid, core, s, opts.hidden_lines and s.cell is not None,
-                                         budget) for s in specs}
+    views_hlr = {s.name: _section_lines(sectioned[s.name]) if s.name in sectioned else
+                 own_or_techdraw(solid, core, s, opts.hidden_lines and s.cell is not None, budget)
+                 for s in specs}
     skipped = [name for name, v in views_hlr.items() if "skipped" in v.record]
     if skipped:
         warnings.append(f"our hidden-line core ran out of its {budget.seconds:.0f} s budget; "
@@ -165,7 +169,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     boxes = [ViewBox(s.name, union_bounds([c.bounds() for c in projected[s.name]]), s.cell)
              for s in specs]
     try:
-        layout = _plan_with_arrows(boxes, chosen, opts)
+        layout = _plan_with_arrows(boxes, chosen, opts, plan.sections)
     except LayoutError as error:
         raise SuperModelError(str(error)) from None
     warnings += [f"no room for the {name} view on {layout.sheet.size}; it is left out"
@@ -178,13 +182,25 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         projection=opts.projection_method,
         date=datetime.date.today().isoformat(),
     )
-    centres = {s.name: centre_lines(model, s, layout.scales[s.name]) for s, _ in placed}
+    hatch_alike(plan, layout.scale)
+    centres = {s.name: centre_lines(model, s, layout.scales[s.name],
+                                    _cutting_depths(sectioned.get(s.name)),
+                                    _model_of(sectioned.get(s.name), None)) for s, _ in placed}
     arrows, letters = _viewing_arrows(chosen, placed, layout)
+    planes = _cutting_planes(plan, placed, layout, letters)
+    on_parent = {}
+    for section in plan.sections:
+        if section.spec.name in planes:
+            on_parent[section.parent] = on_parent.get(section.parent, ()) \
+                + planes[section.spec.name]
     views = tuple(
         View(s.name, s.kind, s.direction, s.up, layout.scales[s.name], layout.origins[s.name],
-             tuple(clarified(views_hlr[s.name], model, s, layout.scales[s.name]))
-             + tuple(centres[s.name]) + arrows.get(s.name, ()),
-             label=_view_label(chosen[s.name], layout.scales[s.name], layout.scale))
+             tuple(clarified(views_hlr[s.name], _model_of(sectioned.get(s.name), model), s,
+                             layout.scales[s.name]))
+             + tuple(centres[s.name]) + arrows.get(s.name, ()) + on_parent.get(s.name, ())
+             + (sectioned[s.name].geometry.hatching if s.name in sectioned else ()),
+             label=_view_label(chosen[s.name], sectioned.get(s.name), layout.scales[s.name],
+                               layout.scale))
         for s, _ in placed
     )
     by_name = {v.name: v for v in views}
@@ -198,8 +214,14 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         "views": [{"name": s.name, "decision": decisions[s.name].as_dict()} for s, _ in placed],
         "view_selection": selection.evidence})
     labels = {v.name: v.label for v in views}
+    cuts = {s.spec.name: s.cut(layout.scales[s.spec.name]) for s in plan.sections
+            if s.spec.name in labels}
+    solids = {s.spec.name: s.geometry.shape for s in plan.sections
+              if s.spec.name in labels and _drawn_from_solid(s, plan)}
+    hatching = {s.spec.name: s.geometry.hatching for s in plan.sections}
     supermodel, page = _add_to_document(doc, obj, layout, placed, title, opts, centres,
-                                        arrows, labels, decision_report)
+                                        arrows, labels, decision_report,
+                                        (cuts, solids, planes, hatching))
     clock.lap("techdraw_page")
     clock.total()
     report = drawing_report(obj.Label, _solid_summary(solid, model, validation), drawing,
@@ -210,19 +232,23 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     report["history_note"] = history_note(obj)
     for view in report["views"]:
         view["hlr"] = views_hlr[view["name"]].record
-        if view["name"] in sections:
-            view["section"] = sections[view["name"]].as_dict()
+        if view["name"] in plan.decisions:
+            view["section"] = plan.decisions[view["name"]].as_dict()
+        if view["name"] in sectioned:
+            view["sectional_view"] = sectioned[view["name"]].as_dict()
     return DrawingResult(supermodel, page, drawing, report)
 
 
 def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, labels,
-                     decision_report: str):
+                     decision_report: str, sections: tuple):
     """The page and the SuperModel object, in one transaction; nothing left on failure."""
+    cuts, section_solids, planes, hatching = sections
     before = {o.Name for o in doc.Objects}
     doc.openTransaction("Make drawing")
     try:
         page, views = build_page(doc, obj, obj.Name, layout, placed, title, opts.projection,
-                                 opts.hidden_lines, labels)
+                                 opts.hidden_lines, labels, sections=cuts,
+                                 section_solids=section_solids)
         supermodel = doc.addObject("App::FeaturePython", f"{obj.Name}_SuperModel")
         SuperModel(supermodel)
         supermodel.Label = f"{obj.Label} SuperModel"
@@ -245,6 +271,8 @@ def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, lab
         wait_for_views(page)
         add_centre_lines(views, [spec for spec, _ in placed], centres)
         add_viewing_arrows(views, [spec for spec, _ in placed], arrows)
+        add_cutting_planes(views, [spec for spec, _ in placed], cuts, planes)
+        add_section_hatching(views, [spec for spec, _ in placed], hatching)
         doc.commitTransaction()
     except Exception:
         doc.abortTransaction()
@@ -255,19 +283,71 @@ def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, lab
     return supermodel, page
 
 
-def _view_label(selected, scale: float, sheet_scale: float) -> str | None:
-    """An auxiliary view is labelled with its arrow's letter; a view drawn at another
-    scale than the sheet's says so under it (ISO 5455)."""
-    name = selected.letter or selected.spec.name.upper()
+def _view_label(selected, section: DrawnSection | None, scale: float,
+                sheet_scale: float) -> str | None:
+    """A section is titled "SECTION A-A" (ISO 128-40), an auxiliary view with its arrow's
+    letter; a view drawn at another scale than the sheet's says so under it (ISO 5455)."""
+    name = section.label if section else (selected.letter or selected.spec.name.upper())
     if scale == sheet_scale:
-        return selected.letter
+        return section.label if section else selected.letter
     return f"{name} ({format_scale(scale)})"
 
 
-def _plan_with_arrows(boxes: list[ViewBox], chosen: dict, opts):
-    """The layout, with room beside each parent view for its auxiliary views' arrows. The
-    room is in sheet mm, so it depends on the scale: planned at 1:1, then again at the
-    scale that came out."""
+def _section_decision(section: DrawnSection) -> dict:
+    """The decision record of a view Algorithm E added (S3, S5)."""
+    strategy = section.decision.view
+    return {"algorithm": "E", "chosen": section.role, "criterion": "Table 7.1, certainty",
+            "evidence": section.as_dict(),
+            "sentence": f"{section.label}: the {section.role} section Algorithm E adds to "
+                        f"the {strategy} view's, on the plane through the interface the "
+                        "first section still hides."}
+
+
+def _section_lines(section: DrawnSection) -> ViewLines:
+    """A section's lines as a view's: from our core on the cut solid (a removed section's
+    are its cut faces' outlines, drawn as they are)."""
+    source = "ours" if section.geometry.model is not None else "cut faces"
+    record = {"drawn": "ours", "of": "the cut solid" if source == "ours" else "the cut faces"}
+    return ViewLines(list(section.geometry.curves), source, record,
+                     tangent_curves=list(section.geometry.tangent_curves))
+
+
+def _model_of(section: DrawnSection | None, model):
+    return section.geometry.model if section and section.geometry.model else model
+
+
+def _cutting_depths(section: DrawnSection | None) -> tuple[float, ...] | None:
+    """The depths of a section's cutting planes (for its centre lines)."""
+    return tuple(r.depth for r in section.removals) if section else None
+
+
+def _cutting_planes(plan, placed, layout, letters: list) -> dict[str, tuple]:
+    """Each section's cutting plane with its arrows on its parent view, by section view
+    name; the letters by the arrows go to ``letters``."""
+    boxes = {s.name: (s, b) for s, b in placed}
+    planes = {}
+    for section in plan.sections:
+        if section.parent not in boxes or section.spec.name not in boxes:
+            continue
+        parent, box = boxes[section.parent]
+        curves, points = cutting_plane(parent, section.profile, section.spec.direction,
+                                       box.bounds, layout.scales[parent.name],
+                                       f"section {section.letter}")
+        planes[section.spec.name] = curves
+        letters += [(parent.name, point, section.letter) for point in points]
+    return planes
+
+
+def _drawn_from_solid(section: DrawnSection, plan) -> bool:
+    """Whether TechDraw gets our cut solid for ``section`` rather than cutting the part
+    itself: all but single-plane sections on an exterior view."""
+    return section.role not in ("section", "additional") or section.parent in plan.by_view()
+
+
+def _plan_with_arrows(boxes: list[ViewBox], chosen: dict, opts, sections):
+    """The layout, with room beside each parent view for its auxiliary views' arrows and
+    its sections' cutting planes. The room is in sheet mm, so it depends on the scale:
+    planned at 1:1, then again at the scale that came out."""
     def widened(scale):
         room = {b.name: b.bounds for b in boxes}
         for selected in chosen.values():
@@ -275,10 +355,21 @@ def _plan_with_arrows(boxes: list[ViewBox], chosen: dict, opts):
                 room[selected.parent] = room_for_arrow(chosen[selected.parent].spec,
                                                        selected.spec.direction,
                                                        room[selected.parent], scale)
+        for section in sections:
+            if section.parent in room:
+                parent = chosen[section.parent].spec
+                curves, letters = cutting_plane(parent, section.profile,
+                                                section.spec.direction,
+                                                room[section.parent], scale, "room")
+                room[section.parent] = union_bounds(
+                    [room[section.parent]] + [c.bounds() for c in curves]
+                    + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
+                       for x, y in letters])
         return [ViewBox(b.name, room[b.name], b.cell) for b in boxes]
 
+    needs_room = any(v.parent for v in chosen.values()) or bool(sections)
     layout = plan_layout(widened(opts.scale or 1.0), opts.sheet, opts.scale)
-    if any(v.parent for v in chosen.values()) and layout.scale != (opts.scale or 1.0):
+    if needs_room and layout.scale != (opts.scale or 1.0):
         layout = plan_layout(widened(layout.scale), opts.sheet, opts.scale)
     return layout
 

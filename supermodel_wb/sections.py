@@ -1,36 +1,50 @@
-"""A section of the solid: the part behind a cutting plane, its cut faces, hatched (7.3.5, 8.5).
+"""A section of the solid: what is left behind the cutting planes, its cut faces, hatched
+(7.3.5, 7.4, 8.3.3, 8.5).
 
-Algorithm D (``algorithms.sectioning``) says where to cut; this module does the cut with
-the kernel (a boolean with the half-space in front of the plane) and turns the faces left
-on the plane into loops of lines and arcs in the view, which ``algorithms.hatching`` hatches
-at the decided angle and pitch. The lines of the cut solid come from our hidden-line core.
+Algorithms D and E (``algorithms.sectioning``, ``algorithms.section_strategies``) say what
+to cut away, as removals: the material in front of a depth, everywhere (a single plane) or
+inside a region of the view (the two halves of an offset section, the break of a
+broken-out section). This module does the cut with the kernel (a boolean with a prism per
+removal) and turns the faces left on the cutting planes into loops of lines and arcs in the
+view, which ``algorithms.hatching`` hatches at the decided angle and pitch, leaving out the
+ribs cut lengthwise (``algorithms.ribs``). The lines of the cut solid come from our
+hidden-line core; ISO 128-44 does not draw the step of an offset section, and ISO 128-20
+draws the edge of a break as a thin line.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import FreeCAD
 import numpy as np
 import Part
 
+from algorithms.brep import BRepModel
 from algorithms.drawing import Arc, Line, LineKind
 from algorithms.hatching import HatchDecision, hatch_angle, hatch_extent, hatch_lines, hatch_pitch
 from algorithms.hidden_lines import HiddenLineCore
 from algorithms.ribs import find_ribs
+from algorithms.sectioning import Removal
 from algorithms.views import ViewSpec
 
 from .adapter import model_for_hidden_lines
 from .errors import SuperModelError
 
-__all__ = ["SectionView", "cut_behind", "cut_faces", "section_view"]
+__all__ = ["SectionView", "cut_away", "cut_faces", "section_view", "removed_section",
+           "rehatched"]
 
 
 @dataclass(frozen=True)
 class SectionView:
-    """The lines of a sectional view (view coordinates), its hatching, and the evidence;
+    """The lines of a sectional view (view coordinates), its hatching, and the evidence.
+
     ``ribs`` holds the evidence of the putative ribs of 8.3.3 as plain records, the ribs
-    cut lengthwise (left unhatched, ``"rib": True``) first."""
+    cut lengthwise (left unhatched, ``"rib": True``) first; ``loops`` are the closed loops
+    the hatching fills (cut faces, rib outlines as islands), ``model`` the cut solid's
+    neutral model and ``tangent_curves`` its tangent edges, for Algorithm F; ``shape`` the
+    kernel's cut solid (a removed section's: its cut faces), for TechDraw where it cannot
+    cut the part itself."""
 
     curves: tuple
     hatching: tuple
@@ -38,30 +52,58 @@ class SectionView:
     pitch: float
     cut_area: float
     ribs: tuple = ()
+    loops: tuple = ()
+    model: BRepModel | None = None
+    tangent_curves: tuple = ()
+    shape: Part.Shape | None = None
 
 
-def cut_behind(solid: Part.Shape, point, normal) -> Part.Shape:
-    """What is left of ``solid`` behind the plane through ``point`` whose ``normal`` points
-    to the viewer: the half-space in front of the plane is taken away."""
-    p, n = FreeCAD.Vector(*point), FreeCAD.Vector(*normal)
-    front = Part.Face(Part.Plane(p, n)).makeHalfSpace(p + n)
-    remaining = solid.cut(front)
+def _view_extent(solid: Part.Shape, spec: ViewSpec) -> tuple[np.ndarray, np.ndarray]:
+    """The solid's box corners in view coordinates (u, v, depth): its low and high ends."""
+    box = solid.BoundBox
+    corners = np.array([(x, y, z) for x in (box.XMin, box.XMax) for y in (box.YMin, box.YMax)
+                        for z in (box.ZMin, box.ZMax)])
+    frame = np.array([spec.right, spec.up, spec.direction], dtype=float)
+    local = corners @ frame.T
+    return local.min(axis=0), local.max(axis=0)
+
+
+def _removal_prism(solid: Part.Shape, spec: ViewSpec, removal: Removal) -> Part.Shape:
+    """The prism ``removal`` takes away: its region (or all the view, with room to spare)
+    from its depth to beyond the solid's nearest point."""
+    low, high = _view_extent(solid, spec)
+    margin = 0.1 * float(np.max(high - low)) + 1.0
+    u0, v0, u1, v1 = removal.region or (low[0], low[1], high[0], high[1])
+    u0, v0 = max(u0, low[0] - margin), max(v0, low[1] - margin)
+    u1, v1 = min(u1, high[0] + margin), min(v1, high[1] + margin)
+    right, up, d = (np.asarray(v, dtype=float) for v in (spec.right, spec.up, spec.direction))
+    corners = [FreeCAD.Vector(*(u * right + v * up + removal.depth * d))
+               for u, v in ((u0, v0), (u1, v0), (u1, v1), (u0, v1), (u0, v0))]
+    height = float(high[2] - removal.depth + margin)
+    return Part.Face(Part.makePolygon(corners)).extrude(FreeCAD.Vector(*(d * height)))
+
+
+def cut_away(solid: Part.Shape, spec: ViewSpec, removals) -> Part.Shape:
+    """What is left of ``solid`` when ``removals`` are taken away (its largest solid)."""
+    prisms = [_removal_prism(solid, spec, r) for r in removals]
+    tool = prisms[0].fuse(prisms[1:]) if len(prisms) > 1 else prisms[0]
+    remaining = solid.cut(tool)
     if remaining.isNull() or not remaining.Solids:
         raise SuperModelError("the section plane leaves nothing of the part behind it: "
                               "choose a plane that passes through the part")
     return max(remaining.Solids, key=lambda s: s.Volume)
 
 
-def cut_faces(cut: Part.Shape, point, normal, tolerance: float = 1e-6) -> list:
-    """The faces of the cut solid that lie on the cutting plane."""
-    p, n = np.asarray(point, dtype=float), np.asarray(normal, dtype=float)
+def cut_faces(cut: Part.Shape, spec: ViewSpec, depth: float, tolerance: float = 1e-6) -> list:
+    """The faces of the cut solid that lie on the cutting plane at ``depth``."""
+    n = np.asarray(spec.direction, dtype=float)
     found = []
     for face in cut.Faces:
         if not isinstance(face.Surface, Part.Plane):
             continue
         axis = np.array(face.Surface.Axis)
         centre = np.array(face.CenterOfMass)
-        if abs(abs(float(axis @ n)) - 1.0) < 1e-9 and abs(float((centre - p) @ n)) < tolerance:
+        if abs(abs(float(axis @ n)) - 1.0) < 1e-9 and abs(float(centre @ n) - depth) < tolerance:
             found.append(face)
     return found
 
@@ -92,27 +134,88 @@ def _view_curves(edge, spec: ViewSpec, deflection: float) -> list:
     return [Line(a, b, LineKind.VISIBLE) for a, b in zip(points, points[1:])]
 
 
-def section_view(solid: Part.Shape, spec: ViewSpec, point, scale: float) -> SectionView:
-    """The sectional view of ``solid`` cut square to ``spec`` through ``point``: the cut
-    solid's visible lines (ISO 128-50 leaves hidden lines out of sections) and the cut
-    faces hatched by 8.5 at the drawing's ``scale``. Ribs cut lengthwise (8.3.3) are left
-    out of the hatching, and the lines where they meet the hatched material, hidden behind
-    the cut face, are drawn continuous."""
-    cut = cut_behind(solid, point, spec.direction)
-    faces = cut_faces(cut, point, spec.direction)
+def _loops(faces, spec: ViewSpec, deflection: float) -> list[list]:
+    return [[c for edge in wire.Edges for c in _view_curves(edge, spec, deflection)]
+            for face in faces for wire in face.Wires]
+
+
+def _on_segment_of(curve, removals) -> str | None:
+    """How a line made by a removal's own walls is drawn: "step" (an offset section's
+    change of plane, not drawn, ISO 128-44) or "break" (a broken-out section's edge, thin,
+    ISO 128-20), else None. A wall's edges lie on the boundary of the removal's region."""
+    if not isinstance(curve, Line):
+        return None
+    regional = [r for r in removals if r.region is not None]
+    for removal in regional:
+        u0, v0, u1, v1 = removal.region
+        for fixed, along in ((0, (u0, u1)), (1, (v0, v1))):
+            for value in along:
+                if abs(curve.start[fixed] - value) < 1e-6 and abs(curve.end[fixed] - value) < 1e-6:
+                    return "step" if len(regional) == len(removals) else "break"
+    return None
+
+
+def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> SectionView:
+    """The sectional view of ``solid`` seen along ``spec`` with ``removals`` taken away:
+    the cut solid's visible lines (ISO 128-50 leaves hidden lines out of sections) and the
+    cut faces hatched by 8.5 at the drawing's ``scale``. Ribs cut lengthwise (8.3.3) are
+    left out of the hatching, and the lines where they meet the hatched material, hidden
+    behind the cut face, are drawn continuous."""
+    cut = cut_away(solid, spec, removals)
+    model = model_for_hidden_lines(cut)
+    deflection = max(model.mesh_deflection, 1e-3)
+    loops, junctions, ribs, area = [], [], [], 0.0
+    for depth in dict.fromkeys(r.depth for r in removals):
+        faces = cut_faces(cut, spec, depth)
+        plane_loops = _loops(faces, spec, deflection)
+        found = find_ribs(model, spec, depth, plane_loops) if faces else None
+        if found is not None:
+            loops += plane_loops + found.outline_loops()
+            junctions += found.junction_lines()
+            ribs += found.records()
+        area += sum(f.Area for f in faces)
+    if not loops:
+        raise SuperModelError("the section plane cuts no material: choose a plane through "
+                              "the part")
+    projected = HiddenLineCore(model).project(spec, hidden=False)
+    curves = []
+    for curve in tuple(projected.curves) + tuple(junctions):
+        wall = _on_segment_of(curve, removals)
+        if wall == "break":
+            curve = replace(curve, kind=LineKind.THIN)
+        if wall != "step":
+            curves.append(curve)
+    angle = hatch_angle([c for c in curves if isinstance(c, Line)])
+    section = SectionView(tuple(curves), (), angle, 0.0, float(area), tuple(ribs),
+                          tuple(map(tuple, loops)), model, tuple(projected.tangent_curves),
+                          cut)
+    return rehatched(section, scale)
+
+
+def removed_section(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> SectionView:
+    """7.4's S5: the cut faces alone, outlined and hatched, with nothing behind them."""
+    cut = cut_away(solid, spec, removals)
+    deflection = max(0.001 * solid.BoundBox.DiagonalLength, 1e-3)
+    faces = [f for r in removals for f in cut_faces(cut, spec, r.depth)]
     if not faces:
         raise SuperModelError("the section plane cuts no material: choose a plane through "
                               "the part")
-    model = model_for_hidden_lines(cut)
-    deflection = max(model.mesh_deflection, 1e-3)
-    loops = [[c for edge in wire.Edges for c in _view_curves(edge, spec, deflection)]
-             for face in faces for wire in face.Wires]
-    ribs = find_ribs(model, spec, float(np.dot(point, spec.direction)), loops)
-    curves = (tuple(HiddenLineCore(model).project(spec, hidden=False).curves)
-              + tuple(ribs.junction_lines()))
+    loops = _loops(faces, spec, deflection)
+    curves = tuple(c for loop in loops for c in loop)
     angle = hatch_angle([c for c in curves if isinstance(c, Line)])
-    pitch = hatch_pitch(hatch_extent(loops, angle.angle_deg), scale)
-    hatching = hatch_lines(loops + ribs.outline_loops(), angle.angle_deg, pitch,
-                           source="section")
-    return SectionView(curves, tuple(hatching), angle, pitch,
-                       float(sum(f.Area for f in faces)), ribs.records())
+    section = SectionView(curves, (), angle, 0.0, float(sum(f.Area for f in faces)), (),
+                          tuple(map(tuple, loops)), shape=Part.Compound(faces))
+    return rehatched(section, scale)
+
+
+def rehatched(section: SectionView, scale: float, angle: HatchDecision | None = None,
+              pitch: float | None = None) -> SectionView:
+    """``section`` hatched for ``scale`` (8.5: the pitch is 5 % of the distance covered,
+    rounded on the sheet), or at a given ``angle`` and ``pitch`` (model mm) so that every
+    section of one part is hatched alike."""
+    angle = angle or section.angle
+    loops = [list(loop) for loop in section.loops]
+    if pitch is None:
+        pitch = hatch_pitch(hatch_extent(loops, angle.angle_deg), scale)
+    hatching = hatch_lines(loops, angle.angle_deg, pitch, source="section")
+    return replace(section, hatching=tuple(hatching), angle=angle, pitch=pitch)

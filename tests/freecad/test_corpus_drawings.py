@@ -17,8 +17,10 @@ def test_corpus_part_is_drawn(path, tmp_path):
     names = [n for n in os.listdir(tmp_path) if n.endswith(".report.json")]
     assert len(names) == 1
     assert_report_schema(assert_all_outputs(str(tmp_path), names[0][: -len(".report.json")]))
-    orthographic = [v for v in report["views"] if v["kind"] == "exterior"]
-    # Algorithm B draws two views (axiom a of 6.2); Algorithm C a third or auxiliary ones.
+    orthographic = [v for v in report["views"] if v["kind"] in ("exterior", "section")
+                    and v["decision"]["algorithm"] != "E"]
+    # Algorithm B draws two views (axiom a of 6.2), some in section (Algorithm D);
+    # Algorithm C a third or auxiliary ones, Algorithm E extra sections.
     assert len(orthographic) >= 2
     assert all(v["decision"]["algorithm"] and v["decision"]["sentence"] for v in report["views"])
     assert report["view_selection"]["parallel_sets"]

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from algorithms.drawing import ViewKind
-from algorithms.sectioning import algorithm_d, section_break_even, section_planes
+from algorithms.sectioning import Removal, algorithm_d, section_break_even, section_planes
 from algorithms.views import ViewSpec, view_frame
 
 from .test_view_selection import MANIFEST, example, face_at
@@ -126,7 +126,7 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
     finally:
         FreeCAD.closeDocument(document.Name)
     spec = view_along((1, 0, 0))
-    section = section_view(solid, spec, (30.0, 0.0, 0.0), scale=1.0)
+    section = section_view(solid, spec, [Removal(30.0)], scale=1.0)
     # 8.5: the block's lines are horizontal and vertical (class M1): 45 degrees; the pitch
     # is 5 % of the distance covered, rounded to a standard pitch (about 4 to 6 mm here).
     assert section.angle.angle_deg == 45.0 and section.angle.view_class == "M1"
@@ -145,7 +145,7 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
     assert sum(l.length() for l in section.hatching) * section.pitch == pytest.approx(
         cut_faces_area, rel=0.05)
     with pytest.raises(SuperModelError, match="leaves nothing|cuts no material"):
-        section_view(solid, spec, (-10.0, 0.0, 0.0), scale=1.0)
+        section_view(solid, spec, [Removal(-10.0)], scale=1.0)
 
 
 def _section_of_example(name, direction, point):
@@ -163,7 +163,8 @@ def _section_of_example(name, direction, point):
     finally:
         FreeCAD.closeDocument(document.Name)
     spec = view_along(direction)
-    return spec, section_view(solid, spec, point, scale=1.0)
+    return spec, section_view(solid, spec, [Removal(float(np.dot(point, spec.direction)))],
+                              scale=1.0)
 
 
 def _inside_triangle(point, corners, margin):

@@ -134,7 +134,8 @@ def test_an_auxiliary_view_is_on_the_page_with_its_letter_and_arrow():
         assert len(arrows) == 2                     # shaft and closed head
         assert any(t.text == "A" for t in result.drawing.texts)
         # TechDraw's parent view carries the arrow as cosmetic lines: 1 shaft + 3 head sides.
-        top = views["Top"]
+        # (The plan may be drawn in section, for the drilled hole: found by its name.)
+        top = next(v for v in result.page.Views if v.Name.endswith("_Top"))
         assert len(top.CosmeticEdges) >= 4
         without = supermodel_wb.build_drawing(document, bracket, auxiliary_views=False,
                                               face_classes={face_9: "HardInterface"})

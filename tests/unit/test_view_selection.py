@@ -133,4 +133,6 @@ def test_cutting_plane_runs_past_the_outline_with_arrows_towards_the_kept_materi
         tip = head.points[0]
         assert tip == pytest.approx(end)
         assert all(p[1] <= tip[1] + 1e-9 for p in head.points)     # points up, to +y
-    assert all(l[1] < 0 for l in letters)                          # on the viewer's side
+    # Beside the arrows, beyond the line's ends, on the viewer's side.
+    assert letters[0][0] < line.points[0][0] and letters[1][0] > line.points[-1][0]
+    assert all(l[1] < 0 for l in letters)

@@ -1,0 +1,289 @@
+"""The sections of one drawing: Algorithm D on each orthographic view, Algorithm E on each
+section it calls for, and what they draw (thesis 7.3-7.4, 8.3.3, 8.5; ISO 128-40/-44/-50).
+
+Views are taken in the drawing's order, front view first; a bore shown in section by one
+view no longer counts as hidden in the next (it is dimensioned on the section), so a part
+is not sectioned twice for one feature. For each section, Algorithm E looks at the cut
+model and picks a strategy from Table 7.1: S1 leaves the section as it is; S2 steps the
+cutting plane back through the interface still hidden (an offset section); S3 draws a
+second section on that interface's plane; S5 draws that plane's cut faces alone, beside
+the view (a removed section); S6 breaks the material away in front of the interface
+inside its extent (a broken-out section). Every section of the part is hatched alike
+(ISO 128-50): at the angle and pitch decided for the first.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from algorithms.brep import BRepModel
+from algorithms.drawing import ViewKind
+from algorithms.hidden_lines import HiddenLineCore
+from algorithms.section_strategies import (Interface, SectionStrategy, algorithm_e, interfaces,
+                                           offset_step)
+from algorithms.sectioning import (Removal, SectionCut, SectionDecision, algorithm_d,
+                                   cutting_profile, section_letters, section_parent)
+from algorithms.views import ViewSpec
+
+from .errors import SuperModelError
+from .sections import SectionView, rehatched, removed_section, section_view
+
+__all__ = ["DrawnSection", "SectionPlan", "plan_sections", "hatch_alike"]
+
+#: A broken-out section's break stands this far (a share of the part's size in the view)
+#: outside the hidden interface's extent.
+BREAK_MARGIN_SHARE = 0.08
+
+
+@dataclass
+class DrawnSection:
+    """One sectional view to draw: its spec (kind SECTION), the view carrying its cutting
+    plane, its letter, what is cut away, its lines and hatching, and the decisions."""
+
+    spec: ViewSpec
+    parent: str
+    letter: str
+    removals: tuple[Removal, ...]
+    profile: tuple[tuple[float, float, float], ...]
+    geometry: SectionView
+    decision: SectionDecision
+    strategy: SectionStrategy | None = None
+    role: str = "section"   # or "offset", "broken-out", "additional", "removed"
+
+    @property
+    def label(self) -> str:
+        return f"SECTION {self.letter}-{self.letter}"
+
+    def cut(self, scale: float) -> SectionCut:
+        """The record the TechDraw page and our SVG share, hatching on the sheet."""
+        n = tuple(map(float, self.spec.direction))
+        planes = tuple((tuple(c * r.depth for c in n), n) for r in self.removals)
+        return SectionCut(self.spec.name, self.parent, self.letter, planes, self.profile,
+                          self.geometry.angle.angle_deg, self.geometry.pitch * scale,
+                          self.role)
+
+    def as_dict(self) -> dict:
+        return {"view": self.spec.name, "role": self.role, "letter": self.letter,
+                "label": self.label, "parent": self.parent,
+                "removals": [r.as_dict() for r in self.removals],
+                "hatching": {"angle_deg": self.geometry.angle.angle_deg,
+                             "view_class": self.geometry.angle.view_class,
+                             "sentence": self.geometry.angle.sentence,
+                             "pitch_mm": round(self.geometry.pitch, 4),
+                             "lines": len(self.geometry.hatching)},
+                "cut_area_mm2": round(self.geometry.cut_area, 3),
+                "ribs": list(self.geometry.ribs),
+                "algorithm_e": None if self.strategy is None else self.strategy.as_dict()}
+
+
+@dataclass
+class SectionPlan:
+    """The drawing's sections, the extra views they add (S3, S5), and what was not done."""
+
+    sections: list[DrawnSection] = field(default_factory=list)
+    decisions: dict[str, SectionDecision] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+
+    def by_view(self) -> dict[str, DrawnSection]:
+        return {s.spec.name: s for s in self.sections}
+
+    @property
+    def extra_specs(self) -> list[ViewSpec]:
+        return [s.spec for s in self.sections if s.spec.cell is None]
+
+
+def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
+                  face_classes: dict | None, taken_letters=()) -> SectionPlan:
+    """Algorithms D and E for the drawing's orthographic ``specs`` (see the module doc)."""
+    plan = SectionPlan()
+    shown: frozenset = frozenset()
+    orthographic = [s for s in specs if s.cell is not None]
+    for spec in orthographic:
+        decision = algorithm_d(model, core, spec, face_classes, shown=shown)
+        plan.decisions[spec.name] = decision
+        if decision.section:
+            shown |= set(decision.reveals)
+    sectioned = frozenset(n for n, d in plan.decisions.items() if d.section)
+    parents: dict[str, str] = {}
+    for spec in orthographic:
+        if spec.name not in sectioned:
+            continue
+        decision = plan.decisions[spec.name]
+        # A parent cut from this section itself is the last resort: TechDraw then draws
+        # the section from our cut solid.
+        allowed = [o for o in orthographic if not _carries(o.name, spec.name, parents)]
+        parent = section_parent(spec, allowed, sectioned=sectioned) \
+            or section_parent(spec, orthographic, sectioned=sectioned)
+        if parent is None:
+            plan.warnings.append(f"Algorithm D calls for a section of the {spec.name} view, "
+                                 "but no view of the drawing sees its plane edge-on to carry "
+                                 "the cutting plane: the exterior view is drawn")
+            continue
+        try:
+            plan.sections += _sections_for(solid, model, spec, parent, allowed, sectioned,
+                                           decision, face_classes)
+        except SuperModelError as error:
+            plan.warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
+                                 f"could not be made ({error}): the exterior view is drawn")
+            continue
+        parents[spec.name] = parent.name
+    letters = section_letters(len(plan.sections), taken_letters)
+    plan.sections = [_lettered(s, letter) for s, letter in zip(plan.sections, letters)]
+    return plan
+
+
+def _carries(view: str, section: str, parents: dict[str, str]) -> bool:
+    """Whether ``view`` is ``section`` or, through the views carrying cutting planes,
+    depends on it: TechDraw builds a section from its parent view, so none may be its own."""
+    seen = set()
+    while view not in seen:
+        if view == section:
+            return True
+        seen.add(view)
+        if view not in parents:
+            return False
+        view = parents[view]
+    return False
+
+
+def _lettered(section: DrawnSection, letter: str) -> DrawnSection:
+    if section.spec.cell is not None:
+        return replace(section, letter=letter)
+    spec = replace(section.spec, name=f"Section {letter}-{letter}")
+    return replace(section, letter=letter, spec=spec)
+
+
+def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
+                  face_classes):
+    """The section Algorithm D decided on, and what Algorithm E adds to it."""
+    n = np.asarray(spec.direction, dtype=float)
+    depth = float(np.dot(decision.plane_point, n))
+    removals = (Removal(depth),)
+    main_spec = replace(spec, kind=ViewKind.SECTION)
+    geometry = section_view(solid, main_spec, removals, scale=1.0)
+    found = interfaces(model, geometry.model, HiddenLineCore(geometry.model), main_spec,
+                       face_classes)
+    hidden = [i for i in found if not i.clear]
+    revealed = _extents(model, main_spec, decision.reveals)
+    second = max(hidden, key=lambda i: (i.nodes - i.visible, i.depth)) if hidden else None
+    infeasible = _infeasible(model, main_spec, hidden, revealed, second, orthographic,
+                             sectioned)
+    strategy = algorithm_e(found, infeasible)
+    points = np.asarray([v.point for v in model.vertices], dtype=float)
+    section = DrawnSection(main_spec, parent.name, "", removals,
+                           cutting_profile(main_spec, parent, points, list(removals)),
+                           geometry, decision, strategy)
+    try:
+        return _carry_out(solid, model, section, parent, second, revealed, points,
+                          orthographic, sectioned)
+    except SuperModelError as error:
+        failed = replace(strategy, sentence=f"{strategy.sentence}; it could not be carried "
+                                            f"out ({error}), so the section stays as it is")
+        return [replace(section, strategy=failed)]
+
+
+def _carry_out(solid, model, section, parent, second, revealed, points, orthographic,
+               sectioned):
+    """The views Algorithm E's strategy draws for ``section``."""
+    strategy = section.strategy.strategy
+    if strategy == "S1":
+        return [section]
+    if strategy == "S2":
+        return [_offset(solid, section, second, revealed, points, orthographic, sectioned)]
+    if strategy == "S6":
+        return [_broken_out(solid, model, section, second)]
+    main_spec = section.spec
+    extra_removals = (Removal(second.depth),)
+    extra_spec = replace(main_spec, name="Section 2", cell=None)
+    role = "additional" if strategy == "S3" else "removed"
+    make = section_view if role == "additional" else removed_section
+    extra = DrawnSection(extra_spec, section.parent, "", extra_removals,
+                         cutting_profile(main_spec, parent, points, list(extra_removals)),
+                         make(solid, extra_spec, extra_removals, scale=1.0), section.decision,
+                         None, role)
+    return [section, extra]
+
+
+def _extents(model: BRepModel, spec: ViewSpec, faces) -> list[tuple]:
+    """Each face's extent in the view, (u0, v0, u1, v1)."""
+    boxes = []
+    for face in faces:
+        seen = spec.project(np.concatenate([model.edge(e).points
+                                            for e in model.face(face).edge_ids()]))
+        boxes.append((float(seen[:, 0].min()), float(seen[:, 1].min()),
+                      float(seen[:, 0].max()), float(seen[:, 1].max())))
+    return boxes
+
+
+def _infeasible(model, spec, hidden: list[Interface], revealed, second, orthographic,
+                sectioned):
+    """Why S2, S3, S5, S6 cannot be carried out here (7.4), by strategy."""
+    if not hidden:
+        return {s: "no hard interface is left hidden" for s in ("S2", "S3", "S5", "S6")}
+    why = {}
+    depths = {round(i.depth, 6) for i in hidden}
+    if not revealed:
+        why["S2"] = "the first plane cuts no bore: there is nothing to step from"
+    elif len(depths) > 1:
+        why["S2"] = "the hidden interfaces lie at more than one depth: one step cannot reach them"
+    else:
+        step = offset_step(revealed, [second.extent])
+        if step is None:
+            why["S2"] = ("the hidden interface overlaps the revealed ones in the view: "
+                         "no step of the cutting plane can separate them")
+        else:
+            along = spec.right if step[0] == 0 else spec.up
+            if section_parent(spec, orthographic, along, sectioned) is None:
+                why["S2"] = "no view sees the step of the cutting plane"
+    if any(_overlap(_widened(second.extent, model, spec), r) for r in revealed):
+        why["S6"] = ("a break around the hidden interface would take away the revealed ones "
+                     "in front of it")
+    return why
+
+
+def _overlap(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _widened(extent, model: BRepModel, spec: ViewSpec):
+    seen = spec.project(np.asarray([v.point for v in model.vertices], dtype=float))
+    margin = BREAK_MARGIN_SHARE * float(max(np.ptp(seen[:, 0]), np.ptp(seen[:, 1])))
+    return (extent[0] - margin, extent[1] - margin, extent[2] + margin, extent[3] + margin)
+
+
+def _offset(solid, section: DrawnSection, second: Interface, revealed, points, orthographic,
+            sectioned):
+    """S2: the cutting plane steps back to ``second``'s plane beyond the line that parts
+    it from the revealed interfaces."""
+    spec = section.spec
+    axis, position, revealed_low = offset_step(revealed, [second.extent])
+    far = 1e6
+    low = (-far, -far, position, far) if axis == 0 else (-far, -far, far, position)
+    high = (position, -far, far, far) if axis == 0 else (-far, position, far, far)
+    first, other = (low, high) if revealed_low else (high, low)
+    removals = (Removal(section.removals[0].depth, first), Removal(second.depth, other))
+    along = spec.right if axis == 0 else spec.up
+    parent = section_parent(spec, orthographic, along, sectioned)
+    profile = cutting_profile(spec, parent, points, list(removals), (axis, position))
+    return replace(section, removals=removals, parent=parent.name, profile=profile,
+                   geometry=section_view(solid, spec, removals, scale=1.0), role="offset")
+
+
+def _broken_out(solid, model, section: DrawnSection, second: Interface) -> DrawnSection:
+    """S6: inside a break a little wider than ``second``, the material in front of its
+    plane is taken away too."""
+    region = _widened(second.extent, model, section.spec)
+    removals = section.removals + (Removal(second.depth, region),)
+    return replace(section, removals=removals, role="broken-out",
+                   geometry=section_view(solid, section.spec, removals, scale=1.0))
+
+
+def hatch_alike(plan: SectionPlan, scale: float) -> None:
+    """Hatch every section at ``scale`` with the first section's angle and pitch
+    (ISO 128-50: one part is hatched alike in every section)."""
+    if not plan.sections:
+        return
+    first = rehatched(plan.sections[0].geometry, scale)
+    for section in plan.sections:
+        section.geometry = rehatched(section.geometry, scale, first.angle, first.pitch)

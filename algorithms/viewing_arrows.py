@@ -15,7 +15,8 @@ import numpy as np
 from .drawing import Bounds, Line, LineKind, Polyline
 from .views import ViewSpec
 
-__all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OVERHANG_MM"]
+__all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OVERHANG_MM",
+           "LETTER_HEIGHT_MM"]
 
 #: Arrow shaft and head, and its gap to the view, in sheet mm (ISO 128-30 leaves the size to
 #: legibility: a shaft about three letter heights long, a closed 15 degree head).
@@ -23,8 +24,8 @@ SHAFT_MM, HEAD_MM, HEAD_HALF_WIDTH_MM, GAP_MM = 12.0, 3.5, 0.95, 5.0
 
 
 #: How far a cutting plane runs beyond the view's outline, and its letters beyond its
-#: ends, sheet mm.
-CUTTING_PLANE_OVERHANG_MM, LETTER_GAP_MM = 6.0, 4.0
+#: ends, sheet mm; the letters' height (ISO 3098), sheet mm.
+CUTTING_PLANE_OVERHANG_MM, LETTER_GAP_MM, LETTER_HEIGHT_MM = 6.0, 4.0, 5.0
 
 #: How far beyond the view the arrow and its letter reach, sheet mm.
 REACH_MM = GAP_MM + SHAFT_MM + 4.0 + 5.0
@@ -91,11 +92,12 @@ def cutting_plane(parent: ViewSpec, profile, normal, bounds: Bounds, scale: floa
     for end, before in ((ends[0], points[1]), (ends[1], points[-2])):
         arrow, _ = _arrow(end, sight, mm, source)
         curves += arrow
-        # Beside the arrow's shaft, beyond the line's end: parallel planes close together
-        # keep their letters apart.
+        # Centred beside the arrow's shaft, beyond the line's end (parallel planes close
+        # together keep their letters apart); returned as the letter's baseline.
         outwards = (end - before) / np.linalg.norm(end - before)
-        letter = end + outwards * LETTER_GAP_MM * mm - sight * SHAFT_MM / 2 * mm
-        letters.append((float(letter[0]), float(letter[1])))
+        centre = end + outwards * (LETTER_GAP_MM + LETTER_HEIGHT_MM / 2) * mm \
+            - sight * SHAFT_MM / 2 * mm
+        letters.append((float(centre[0]), float(centre[1] - LETTER_HEIGHT_MM / 2 * mm)))
     return tuple(curves), letters
 
 

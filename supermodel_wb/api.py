@@ -23,7 +23,8 @@ from algorithms.report import ViewDecision, drawing_report
 from algorithms.scales import format_scale
 from algorithms.validation import validate
 from algorithms.view_selection import SelectedView, select_views
-from algorithms.viewing_arrows import cutting_plane, room_for_arrow, viewing_arrow
+from algorithms.viewing_arrows import (LETTER_HEIGHT_MM, cutting_plane, room_for_arrow,
+                                      viewing_arrow)
 
 from .adapter import model_for_hidden_lines
 from .drawn_sections import DrawnSection, hatch_alike, plan_sections
@@ -204,7 +205,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         for s, _ in placed
     )
     by_name = {v.name: v for v in views}
-    texts = tuple(Text(by_name[parent].to_sheet(point), letter, 5.0)
+    texts = tuple(Text(by_name[parent].to_sheet(point), letter, LETTER_HEIGHT_MM)
                   for parent, point, letter in letters if parent in by_name)
     drawing = Drawing(Sheet(layout.sheet.size), title, views, texts=texts)
     clock.lap("layout")

@@ -1,9 +1,9 @@
 """The sections of one drawing: Algorithm D on each orthographic view, Algorithm E on each
 section it calls for, and what they draw (thesis 7.3-7.4, 8.3.3, 8.5; ISO 128-40/-44/-50).
 
-Views are taken in the drawing's order, front view first; a bore shown in section by one
-view no longer counts as hidden in the next (it is dimensioned on the section), so a part
-is not sectioned twice for one feature. For each section, Algorithm E looks at the cut
+Of the views that call for a section, the one revealing most bores goes first; a bore
+shown in section by one view no longer counts as hidden in the others (it is dimensioned
+on the section), so a part is not sectioned twice for one feature. For each section, Algorithm E looks at the cut
 model and picks a strategy from Table 7.1: S1 leaves the section as it is; S2 steps the
 cutting plane back through the interface still hidden (an offset section); S3 draws a
 second section on that interface's plane; S5 draws that plane's cut faces alone, beside
@@ -97,13 +97,8 @@ def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
                   face_classes: dict | None, taken_letters=()) -> SectionPlan:
     """Algorithms D and E for the drawing's orthographic ``specs`` (see the module doc)."""
     plan = SectionPlan()
-    shown: frozenset = frozenset()
     orthographic = [s for s in specs if s.cell is not None]
-    for spec in orthographic:
-        decision = algorithm_d(model, core, spec, face_classes, shown=shown)
-        plan.decisions[spec.name] = decision
-        if decision.section:
-            shown |= set(decision.reveals)
+    plan.decisions = _fewest_sections(model, core, orthographic, face_classes)
     sectioned = frozenset(n for n, d in plan.decisions.items() if d.section)
     parents: dict[str, str] = {}
     for spec in orthographic:
@@ -131,6 +126,25 @@ def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
     letters = section_letters(len(plan.sections), taken_letters)
     plan.sections = [_lettered(s, letter) for s, letter in zip(plan.sections, letters)]
     return plan
+
+
+def _fewest_sections(model, core, orthographic, face_classes) -> dict[str, SectionDecision]:
+    """Algorithm D on every view, the sections taken one at a time: the one that reveals
+    most bores not yet shown first (ties in the drawing's order), then D again on the
+    others without them, until none calls for a section: one bore, one section."""
+    shown: frozenset = frozenset()
+    decided: dict[str, SectionDecision] = {}
+    while True:
+        pending = {s.name: algorithm_d(model, core, s, face_classes, shown=shown)
+                   for s in orthographic if s.name not in decided}
+        calling = [n for n, d in pending.items() if d.section]
+        if not calling:
+            decided.update(pending)
+            return {s.name: decided[s.name] for s in orthographic}
+        best = max(calling, key=lambda n: (len(set(pending[n].reveals) - shown),
+                                           -list(pending).index(n)))
+        decided[best] = pending[best]
+        shown |= set(pending[best].reveals)
 
 
 def _carries(view: str, section: str, parents: dict[str, str]) -> bool:

@@ -758,21 +758,24 @@ def mounting_plate(out_dir):
 
 # --------------------------------------------------------------------------- ribbed bracket
 def ribbed_bracket():
-    """L bracket with a triangular stiffening rib in its middle plane and a hole per flange."""
+    """L bracket with a triangular stiffening rib in its middle plane and a counterbored
+    hole per flange."""
     W = 80.0                  # width along x
     D = 70.0                  # base depth along y
     H = 70.0                  # overall height
     t = 10.0                  # flange thickness
     rib_t, rib_leg = 8.0, 30.0
-    d_hole = 10.0
+    d_hole, d_cb, cb_depth = 10.0, 16.0, 4.0
     base = Part.makeBox(W, D, t)
     upright = Part.makeBox(W, t, H, v(0, D - t, 0))
     rib = prism_yz([(D - t - rib_leg, t), (D - t, t), (D - t, t + rib_leg)],
                    W / 2 - rib_t / 2, W / 2 + rib_t / 2)
     body = base.fuse([upright, rib])
     base_hole = Part.makeCylinder(d_hole / 2, t + 2, v(W / 2, 15.0, -1))
+    base_cb = Part.makeCylinder(d_cb / 2, cb_depth + 1, v(W / 2, 15.0, t - cb_depth))
     up_hole = Part.makeCylinder(d_hole / 2, t + 2, v(W / 2, D - t - 1, 55.0), v(0, 1, 0))
-    solid = clean_solid(body.cut(base_hole.fuse(up_hole)))
+    up_cb = Part.makeCylinder(d_cb / 2, cb_depth + 1, v(W / 2, D - t - 1, 55.0), v(0, 1, 0))
+    solid = clean_solid(body.cut(base_hole.fuse([base_cb, up_hole, up_cb])))
     info = {
         "file": "ribbed_bracket.FCStd",
         "object": "ribbed_bracket",
@@ -783,13 +786,16 @@ def ribbed_bracket():
             "An L bracket, 80 wide (x), base flange 70 deep (y) and upright flange 70 high (z), "
             "both 10 thick, the upright at the back (y = 60..70). A triangular rib 8 thick with "
             "30 mm legs sits in the middle plane x = 40 in the inside corner. Each flange has a "
-            "dia 10 hole on the middle plane: the base one vertical at y = 15, the upright one "
+            "dia 10 hole on the middle plane, counterbored dia 16 x 4 deep from the inside "
+            "corner for a screw head: the base one vertical at y = 15, the upright one "
             "horizontal (along y) at z = 55, both clear of the rib. A section on the middle "
-            "plane cuts the rib lengthwise (drawn without hatching by convention) and both holes."
+            "plane cuts the rib lengthwise (drawn without hatching by convention) and both "
+            "holes; it is the one section that shows both counterbores (Algorithm D, ADR 0006)."
         ),
         "key_dimensions": {"width_x": W, "base_depth_y": D, "height_z": H, "flange_thickness": t,
                            "rib_thickness": rib_t, "rib_legs": rib_leg, "rib_plane_x": W / 2,
-                           "hole_dia": d_hole, "base_hole_centre_y": 15.0,
+                           "hole_dia": d_hole, "counterbore_dia": d_cb,
+                           "counterbore_depth": cb_depth, "base_hole_centre_y": 15.0,
                            "upright_hole_centre_z": 55.0},
         "expected": {"rib_plane_x": W / 2},
         "surfaces": {},

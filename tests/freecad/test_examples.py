@@ -439,9 +439,10 @@ def test_ribbed_bracket_has_a_mid_plane_rib_and_a_hole_per_flange(solids):
     for f in rib:
         assert len(f.Edges) == 3 and f.Area == pytest.approx(kd["rib_legs"] ** 2 / 2)
     holes = [f for f in shape.Faces if isinstance(f.Surface, Part.Cylinder)]
-    assert sorted(round(2 * f.Surface.Radius, 6) for f in holes) == [10.0, 10.0]
+    cb = kd["counterbore_dia"]
+    assert sorted(round(2 * f.Surface.Radius, 6) for f in holes) == [10.0, 10.0, cb, cb]
     axes = sorted(direction_key(f.Surface.Axis, signed=False) for f in holes)
-    assert axes == ["Y", "Z"]
+    assert axes == ["Y", "Y", "Z", "Z"]
     for f in holes:
         assert abs(f.Surface.Center.x - xm) < 1e-6
 

@@ -35,7 +35,11 @@ def test_fig_7_3_is_sectioned_on_a_plane_of_its_bores_and_the_plain_examples_are
     decision = algorithm_d(model, core, view_along((1, 0, 0)))
     assert decision.section
     assert decision.plane_point[0] in (pytest.approx(30.0), pytest.approx(70.0))
-    # The ribbed bracket's holes are plain: its views stay exterior.
+    # A block with plain holes keeps its exterior views: here Fig. 6.2's bracket without
+    # its drilled hole's point would; the ribbed bracket's counterbores are seen side-on
+    # from the side, the front and above.
     model, core = example("ribbed_bracket.FCStd")
-    for arrow in ((1, 0, 0), (0, -1, 0), (0, 0, 1)):
-        assert not algorithm_d(model, core, view_along(arrow)).section
+    assert sum(not b.plain for b in bores(model)) == 2
+    side = algorithm_d(model, core, view_along((1, 0, 0)))
+    assert side.section and side.plane_point[0] == pytest.approx(40.0)
+    assert len(side.reveals) == 4                  # both counterbores and their holes

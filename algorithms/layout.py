@@ -37,12 +37,14 @@ class ViewBox:
     """A view to place: its name, its extent in view coordinates at 1:1, and its cell.
 
     ``cell`` (column, row) as in :class:`algorithms.views.ViewSpec`; ``None`` places
-    the view freely.
+    the view freely. ``label_room_mm`` is kept clear under the view for its title
+    ("SECTION A-A"), in sheet mm.
     """
 
     name: str
     bounds: Bounds
     cell: tuple[int, int] | None = None
+    label_room_mm: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -62,9 +64,11 @@ class Layout:
 
 
 def _placed(box: ViewBox, scale: float, origin: tuple[float, float]) -> Bounds:
+    """The sheet area a placed view takes, its title's room under it included."""
     x0, y0, x1, y1 = box.bounds
     ox, oy = origin
-    return (ox + x0 * scale, oy + y0 * scale, ox + x1 * scale, oy + y1 * scale)
+    return (ox + x0 * scale, oy + y0 * scale - box.label_room_mm, ox + x1 * scale,
+            oy + y1 * scale)
 
 
 def _overlaps(a: Bounds, b: Bounds, gap: float = 0.0) -> bool:
@@ -137,7 +141,7 @@ def _place_free(sheet: Sheet, box: ViewBox, scale: float, taken: list[Bounds]):
     """An origin for a freely placed view clear of ``taken`` and the title block."""
     area = _shrink(sheet.drawing_area(), MARGIN_MM)
     x0, y0, x1, y1 = box.bounds
-    width, height = (x1 - x0) * scale, (y1 - y0) * scale
+    width, height = (x1 - x0) * scale, (y1 - y0) * scale + box.label_room_mm
     obstacles = taken + [sheet.title_block()]
     # Candidate lower-left corners: the area's corners, and beside or below each obstacle.
     xs = [area[0], area[2] - width] + [o[2] + VIEW_GAP_MM for o in obstacles] \
@@ -149,7 +153,7 @@ def _place_free(sheet: Sheet, box: ViewBox, scale: float, taken: list[Bounds]):
             rect = (cx, cy, cx + width, cy + height)
             if _inside(rect, area) and not any(_overlaps(rect, o, VIEW_GAP_MM / 2)
                                                for o in obstacles):
-                return (cx - x0 * scale, cy - y0 * scale)
+                return (cx - x0 * scale, cy + box.label_room_mm - y0 * scale)
     return None
 
 

@@ -42,7 +42,11 @@ class DrawingOptions:
     ``view_selection`` "B" (thesis Algorithm B) or "A" (Algorithm A, exact and costly);
     ``auxiliary_views`` lets Algorithm C add auxiliary views (thesis 11.5.1 turns them off);
     ``face_classes`` maps face names to function classes (thesis 4.5: "HardInterface",
-    "Boundary", ...) for the rules that read them.
+    "Boundary", ...) for the rules that read them; ``sections`` lets Algorithm D draw
+    sections (11.5.1's company option); ``section_mode`` is 7.3's "on-line" user (fast
+    evidence, the default) or "off-line" (a full hidden-line run first);
+    ``section_strategy`` asks Algorithm E for one of 7.4's strategies "S1".."S6" where it
+    can be carried out.
     """
 
     projection: str = "first"
@@ -54,6 +58,9 @@ class DrawingOptions:
     view_selection: str = "B"
     auxiliary_views: bool = True
     face_classes: dict | None = None
+    sections: bool = True
+    section_mode: str = "on-line"
+    section_strategy: str | None = None
 
     def __post_init__(self) -> None:
         if self.projection not in ("first", "third"):
@@ -67,6 +74,12 @@ class DrawingOptions:
         if self.view_selection not in ("A", "B"):
             raise ValueError(f"view selection {self.view_selection!r} is unknown: use 'B' "
                              "(Algorithm B, the default) or 'A' (exact, slower)")
+        if self.section_mode not in ("on-line", "off-line"):
+            raise ValueError(f"section mode {self.section_mode!r} is unknown: use 'on-line' "
+                             "(the default) or 'off-line' (7.3)")
+        if self.section_strategy not in (None, "S1", "S2", "S3", "S4", "S5", "S6"):
+            raise ValueError(f"section strategy {self.section_strategy!r} is unknown: use "
+                             "S1 to S6 (thesis 7.4)")
         object.__setattr__(self, "scale", parse_scale(self.scale))
 
     @property

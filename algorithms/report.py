@@ -157,7 +157,8 @@ def _section_lines(section: dict) -> list[str]:
     lines = [f"  {section['label']} ({section['role']}), cutting plane on the "
              f"{section['parent']} view at depth {depths}; hatched at "
              f"{hatching['angle_deg']:g} degrees ({hatching['view_class']}), pitch "
-             f"{hatching['pitch_mm']:g} mm ({hatching['lines']} lines)."]
+             f"{hatching.get('pitch_on_sheet_mm', hatching['pitch_mm']):g} mm on the sheet "
+             f"({hatching['lines']} lines)."]
     if section.get("algorithm_e"):
         lines.append(f"  Algorithm E: {section['algorithm_e']['sentence']}.")
     ribs = [r for r in section.get("ribs", []) if r.get("rib")]

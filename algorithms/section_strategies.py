@@ -116,13 +116,20 @@ def model_class(interfaces: list[Interface]) -> str:
     return "M4" if 2 * visible >= nodes else "M5"
 
 
-def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str]) -> SectionStrategy:
+def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str],
+                asked: str | None = None) -> SectionStrategy:
     """7.4: the strategy of highest utility in Table 7.1's column for the model's class
     that can be carried out; ``infeasible`` names the strategies that cannot, and why
-    (ties go to the lower-numbered, simpler strategy)."""
+    (ties go to the lower-numbered, simpler strategy). ``asked`` is a strategy the user
+    asked for: taken when it can be carried out, else passed over with its reason."""
     cls = model_class(interfaces)
     column = MODEL_CLASSES.index(cls)
     ranked = sorted(TABLE_7_1, key=lambda s: (-TABLE_7_1[s][column], s))
+    if asked is not None:
+        if asked not in TABLE_7_1:
+            raise ValueError(f"section strategy {asked!r} is unknown: use one of "
+                             f"{', '.join(sorted(TABLE_7_1))}")
+        ranked.insert(0, ranked.pop(ranked.index(asked)))
     passed_over = []
     for strategy in ranked:
         why = infeasible.get(strategy) or _NEVER_DRAWN.get(strategy)
@@ -131,8 +138,9 @@ def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str]) -> Sect
         passed_over.append((strategy, why))
     utility = TABLE_7_1[strategy][column]
     hidden = ", ".join(i.name for i in interfaces if not i.clear) or "none"
+    how = "as asked" if strategy == asked else f"utility {utility:g}"
     sentence = (f"Class {cls} ({len(interfaces)} hard interface(s) left to dimension, unclear: "
-                f"{hidden}): {strategy}, {STRATEGIES[strategy]} (utility {utility:g})")
+                f"{hidden}): {strategy}, {STRATEGIES[strategy]} ({how})")
     if passed_over:
         sentence += "; passed over " + "; ".join(f"{s} ({why})" for s, why in passed_over)
     return SectionStrategy(cls, strategy, utility, tuple(interfaces), tuple(passed_over),

@@ -21,6 +21,7 @@ from algorithms.layout import LayoutError, ViewBox, plan_layout
 from algorithms.options import DrawingOptions
 from algorithms.report import ViewDecision, drawing_report
 from algorithms.scales import format_scale
+from algorithms.svg_writer import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
 from algorithms.validation import validate
 from algorithms.view_selection import SelectedView, select_views
 from algorithms.viewing_arrows import (LETTER_HEIGHT_MM, cutting_plane, room_for_arrow,
@@ -37,6 +38,9 @@ from .techdraw_page import (add_centre_lines, add_cutting_planes, add_section_ha
                             add_viewing_arrows, build_page, wait_for_views)
 
 __all__ = ["make_drawing", "build_drawing", "DrawingResult"]
+
+#: Room kept under a titled view for its title, sheet mm.
+LABEL_ROOM_MM = VIEW_LABEL_GAP + VIEW_LABEL_HEIGHT + 1.0
 
 
 @dataclass
@@ -147,8 +151,9 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     selection = select_views(model, core, opts.projection_method, opts.view_selection,
                              opts.auxiliary_views, opts.pictorial, face_classes)
     clock.lap("view_selection")
-    plan = plan_sections(solid, model, core, [v.spec for v in selection.views], face_classes,
-                         [v.letter for v in selection.views if v.letter])
+    plan = plan_sections(solid, model, core, [v.spec for v in selection.views] if opts.sections
+                         else [], face_classes, [v.letter for v in selection.views if v.letter],
+                         opts.section_mode == "on-line", opts.section_strategy)
     warnings += plan.warnings
     sectioned = plan.by_view()
     chosen = {v.spec.name: v for v in selection.views}
@@ -167,7 +172,8 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     projected = {name: v.curves for name, v in views_hlr.items()}
     warnings += [w for v in views_hlr.values() for w in v.warnings]
     clock.lap("project")
-    boxes = [ViewBox(s.name, union_bounds([c.bounds() for c in projected[s.name]]), s.cell)
+    boxes = [ViewBox(s.name, union_bounds([c.bounds() for c in projected[s.name]]), s.cell,
+                     LABEL_ROOM_MM if s.cell is None or s.name in sectioned else 0.0)
              for s in specs]
     try:
         layout = _plan_with_arrows(boxes, chosen, opts, plan.sections)
@@ -236,7 +242,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         if view["name"] in plan.decisions:
             view["section"] = plan.decisions[view["name"]].as_dict()
         if view["name"] in sectioned:
-            view["sectional_view"] = sectioned[view["name"]].as_dict()
+            view["sectional_view"] = sectioned[view["name"]].as_dict(view["scale"])
     return DrawingResult(supermodel, page, drawing, report)
 
 
@@ -366,7 +372,7 @@ def _plan_with_arrows(boxes: list[ViewBox], chosen: dict, opts, sections):
                     [room[section.parent]] + [c.bounds() for c in curves]
                     + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
                        for x, y in letters])
-        return [ViewBox(b.name, room[b.name], b.cell) for b in boxes]
+        return [ViewBox(b.name, room[b.name], b.cell, b.label_room_mm) for b in boxes]
 
     needs_room = any(v.parent for v in chosen.values()) or bool(sections)
     layout = plan_layout(widened(opts.scale or 1.0), opts.sheet, opts.scale)

@@ -93,6 +93,9 @@ def _options(args) -> dict:
         "pictorial": not args.no_pictorial,
         "view_selection": args.views,
         "auxiliary_views": not args.no_auxiliary,
+        "sections": not args.no_sections,
+        "section_mode": "off-line" if args.off_line else "on-line",
+        "section_strategy": args.section_strategy,
     }
 
 
@@ -108,6 +111,14 @@ def _add_drawing_options(parser: argparse.ArgumentParser) -> None:
                         help="view selection: thesis Algorithm B (default) or A (exact, slower)")
     parser.add_argument("--no-auxiliary", action="store_true",
                         help="no auxiliary views (Algorithm C judges the third view only)")
+    parser.add_argument("--no-sections", action="store_true",
+                        help="exterior views only (Algorithm D draws no section)")
+    parser.add_argument("--off-line", action="store_true",
+                        help="Algorithm D as for an off-line user: a full hidden-line run "
+                             "gathers its evidence (thesis 7.3.8)")
+    parser.add_argument("--section-strategy", choices=("S1", "S2", "S3", "S4", "S5", "S6"),
+                        help="ask Algorithm E for a strategy of thesis 7.4 (taken where it "
+                             "can be carried out)")
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -19,7 +19,6 @@ import numpy as np
 
 from algorithms.brep import BRepModel
 from algorithms.drawing import ViewKind
-from algorithms.hidden_lines import HiddenLineCore
 from algorithms.section_strategies import (Interface, SectionStrategy, algorithm_e, interfaces,
                                            offset_step)
 from algorithms.sectioning import (Removal, SectionCut, SectionDecision, algorithm_d,
@@ -63,14 +62,17 @@ class DrawnSection:
                           self.geometry.angle.angle_deg, self.geometry.pitch * scale,
                           self.role)
 
-    def as_dict(self) -> dict:
+    def as_dict(self, scale: float | None = None) -> dict:
+        """The record for report.json; with the view's ``scale``, the pitch on the sheet."""
+        sheet = {} if scale is None else {"pitch_on_sheet_mm": round(self.geometry.pitch * scale,
+                                                                     4)}
         return {"view": self.spec.name, "role": self.role, "letter": self.letter,
                 "label": self.label, "parent": self.parent,
                 "removals": [r.as_dict() for r in self.removals],
                 "hatching": {"angle_deg": self.geometry.angle.angle_deg,
                              "view_class": self.geometry.angle.view_class,
                              "sentence": self.geometry.angle.sentence,
-                             "pitch_mm": round(self.geometry.pitch, 4),
+                             "pitch_mm": round(self.geometry.pitch, 4), **sheet,
                              "lines": len(self.geometry.hatching)},
                 "cut_area_mm2": round(self.geometry.cut_area, 3),
                 "ribs": list(self.geometry.ribs),
@@ -94,11 +96,14 @@ class SectionPlan:
 
 
 def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
-                  face_classes: dict | None, taken_letters=()) -> SectionPlan:
-    """Algorithms D and E for the drawing's orthographic ``specs`` (see the module doc)."""
+                  face_classes: dict | None, taken_letters=(), online: bool = True,
+                  asked: str | None = None) -> SectionPlan:
+    """Algorithms D (``online`` or off-line, 7.3) and E (``asked``: a strategy the user
+    wants where it can be carried out) for the drawing's orthographic ``specs`` (see the
+    module doc)."""
     plan = SectionPlan()
     orthographic = [s for s in specs if s.cell is not None]
-    plan.decisions = _fewest_sections(model, core, orthographic, face_classes)
+    plan.decisions = _fewest_sections(model, core, orthographic, face_classes, online)
     sectioned = frozenset(n for n, d in plan.decisions.items() if d.section)
     parents: dict[str, str] = {}
     for spec in orthographic:
@@ -117,7 +122,7 @@ def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
             continue
         try:
             plan.sections += _sections_for(solid, model, spec, parent, allowed, sectioned,
-                                           decision, face_classes)
+                                           decision, face_classes, asked)
         except SuperModelError as error:
             plan.warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
                                  f"could not be made ({error}): the exterior view is drawn")
@@ -128,14 +133,15 @@ def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
     return plan
 
 
-def _fewest_sections(model, core, orthographic, face_classes) -> dict[str, SectionDecision]:
+def _fewest_sections(model, core, orthographic, face_classes,
+                     online: bool) -> dict[str, SectionDecision]:
     """Algorithm D on every view, the sections taken one at a time: the one that reveals
     most bores not yet shown first (ties in the drawing's order), then D again on the
     others without them, until none calls for a section: one bore, one section."""
     shown: frozenset = frozenset()
     decided: dict[str, SectionDecision] = {}
     while True:
-        pending = {s.name: algorithm_d(model, core, s, face_classes, shown=shown)
+        pending = {s.name: algorithm_d(model, core, s, face_classes, online, shown)
                    for s in orthographic if s.name not in decided}
         calling = [n for n, d in pending.items() if d.section]
         if not calling:
@@ -169,21 +175,20 @@ def _lettered(section: DrawnSection, letter: str) -> DrawnSection:
 
 
 def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
-                  face_classes):
+                  face_classes, asked):
     """The section Algorithm D decided on, and what Algorithm E adds to it."""
     n = np.asarray(spec.direction, dtype=float)
     depth = float(np.dot(decision.plane_point, n))
     removals = (Removal(depth),)
     main_spec = replace(spec, kind=ViewKind.SECTION)
     geometry = section_view(solid, main_spec, removals, scale=1.0)
-    found = interfaces(model, geometry.model, HiddenLineCore(geometry.model), main_spec,
-                       face_classes)
+    found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes)
     hidden = [i for i in found if not i.clear]
     revealed = _extents(model, main_spec, decision.reveals)
     second = max(hidden, key=lambda i: (i.nodes - i.visible, i.depth)) if hidden else None
     infeasible = _infeasible(model, main_spec, hidden, revealed, second, orthographic,
                              sectioned)
-    strategy = algorithm_e(found, infeasible)
+    strategy = algorithm_e(found, infeasible, asked)
     points = np.asarray([v.point for v in model.vertices], dtype=float)
     section = DrawnSection(main_spec, parent.name, "", removals,
                            cutting_profile(main_spec, parent, points, list(removals)),

@@ -44,7 +44,7 @@ class SectionView:
     the hatching fills (cut faces, rib outlines as islands), ``model`` the cut solid's
     neutral model and ``tangent_curves`` its tangent edges, for Algorithm F; ``shape`` the
     kernel's cut solid (a removed section's: its cut faces), for TechDraw where it cannot
-    cut the part itself."""
+    cut the part itself; ``core`` our hidden-line core on the cut solid, for Algorithm E."""
 
     curves: tuple
     hatching: tuple
@@ -56,6 +56,7 @@ class SectionView:
     model: BRepModel | None = None
     tangent_curves: tuple = ()
     shape: Part.Shape | None = None
+    core: HiddenLineCore | None = None
 
 
 def _view_extent(solid: Part.Shape, spec: ViewSpec) -> tuple[np.ndarray, np.ndarray]:
@@ -177,7 +178,8 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
     if not loops:
         raise SuperModelError("the section plane cuts no material: choose a plane through "
                               "the part")
-    projected = HiddenLineCore(model).project(spec, hidden=False)
+    core = HiddenLineCore(model)
+    projected = core.project(spec, hidden=False)
     curves = []
     for curve in tuple(projected.curves) + tuple(junctions):
         wall = _on_segment_of(curve, removals)
@@ -188,7 +190,7 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
     angle = hatch_angle([c for c in curves if isinstance(c, Line)])
     section = SectionView(tuple(curves), (), angle, 0.0, float(area), tuple(ribs),
                           tuple(map(tuple, loops)), model, tuple(projected.tangent_curves),
-                          cut)
+                          cut, core)
     return rehatched(section, scale)
 
 

@@ -103,3 +103,60 @@ def test_fig_7_3_gets_an_offset_section_through_both_groups_of_bores(drawn):
     if not native.isDerivedFrom("TechDraw::DrawViewSection"):
         assert native.Source[0].TypeId == "Part::Feature"
         assert len(native.CosmeticEdges) >= front["hatching"]["lines"]
+
+
+@pytest.mark.parametrize("asked, role", [("S3", "additional"), ("S5", "removed"),
+                                         ("S6", "broken-out")])
+def test_fig_7_3_with_each_strategy_of_algorithm_e(drawn, asked, role):
+    """7.4's other strategies, asked for: an additional section (S3), a removed section
+    (S5: the cut faces alone) or a broken-out section (S6), each on the plane of the
+    interface the first section hides."""
+    _, result = drawn("fig7_3_section_block.FCStd", section_strategy=asked)
+    views, report = _views(result)
+    front = report["Front"]["sectional_view"]
+    assert front["algorithm_e"]["strategy"] == asked
+    page_views = {v.Label: v for v in result.page.Views}
+    if role == "broken-out":
+        assert front["role"] == "broken-out" and len(front["removals"]) == 2
+        assert front["removals"][1]["region"] is not None
+        # The edge of the break is a thin line (ISO 128-20), not an outline.
+        assert any(c.kind is LineKind.THIN for c in views["Front"].curves)
+        native = page_views[views["Front"].label]
+        assert native.Source[0].TypeId == "Part::Feature"
+        return
+    extra = next(v for v in report.values() if v.get("sectional_view", {}).get("role") == role)
+    assert extra["decision"]["algorithm"] == "E"
+    drawing_view = views[extra["name"]]
+    assert drawing_view.kind is ViewKind.SECTION
+    # Titled with its letters, and its scale where the free room made it smaller.
+    letter = extra["sectional_view"]["letter"]
+    assert drawing_view.label.startswith(f"SECTION {letter}-{letter}")
+    assert drawing_view.label == f"SECTION {letter}-{letter}" or "(1:" in drawing_view.label
+    hatch = [c for c in drawing_view.curves if c.kind is LineKind.HATCH]
+    outline = [c for c in drawing_view.curves if c.kind is LineKind.VISIBLE]
+    assert hatch and outline
+    # Two cutting planes on the parent, two letters each.
+    letters = [t.text for t in result.drawing.texts]
+    assert letters.count(extra["sectional_view"]["letter"]) == 2
+    if role == "removed":
+        # Nothing behind the plane: the outline is the cut faces' loops only, and TechDraw
+        # draws those faces, hatched with our lines.
+        native = page_views[drawing_view.label]
+        assert native.Source[0].Shape.ShapeType == "Compound"
+        assert all(f.Surface.__class__.__name__ == "Plane" for f in native.Source[0].Shape.Faces)
+        assert len(native.CosmeticEdges) >= len(hatch)
+
+
+def test_no_sections_when_the_company_allows_none(drawn):
+    _, result = drawn("mounting_plate.FCStd", sections=False)
+    assert all(v.kind is not ViewKind.SECTION for v in result.drawing.views)
+
+
+def test_off_line_algorithm_d_weighs_the_hidden_nodes_first(drawn):
+    _, result = drawn("mounting_plate.FCStd", section_mode="off-line")
+    _, report = _views(result)
+    steps = report["Front"]["section"]["steps"]
+    assert report["Front"]["section"]["mode"] == "off-line" and steps[0].startswith("7.3.8")
+    # G is far below G_max for a plate (its hidden Nodes are few): the steps keep the
+    # exterior view, and 7.2's bore evidence then sections it all the same.
+    assert report["Front"]["kind"] == "section"

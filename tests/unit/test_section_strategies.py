@@ -46,3 +46,13 @@ def test_an_offset_step_separates_the_features_or_says_it_cannot():
     assert offset_step(revealed, [(20, 0, 30, 10)]) == (0, 15.0, True)
     assert offset_step(revealed, [(0, -30, 10, -20)]) == (1, -10.0, False)
     assert offset_step(revealed, [(5, 5, 30, 30)]) is None
+
+
+def test_a_strategy_asked_for_is_taken_when_it_can_be_carried_out():
+    found = [interface("bore", 6, 0)]
+    assert algorithm_e(found, {}, asked="S6").strategy == "S6"
+    # S4 is never drawn (module docstring): asked for, it is passed over with its reason.
+    decision = algorithm_e(found, {}, asked="S4")
+    assert decision.strategy == "S2" and decision.passed_over[0][0] == "S4"
+    with pytest.raises(ValueError, match="unknown"):
+        algorithm_e(found, {}, asked="S9")

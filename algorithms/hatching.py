@@ -127,24 +127,44 @@ def _on_arc(arc: Arc, angle_deg: float) -> bool:
 
 
 def hatch_lines(loops: list[list], angle_deg: float, pitch: float,
-                source: str | None = None) -> list[Line]:
+                source: str | None = None, clear: list[list] = ()) -> list[Line]:
     """Steps 1-19 of 8.5: hatching lines at ``angle_deg`` and ``pitch`` inside closed
     ``loops`` of Lines and Arcs (the outer boundary and any holes). Each hatching line,
     from QMIN + pitch/2 on, is cut by every edge; the cuts, sorted along it, are joined in
-    pairs, so the hatching stops at the outer boundary and leaves the holes clear."""
+    pairs, so the hatching stops at the outer boundary and leaves the holes clear.
+
+    ``clear`` are closed loops whose insides stay clear as well (ribs cut lengthwise,
+    8.3.3). Each is paired on its own and its spans taken away, so a loop that runs along
+    the boundary cannot upset the pairing of the boundary's cuts."""
     along, normal = _normal(angle_deg)
     q_min, q_max = _extent_across(loops, normal)
     lines = []
     for q in np.arange(q_min + pitch / 2, q_max, pitch):          # steps 1, 18, 19
-        cuts = []
-        for edge in (e for loop in loops for e in loop):             # steps 3-14
-            cuts += _cuts(edge, q, along, normal)
-        cuts.sort()                                                  # step 16
-        for first, second in zip(cuts[::2], cuts[1::2]):             # step 17
-            if second - first > 1e-9:
-                lines.append(Line(tuple(q * normal + first * along),
-                                  tuple(q * normal + second * along), LineKind.HATCH, source))
+        spans = _spans(loops, q, along, normal)                     # steps 3-17
+        for loop in clear:
+            spans = _without(spans, _spans([loop], q, along, normal))
+        lines += [Line(tuple(q * normal + first * along), tuple(q * normal + second * along),
+                       LineKind.HATCH, source) for first, second in spans]
     return lines
+
+
+def _spans(loops: list[list], q: float, along: np.ndarray, normal: np.ndarray):
+    """Steps 3-17 for one hatching line: its cuts with every edge, sorted along it and
+    joined in pairs."""
+    cuts = sorted(c for loop in loops for edge in loop for c in _cuts(edge, q, along, normal))
+    return [(a, b) for a, b in zip(cuts[::2], cuts[1::2]) if b - a > 1e-9]
+
+
+def _without(spans: list[tuple[float, float]], taken: list[tuple[float, float]]):
+    """``spans`` less ``taken`` (both sorted, disjoint intervals along one line)."""
+    result = []
+    for start, end in spans:
+        pieces = [(start, end)]
+        for t0, t1 in taken:
+            pieces = [p for a, b in pieces
+                      for p in ((a, min(b, t0)), (max(a, t1), b)) if p[1] - p[0] > 1e-9]
+        result += pieces
+    return result
 
 
 def _cuts(edge, q: float, along: np.ndarray, normal: np.ndarray) -> list[float]:

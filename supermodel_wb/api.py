@@ -205,7 +205,8 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
              tuple(clarified(views_hlr[s.name], _model_of(sectioned.get(s.name), model), s,
                              layout.scales[s.name]))
              + tuple(centres[s.name]) + arrows.get(s.name, ()) + on_parent.get(s.name, ())
-             + (sectioned[s.name].geometry.hatching if s.name in sectioned else ()),
+             + (sectioned[s.name].geometry.junctions + sectioned[s.name].geometry.hatching
+                if s.name in sectioned else ()),
              label=_view_label(chosen[s.name], sectioned.get(s.name), layout.scales[s.name],
                                layout.scale))
         for s, _ in placed

@@ -41,7 +41,10 @@ class SectionView:
 
     ``ribs`` holds the evidence of the putative ribs of 8.3.3 as plain records, the ribs
     cut lengthwise (left unhatched, ``"rib": True``) first; ``loops`` are the closed loops
-    the hatching fills (cut faces, rib outlines as islands), ``model`` the cut solid's
+    the hatching fills (the cut faces'), ``clear`` the ribs' outlines it leaves clear and
+    ``junctions`` the lines parting ribs from hatched material (drawn even where they lie
+    on tangent edges, which Algorithm F leaves out of ``curves``: the hatching needs them);
+    ``model`` the cut solid's
     neutral model and ``tangent_curves`` its tangent edges, for Algorithm F; ``shape`` the
     kernel's cut solid (a removed section's: its cut faces), for TechDraw where it cannot
     cut the part itself; ``core`` our hidden-line core on the cut solid, for Algorithm E."""
@@ -53,6 +56,8 @@ class SectionView:
     cut_area: float
     ribs: tuple = ()
     loops: tuple = ()
+    clear: tuple = ()
+    junctions: tuple = ()
     model: BRepModel | None = None
     tangent_curves: tuple = ()
     shape: Part.Shape | None = None
@@ -165,13 +170,14 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
     cut = cut_away(solid, spec, removals)
     model = model_for_hidden_lines(cut)
     deflection = max(model.mesh_deflection, 1e-3)
-    loops, junctions, ribs, area = [], [], [], 0.0
+    loops, clear, junctions, ribs, area = [], [], [], [], 0.0
     for depth in dict.fromkeys(r.depth for r in removals):
         faces = cut_faces(cut, spec, depth)
         plane_loops = _loops(faces, spec, deflection)
         found = find_ribs(model, spec, depth, plane_loops) if faces else None
         if found is not None:
-            loops += plane_loops + found.outline_loops()
+            loops += plane_loops
+            clear += found.outline_loops()
             junctions += found.junction_lines()
             ribs += found.records()
         area += sum(f.Area for f in faces)
@@ -181,7 +187,7 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
     core = HiddenLineCore(model)
     projected = core.project(spec, hidden=False)
     curves = []
-    for curve in tuple(projected.curves) + tuple(junctions):
+    for curve in projected.curves:
         wall = _on_segment_of(curve, removals)
         if wall == "break":
             curve = replace(curve, kind=LineKind.THIN)
@@ -189,8 +195,8 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
             curves.append(curve)
     angle = hatch_angle([c for c in curves if isinstance(c, Line)])
     section = SectionView(tuple(curves), (), angle, 0.0, float(area), tuple(ribs),
-                          tuple(map(tuple, loops)), model, tuple(projected.tangent_curves),
-                          cut, core)
+                          tuple(map(tuple, loops)), tuple(map(tuple, clear)), tuple(junctions),
+                          model, tuple(projected.tangent_curves), cut, core)
     return rehatched(section, scale)
 
 
@@ -219,5 +225,6 @@ def rehatched(section: SectionView, scale: float, angle: HatchDecision | None = 
     loops = [list(loop) for loop in section.loops]
     if pitch is None:
         pitch = hatch_pitch(hatch_extent(loops, angle.angle_deg), scale)
-    hatching = hatch_lines(loops, angle.angle_deg, pitch, source="section")
+    hatching = hatch_lines(loops, angle.angle_deg, pitch, source="section",
+                           clear=[list(loop) for loop in section.clear])
     return replace(section, hatching=tuple(hatching), angle=angle, pitch=pitch)

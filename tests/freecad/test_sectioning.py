@@ -205,7 +205,7 @@ def test_the_rib_of_the_ribbed_bracket_cut_lengthwise_is_not_hatched(direction):
     def ends(points):
         return frozenset(tuple(np.round(p, 6)) for p in points)
 
-    visible = {ends([c.start, c.end]) for c in section.curves
+    visible = {ends([c.start, c.end]) for c in section.curves + section.junctions
                if isinstance(c, Line) and c.kind is LineKind.VISIBLE}
     assert {ends(corners[[0, 1]]), ends(corners[[1, 2]]), ends(corners[[2, 0]])} <= visible
     assert rib["junction_lines"] == 2 and rib["junction_length"] == pytest.approx(60.0)

@@ -98,3 +98,17 @@ def test_pitch_is_five_per_cent_rounded_to_a_standard_pitch_on_the_sheet():
     assert hatch_pitch(37.0, 1.0) == pytest.approx(2.0)       # 1.85 on the sheet -> 2
     assert hatch_pitch(100.0, 0.5) == pytest.approx(5.0)      # 2.5 on the sheet at 1:2
     assert hatch_pitch(400.0, 0.1) == pytest.approx(20.0)     # 2.0 on the sheet at 1:10
+
+
+def test_a_clear_region_along_the_boundary_is_left_out_without_upsetting_the_rest():
+    # A 20 x 10 section whose left half is a rib cut lengthwise (8.3.3): the rib's outline
+    # runs along three sides of the boundary, so as an island it would pair the cuts
+    # wrongly; taken away on its own it leaves exactly the right half hatched.
+    outline = polygon([(0, 0), (20, 0), (20, 10), (0, 10)])
+    rib = polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
+    pitch = 0.5
+    lines = hatch_lines([outline], 45.0, pitch, clear=[rib])
+    assert lines
+    for line in lines:
+        assert min(line.start[0], line.end[0]) >= 10 - 1e-9, (line.start, line.end)
+    assert sum(l.length() for l in lines) * pitch == pytest.approx(100.0, rel=0.03)

@@ -81,7 +81,7 @@ def test_the_rib_outline_bounds_an_island_of_the_hatching():
     (junction,) = finding.junction_lines()
     assert sorted([junction.start, junction.end]) == [(20.0, 10.0), (40.0, 10.0)]
     pitch = 1.0
-    lines = hatch_lines(cut_loops(model) + finding.outline_loops(), 45.0, pitch)
+    lines = hatch_lines(cut_loops(model), 45.0, pitch, clear=finding.outline_loops())
     for line in lines:
         u, v = np.mean([line.start, line.end], axis=0)
         assert not (20 < u < 40 and 10 < v < 30), (u, v)

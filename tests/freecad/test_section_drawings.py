@@ -160,3 +160,25 @@ def test_off_line_algorithm_d_weighs_the_hidden_nodes_first(drawn):
     # G is far below G_max for a plate (its hidden Nodes are few): the steps keep the
     # exterior view, and 7.2's bore evidence then sections it all the same.
     assert report["Front"]["kind"] == "section"
+
+
+def test_the_ribbed_bracket_is_sectioned_on_its_mid_plane_with_the_rib_unhatched(drawn):
+    """One section shows both counterbores: the side view on x = 40, which cuts the rib
+    lengthwise; the rib's triangle (30 mm legs in the inside corner) is not hatched."""
+    _, result = drawn("ribbed_bracket.FCStd")
+    views, report = _views(result)
+    sectioned = [name for name, v in views.items() if v.kind is ViewKind.SECTION]
+    assert len(sectioned) == 1
+    view = views[sectioned[0]]
+    section = report[view.name]["sectional_view"]
+    assert section["removals"][0]["depth"] == pytest.approx(
+        40.0 * float(np.dot(view.direction, (1.0, 0.0, 0.0))))
+    assert [r["face"] for r in section["ribs"] if r["rib"]]
+    right = np.cross(np.array(view.up), -np.array(view.direction))
+    for line in (c for c in view.curves if c.kind is LineKind.HATCH):
+        u, v = np.mean([line.start, line.end], axis=0)
+        point = u * right + v * np.array(view.up)
+        y, z = point[1], point[2]
+        # Inside the rib: above the base (z > 10), before the upright (y < 60), under the
+        # hypotenuse from (y 30, z 10) to (y 60, z 40).
+        assert not (y < 60 - 1e-6 and z > 10 + 1e-6 and z - 10 < y - 30 - 1e-6), (y, z)

@@ -110,7 +110,9 @@ class SectionCut:
     ``planes`` are (point, normal) pairs in model coordinates, the normal towards the
     viewer of the section (the section view's direction). ``kind`` is "section" (one
     plane), "offset" (7.4 S2: several planes in order along ``profile``), "additional"
-    (S3), "removed" (S5: the cut faces alone) or "broken-out" (S6).
+    (S3), "removed" (S5: the cut faces alone) or "broken-out" (S6). ``ribs`` says that
+    ribs cut lengthwise lie in the cut faces, which a hatch of whole faces would cover
+    (8.3.3): the hatching must then be the drawing's own.
     ``profile`` is the cutting line as seen on the parent view, in model coordinates: its
     ends and its changes of direction.
     """
@@ -123,6 +125,7 @@ class SectionCut:
     hatch_angle_deg: float
     hatch_pitch_mm: float
     kind: str = "section"
+    ribs: bool = False
 
     @property
     def offset(self) -> bool:
@@ -133,7 +136,7 @@ class SectionCut:
                 "planes": [{"point": list(p), "normal": list(n)} for p, n in self.planes],
                 "profile": [list(p) for p in self.profile],
                 "hatch_angle_deg": self.hatch_angle_deg, "hatch_pitch_mm": self.hatch_pitch_mm,
-                "kind": self.kind}
+                "kind": self.kind, "ribs": self.ribs}
 
 
 @dataclass(frozen=True)

@@ -227,9 +227,10 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     solids = {s.spec.name: s.geometry.shape for s in plan.sections
               if s.spec.name in labels and _drawn_from_solid(s, plan)}
     hatching = {s.spec.name: s.geometry.hatching for s in plan.sections}
+    junctions = {s.spec.name: s.geometry.junctions for s in plan.sections}
     supermodel, page = _add_to_document(doc, obj, layout, placed, title, opts, centres,
                                         arrows, labels, decision_report,
-                                        (cuts, solids, planes, hatching))
+                                        (cuts, solids, planes, hatching, junctions))
     clock.lap("techdraw_page")
     clock.total()
     report = drawing_report(obj.Label, _solid_summary(solid, model, validation), drawing,
@@ -250,7 +251,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
 def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, labels,
                      decision_report: str, sections: tuple):
     """The page and the SuperModel object, in one transaction; nothing left on failure."""
-    cuts, section_solids, planes, hatching = sections
+    cuts, section_solids, planes, hatching, junctions = sections
     before = {o.Name for o in doc.Objects}
     doc.openTransaction("Make drawing")
     try:
@@ -280,7 +281,7 @@ def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, lab
         add_centre_lines(views, [spec for spec, _ in placed], centres)
         add_viewing_arrows(views, [spec for spec, _ in placed], arrows)
         add_cutting_planes(views, [spec for spec, _ in placed], cuts, planes)
-        add_section_hatching(views, [spec for spec, _ in placed], hatching)
+        add_section_hatching(views, [spec for spec, _ in placed], cuts, hatching, junctions)
         doc.commitTransaction()
     except Exception:
         doc.abortTransaction()

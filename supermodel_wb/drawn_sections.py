@@ -60,7 +60,7 @@ class DrawnSection:
         planes = tuple((tuple(c * r.depth for c in n), n) for r in self.removals)
         return SectionCut(self.spec.name, self.parent, self.letter, planes, self.profile,
                           self.geometry.angle.angle_deg, self.geometry.pitch * scale,
-                          self.role)
+                          self.role, any(r.get("rib") for r in self.geometry.ribs))
 
     def as_dict(self, scale: float | None = None) -> dict:
         """The record for report.json; with the view's ``scale``, the pitch on the sheet."""

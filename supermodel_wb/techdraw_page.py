@@ -344,7 +344,12 @@ def hatch_cut_surface(view, cut: SectionCut) -> None:
     turns the pattern counter-clockwise to our angle; FreeCAD 0.20 has no such property,
     and its hatch stays at the pattern's 45 degrees. When the pattern cannot be set up
     the cut surfaces get TechDraw's SVG hatch or a plain colour instead, with a warning.
+    A section with ribs cut lengthwise (``cut.ribs``) gets no hatch of TechDraw's, which
+    would cover whole faces, ribs and all: :func:`add_section_hatching` draws ours.
     """
+    if cut.ribs:
+        view.CutSurfaceDisplay = "Hide"
+        return
     try:
         path = os.path.join(FreeCAD.getResourceDir(), _PAT_FILE)
         angle, spacing = pat_pattern(path, SECTION_HATCH_PATTERN)
@@ -354,6 +359,7 @@ def hatch_cut_surface(view, cut: SectionCut) -> None:
         view.HatchScale = cut.hatch_pitch_mm / spacing
         if "HatchRotation" in view.PropertiesList:
             view.HatchRotation = cut.hatch_angle_deg - angle
+        _black_hatch(view)
     except (OSError, LookupError, ValueError, TypeError, AttributeError, ArithmeticError,
             RuntimeError) as error:
         shown = view.getEnumerationsOfProperty("CutSurfaceDisplay")
@@ -362,6 +368,13 @@ def hatch_cut_surface(view, cut: SectionCut) -> None:
             f"SuperModel: section {cut.letter}-{cut.letter} is shown as "
             f"{view.CutSurfaceDisplay}, not hatched at {cut.hatch_angle_deg:g} degrees and "
             f"{cut.hatch_pitch_mm:g} mm: {error}\n")
+
+
+def _black_hatch(view) -> None:
+    """In the GUI, hatch lines in black (TechDraw's default colour for them is green)."""
+    provider = view.ViewObject if FreeCAD.GuiUp else None
+    if provider is not None and "GeomHatchColor" in provider.PropertiesList:
+        provider.GeomHatchColor = (0.0, 0.0, 0.0)
 
 
 def add_centre_lines(views: dict, specs: list[ViewSpec],
@@ -410,14 +423,18 @@ def add_cutting_planes(views: dict, specs: list[ViewSpec], sections: dict[str, S
     _cosmetic_lines(views, specs, solid, _CONTINUOUS_STYLE, _VISIBLE_WEIGHT_MM)
 
 
-def add_section_hatching(views: dict, specs: list[ViewSpec],
-                         hatching: dict[str, tuple]) -> None:
-    """Our hatching (8.5, view coordinates) as thin cosmetic lines on the sections TechDraw
-    draws from our cut solid, which it does not hatch; a DrawViewSection hatches its own
-    cut surfaces. Same conditions as :func:`add_centre_lines`."""
-    lines = {name: list(lines) for name, lines in hatching.items()
-             if name in views and not views[name].isDerivedFrom("TechDraw::DrawViewSection")}
-    _cosmetic_lines(views, specs, lines, _CONTINUOUS_STYLE, _THIN_WEIGHT_MM)
+def add_section_hatching(views: dict, specs: list[ViewSpec], sections: dict[str, SectionCut],
+                         hatching: dict[str, tuple], junctions: dict[str, tuple]) -> None:
+    """Our hatching (8.5, thin) and rib junction lines (8.3.3, wide), view coordinates, as
+    cosmetic lines on the sections TechDraw does not hatch itself: those drawn from our
+    cut solid, and those with ribs cut lengthwise (:func:`hatch_cut_surface`). Same
+    conditions as :func:`add_centre_lines`."""
+    ours = [name for name, cut in sections.items() if name in views and
+            (cut.ribs or not views[name].isDerivedFrom("TechDraw::DrawViewSection"))]
+    _cosmetic_lines(views, specs, {n: list(hatching.get(n, ())) for n in ours},
+                    _CONTINUOUS_STYLE, _THIN_WEIGHT_MM)
+    _cosmetic_lines(views, specs, {n: list(junctions.get(n, ())) for n in ours},
+                    _CONTINUOUS_STYLE, _VISIBLE_WEIGHT_MM)
 
 
 def _segments(curve) -> list[Line]:

@@ -182,3 +182,10 @@ def test_the_ribbed_bracket_is_sectioned_on_its_mid_plane_with_the_rib_unhatched
         # Inside the rib: above the base (z > 10), before the upright (y < 60), under the
         # hypotenuse from (y 30, z 10) to (y 60, z 40).
         assert not (y < 60 - 1e-6 and z > 10 + 1e-6 and z - 10 < y - 30 - 1e-6), (y, z)
+    # TechDraw would hatch the whole cut face, rib and all: the section stays TechDraw's
+    # own, with our hatching and the rib's junction lines as cosmetic lines.
+    native = next(v for v in result.page.Views if v.Label == view.label)
+    assert native.isDerivedFrom("TechDraw::DrawViewSection")
+    assert native.CutSurfaceDisplay == "Hide"
+    hatch = [c for c in view.curves if c.kind is LineKind.HATCH]
+    assert len(native.CosmeticEdges) >= len(hatch) + 2

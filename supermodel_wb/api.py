@@ -219,7 +219,9 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
 
     decisions = {s.name: _view_decision(chosen[s.name]) for s, _ in placed}
     decision_report = json.dumps({
-        "views": [{"name": s.name, "decision": decisions[s.name].as_dict()} for s, _ in placed],
+        "views": [dict({"name": s.name, "decision": decisions[s.name].as_dict()},
+                       **_section_records(plan, s.name, layout.scales[s.name]))
+                  for s, _ in placed],
         "view_selection": selection.evidence})
     labels = {v.name: v.label for v in views}
     cuts = {s.spec.name: s.cut(layout.scales[s.spec.name]) for s in plan.sections
@@ -241,10 +243,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     report["history_note"] = history_note(obj)
     for view in report["views"]:
         view["hlr"] = views_hlr[view["name"]].record
-        if view["name"] in plan.decisions:
-            view["section"] = plan.decisions[view["name"]].as_dict()
-        if view["name"] in sectioned:
-            view["sectional_view"] = sectioned[view["name"]].as_dict(view["scale"])
+        view.update(_section_records(plan, view["name"], view["scale"]))
     return DrawingResult(supermodel, page, drawing, report)
 
 
@@ -300,6 +299,17 @@ def _view_label(selected, section: DrawnSection | None, scale: float,
     if scale == sheet_scale:
         return section.label if section else selected.letter
     return f"{name} ({format_scale(scale)})"
+
+
+def _section_records(plan, name: str, scale: float) -> dict:
+    """A view's Algorithm D decision ("section") and, drawn in section, what was drawn
+    and Algorithm E's decision ("sectional_view"), for report.json and the panel."""
+    records = {}
+    if name in plan.decisions:
+        records["section"] = plan.decisions[name].as_dict()
+    if name in plan.by_view():
+        records["sectional_view"] = plan.by_view()[name].as_dict(scale)
+    return records
 
 
 def _section_decision(section: DrawnSection) -> dict:

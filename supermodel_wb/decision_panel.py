@@ -32,6 +32,23 @@ def _evidence_items(parent: QtGui.QTreeWidgetItem, evidence) -> None:
             _evidence_items(item, value)
 
 
+def _section_items(item: QtGui.QTreeWidgetItem, view: dict) -> None:
+    """Algorithm D's verdict on the view and, drawn in section, Algorithm E's and the
+    hatching's, each with its evidence."""
+    section = view.get("section")
+    if section:
+        verdict = "section" if section["section"] else "exterior view"
+        d_item = QtGui.QTreeWidgetItem(item, [f"Algorithm D ({section['mode']})",
+                                              f"{verdict}: {section['steps'][-1]}"])
+        _evidence_items(d_item, {"steps": section["steps"], **section["evidence"]})
+    drawn = view.get("sectional_view")
+    if drawn and drawn.get("algorithm_e"):
+        e_item = QtGui.QTreeWidgetItem(item, ["Algorithm E", drawn["algorithm_e"]["sentence"]])
+        _evidence_items(e_item, drawn["algorithm_e"])
+    if drawn:
+        QtGui.QTreeWidgetItem(item, ["hatching", drawn["hatching"]["sentence"]])
+
+
 def _text(value) -> str:
     if isinstance(value, float):
         return f"{value:.4g}"
@@ -61,6 +78,7 @@ class DecisionPanel:
                     QtGui.QTreeWidgetItem(item, [key.replace("_", " "), str(decision[key])])
             evidence = QtGui.QTreeWidgetItem(item, ["evidence", ""])
             _evidence_items(evidence, decision.get("evidence", {}))
+            _section_items(item, view)
             item.setExpanded(True)
         for rejected in report.get("view_selection", {}).get("rejected", []):
             QtGui.QTreeWidgetItem(self.tree, [f"not drawn: {rejected['arrow']}",

@@ -94,7 +94,13 @@ def decision_panel():
     rows = [tree.topLevelItem(i).text(0) for i in range(tree.topLevelItemCount())]
     if "Front" not in rows:
         raise AssertionError(f"no Front view among the panel's rows {rows}")
-    return {"rows": rows, "front": tree.topLevelItem(rows.index("Front")).text(1)}
+    front = tree.topLevelItem(rows.index("Front"))
+    children = [front.child(i).text(0) for i in range(front.childCount())]
+    # The plate's front view is drawn in section: Algorithms D and E say why.
+    for wanted in ("Algorithm D (on-line)", "Algorithm E", "hatching"):
+        if wanted not in children:
+            raise AssertionError(f"the Front row has no {wanted!r} among {children}")
+    return {"rows": rows, "front": front.text(1), "front_children": children}
 
 
 def undo():

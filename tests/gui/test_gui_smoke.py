@@ -26,6 +26,11 @@ def test_command_makes_a_page_with_views(gui_run):
     assert any(pages.values()), pages
 
 
+def test_the_decision_panel_says_why_the_front_view_is_a_section(gui_run):
+    detail = step_of(gui_run, "decision panel")["detail"]
+    assert {"Algorithm D (on-line)", "Algorithm E", "hatching"} <= set(detail["front_children"])
+
+
 def test_undo_removes_the_drawing_and_redo_restores_it(gui_run):
     step_of(gui_run, "undo")
     step_of(gui_run, "redo")

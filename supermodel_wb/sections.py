@@ -90,14 +90,17 @@ def _removal_prism(solid: Part.Shape, spec: ViewSpec, removal: Removal) -> Part.
 
 
 def cut_away(solid: Part.Shape, spec: ViewSpec, removals) -> Part.Shape:
-    """What is left of ``solid`` when ``removals`` are taken away (its largest solid)."""
+    """What is left of ``solid`` when ``removals`` are taken away: a solid, or a compound
+    solid of the pieces the cut parts it into."""
     prisms = [_removal_prism(solid, spec, r) for r in removals]
     tool = prisms[0].fuse(prisms[1:]) if len(prisms) > 1 else prisms[0]
     remaining = solid.cut(tool)
     if remaining.isNull() or not remaining.Solids:
         raise SuperModelError("the section plane leaves nothing of the part behind it: "
                               "choose a plane that passes through the part")
-    return max(remaining.Solids, key=lambda s: s.Volume)
+    # The cut may part the material behind the planes into pieces; all of them are drawn.
+    pieces = remaining.Solids
+    return pieces[0] if len(pieces) == 1 else Part.CompSolid(pieces)
 
 
 def cut_faces(cut: Part.Shape, spec: ViewSpec, depth: float, tolerance: float = 1e-6) -> list:

@@ -220,3 +220,24 @@ def test_the_fig_7_3_block_has_no_rib():
     failed = [(record["tests"]["a"]["surface"], record["failed"]) for record in section.ribs]
     assert [f for surface, f in failed if surface == "plane"] == [["b", "c"]]
     assert all("a" in f for surface, f in failed if surface != "plane")
+
+
+def test_a_cut_that_parts_the_material_behind_the_plane_keeps_every_piece():
+    """A fork seen from the front, cut behind its slot's mouth: both prongs are drawn and
+    hatched, not only the larger."""
+    import FreeCAD
+    import Part
+
+    from supermodel_wb.sections import section_view
+
+    fork = Part.makeBox(100, 60, 20).cut(Part.makeBox(40, 41, 22, FreeCAD.Vector(30, 20, -1)))
+    spec = view_along((0, -1, 0))
+    section = section_view(fork, spec, [Removal(-30.0)], scale=1.0)
+    assert len(section.shape.Solids) == 2
+    assert section.cut_area == pytest.approx(2 * 30 * 20)
+    hatched = sum(l.length() for l in section.hatching) * section.pitch
+    assert hatched == pytest.approx(section.cut_area, rel=0.05)
+    right, up = np.array(spec.right), np.array(spec.up)
+    xs = [float(np.mean([l.start, l.end], axis=0) @ [right[0], up[0]])
+          for l in section.hatching]
+    assert min(xs) < 30 and max(xs) > 70           # on both prongs, either side of the slot

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .brep import BRepModel, SurfaceKind
-from .sectioning import Bore, bores
+from .sectioning import Bore, bores, twins_shown
 from .views import ViewSpec
 
 __all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
@@ -194,15 +194,19 @@ def _same_surface(a, b) -> bool:
 
 
 def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
-               face_classes: dict | None) -> list[Interface]:
+               face_classes: dict | None, revealed: tuple[str, ...] = ()) -> list[Interface]:
     """7.4's "other normal hard interfaces" of the cut model ``cut`` seen along ``spec``:
     with face classes, the features of ``cut`` on a surface of a Hard Interface face of
     ``model`` (normal planes turned to the view, bores seen side-on); without, the bores
     seen side-on with a profile. A bore the plane cut through is no longer whole, so it
-    is revealed and not counted; bores in front of the plane are gone with the material."""
+    is revealed and not counted, and so is a bore of the same shape as one of those
+    (``revealed``: their faces in ``model``), dimensioned through its twin; bores in front
+    of the plane are gone with the material."""
     d = np.asarray(spec.direction, dtype=float)
     hard = [model.face(f) for f, c in (face_classes or {}).items() if c == "HardInterface"]
+    twins = twins_shown(bores(model), revealed)
     side_on = [b for b in bores(cut) if abs(float(np.dot(b.axis, d))) < 1e-6
+               and b.shape not in twins
                and (not b.plain if not face_classes else
                     any(_same_surface(h, cut.face(b.faces[0])) for h in hard))]
     span = float(np.ptp(np.concatenate([e.points for e in cut.edges]) @ d))

@@ -34,7 +34,7 @@ from .surface_functions import DEFAULT_CLASS, precedence
 from .view_selection import normal_planes, relative_distances, whole_surfaces
 from .views import ViewSpec
 
-__all__ = ["Bore", "bores", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
+__all__ = ["Bore", "bores", "twins_shown", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
            "SectionPlane", "algorithm_d", "section_parent", "cutting_profile",
            "section_letters", "section_break_even",
            "section_planes", "choose_plane", "CLASS_WEIGHTS",
@@ -302,11 +302,20 @@ class Bore:
     faces: tuple[str, ...]
     plain: bool
     profile: str
+    #: The bore's shape whatever its place: its surfaces' kinds, radii and lengths along
+    #: the axis, in order along it. Bores of one pattern (4 x the same counterbore) share it.
+    shape: tuple = ()
 
     def as_dict(self) -> dict:
         return {"axis": [round(c, 6) for c in self.axis],
                 "point": [round(c, 6) for c in self.point], "faces": list(self.faces),
                 "plain": self.plain, "profile": self.profile}
+
+
+def twins_shown(found: list[Bore], shown) -> set[tuple]:
+    """The shapes of the bores whose faces are all in ``shown``: a bore of one of these
+    shapes is dimensioned through its twin (a pattern is dimensioned once, "4 x ...")."""
+    return {b.shape for b in found if set(b.faces) <= set(shown)}
 
 
 def bores(model: BRepModel) -> list[Bore]:
@@ -337,7 +346,19 @@ def _bore(model: BRepModel, axis: np.ndarray, foot: np.ndarray, faces: list) -> 
     else:
         profile = _plain_ends(model, axis, ids, neighbours)
     return Bore(tuple(map(float, axis)), tuple(map(float, foot)), tuple(sorted(ids)),
-                profile == "plain", profile)
+                profile == "plain", profile, _bore_shape(model, axis, faces))
+
+
+def _bore_shape(model: BRepModel, axis: np.ndarray, faces: list) -> tuple:
+    """:attr:`Bore.shape`: per surface (kind, radius, semi-angle, length along the axis),
+    in order along the axis, to 1e-3 mm."""
+    rows = []
+    for face in faces:
+        along = np.concatenate([model.edge(e).points for e in face.edge_ids()]) @ axis
+        rows.append((float(along.min()), face.kind.value, round(face.surface.radius, 3),
+                     round(face.surface.semi_angle, 4), round(float(np.ptp(along)), 3)))
+    rows.sort()
+    return tuple(row[1:] for row in rows)
 
 
 def _plain_ends(model: BRepModel, axis: np.ndarray, ids: set, neighbours: set) -> str:
@@ -357,9 +378,11 @@ def _dimensioned_surfaces(model: BRepModel, d: np.ndarray, towards: list[str],
                           shown: frozenset):
     """7.2's P2 and P5 range over the surfaces this view dimensions: the normal surfaces
     turned to it, and the surfaces of the bores it sees side-on that are not plain and
-    not already shown in section (``shown``)."""
-    side_on = [b for b in bores(model) if abs(float(np.dot(b.axis, d))) < 1e-6
-               and not b.plain and not set(b.faces) <= shown]
+    not already shown in section (``shown``), themselves or by a twin."""
+    found = bores(model)
+    twins = twins_shown(found, shown)
+    side_on = [b for b in found if abs(float(np.dot(b.axis, d))) < 1e-6
+               and not b.plain and b.shape not in twins]
     return [(f, None) for f in towards] + [(f, b) for b in side_on for f in b.faces], side_on
 
 

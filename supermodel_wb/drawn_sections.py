@@ -182,7 +182,8 @@ def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
     removals = (Removal(depth),)
     main_spec = replace(spec, kind=ViewKind.SECTION)
     geometry = section_view(solid, main_spec, removals, scale=1.0)
-    found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes)
+    found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes,
+                       decision.reveals)
     hidden = [i for i in found if not i.clear]
     revealed = _extents(model, main_spec, decision.reveals)
     second = max(hidden, key=lambda i: (i.nodes - i.visible, i.depth)) if hidden else None

@@ -189,3 +189,22 @@ def test_the_ribbed_bracket_is_sectioned_on_its_mid_plane_with_the_rib_unhatched
     assert native.CutSurfaceDisplay == "Hide"
     hatch = [c for c in view.curves if c.kind is LineKind.HATCH]
     assert len(native.CosmeticEdges) >= len(hatch) + 2
+
+
+def test_a_pattern_of_counterbores_is_sectioned_once(doc):
+    """Two like counterbored holes, one behind the other as the front view sees them: the
+    section through the front one shows the other's shape too (ISO 129-1 dimensions a
+    pattern once, "2 x ..."), so Algorithm E finds nothing left hidden (class M1)."""
+    import Part
+
+    plate = Part.makeBox(120, 80, 15)
+    for y in (20.0, 60.0):
+        plate = plate.cut(Part.makeCylinder(5, 17, FreeCAD.Vector(60, y, -1)))
+        plate = plate.cut(Part.makeCylinder(8, 7, FreeCAD.Vector(60, y, 9)))
+    feature = doc.addObject("Part::Feature", "Pattern")
+    feature.Shape = plate.removeSplitter()
+    doc.recompute()
+    result = supermodel_wb.build_drawing(doc, feature)
+    sections = [v for v in result.report["views"] if v.get("sectional_view")]
+    assert len(sections) == 1, [v["name"] for v in sections]
+    assert sections[0]["sectional_view"]["algorithm_e"]["model_class"] == "M1"

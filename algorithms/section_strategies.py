@@ -194,14 +194,17 @@ def _same_surface(a, b) -> bool:
 
 
 def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
-               face_classes: dict | None, revealed: tuple[str, ...] = ()) -> list[Interface]:
+               face_classes: dict | None, revealed: tuple[str, ...] = (),
+               plane_depth: float | None = None) -> list[Interface]:
     """7.4's "other normal hard interfaces" of the cut model ``cut`` seen along ``spec``:
     with face classes, the features of ``cut`` on a surface of a Hard Interface face of
     ``model`` (normal planes turned to the view, bores seen side-on); without, the bores
     seen side-on with a profile. A bore the plane cut through is no longer whole, so it
     is revealed and not counted, and so is a bore of the same shape as one of those
-    (``revealed``: their faces in ``model``), dimensioned through its twin; bores in front
-    of the plane are gone with the material."""
+    (``revealed``: their faces in ``model``), dimensioned through its twin. Bores in front
+    of the plane at ``plane_depth`` are gone with the material: hidden in the exterior
+    view and cut away in the section, they are shown nowhere, so they count as unclear
+    (none of their Nodes visible), one per shape and unless a twin is left behind."""
     d = np.asarray(spec.direction, dtype=float)
     hard = [model.face(f) for f, c in (face_classes or {}).items() if c == "HardInterface"]
     twins = twins_shown(bores(model), revealed)
@@ -226,6 +229,30 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
         visible = int((~cut_core.hidden_points(spec, points, tuple(faces))).sum())
         found.append(Interface("+".join(faces), tuple(faces), len(points), visible, depth,
                                _extent(cut, spec, faces)))
+    if plane_depth is not None and not face_classes:
+        found += _cut_away(model, spec, plane_depth, twins | {b.shape for b in side_on})
+    return found
+
+
+def _cut_away(model: BRepModel, spec: ViewSpec, plane_depth: float, shown: set) -> list:
+    """The profiled bores seen side-on in front of the plane, as unclear interfaces: one
+    group of meeting bores per shape not in ``shown``."""
+    d = np.asarray(spec.direction, dtype=float)
+    span = float(np.ptp(np.concatenate([e.points for e in model.edges]) @ d))
+    ahead = [b for b in bores(model) if abs(float(np.dot(b.axis, d))) < 1e-6 and not b.plain
+             and float(np.dot(b.point, d)) > plane_depth + 1e-6 * max(span, 1.0)
+             and b.shape not in shown]
+    found, seen = [], set()
+    for group in _meeting_groups(model, ahead):
+        shapes = tuple(sorted(b.shape for b in group))
+        if shapes in seen:
+            continue
+        seen.add(shapes)
+        faces = [f for b in group for f in b.faces]
+        depth = float(np.dot(max(group, key=lambda b: len(b.faces)).point, d))
+        found.append(Interface("+".join(faces), tuple(faces),
+                               len(model.nodes_and_centres(faces)), 0, depth,
+                               _extent(model, spec, faces)))
     return found
 
 

@@ -428,15 +428,27 @@ def hidden_bores_step(model: BRepModel, core, spec: ViewSpec, classes: dict,
         return _with(exterior, steps, evidence)
     hidden = {r["face"]: r["weight"] for r in rows if r["role"] == "bore" and not r["clear"]}
     candidates = section_planes(model, d)
-    chosen = max(candidates, key=lambda c: (sum(hidden.get(f, 0) for f in c.holes),
+    chosen = max(candidates, key=lambda c: (_revealed_weight(c, side_on, hidden),
                                              "symmetry plane" in c.kinds, c.depth))
     steps.append(f"7.3.5: the model is cut by a plane normal to the view through the axes of "
-                 f"{', '.join(chosen.holes)} ({' and '.join(chosen.kinds)}), which carries "
-                 f"the most weight of the hidden bores, the nearest the viewer of equals")
+                 f"{', '.join(chosen.holes)} ({' and '.join(chosen.kinds)}), which reveals "
+                 f"the most weight of hidden bores of distinct shapes, the nearest the viewer "
+                 f"of equals")
     point = tuple(map(float, d * chosen.depth))
     return SectionDecision(spec.name, True, exterior.mode, exterior.surface, point,
                            tuple(map(float, d)), tuple(steps), evidence, tuple(candidates),
                            chosen.holes)
+
+
+def _revealed_weight(plane: SectionPlane, side_on: list[Bore], hidden: dict) -> int:
+    """The class weight of the hidden bores ``plane`` passes through, a shape counted once:
+    twins of a pattern are dimensioned through one of them."""
+    shapes: dict[tuple, int] = {}
+    for bore in side_on:
+        weight = sum(hidden.get(f, 0) for f in bore.faces)
+        if weight and set(bore.faces) <= set(plane.holes):
+            shapes[bore.shape] = max(shapes.get(bore.shape, 0), weight)
+    return sum(shapes.values())
 
 
 def _with(decision: SectionDecision, steps: list[str], evidence: dict) -> SectionDecision:

@@ -183,7 +183,7 @@ def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
     main_spec = replace(spec, kind=ViewKind.SECTION)
     geometry = section_view(solid, main_spec, removals, scale=1.0)
     found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes,
-                       decision.reveals)
+                       decision.reveals, depth)
     hidden = [i for i in found if not i.clear]
     revealed = _extents(model, main_spec, decision.reveals)
     second = max(hidden, key=lambda i: (i.nodes - i.visible, i.depth)) if hidden else None
@@ -242,11 +242,8 @@ def _infeasible(model, spec, hidden: list[Interface], revealed, second, orthogra
     if not hidden:
         return {s: "no hard interface is left hidden" for s in ("S2", "S3", "S5", "S6")}
     why = {}
-    depths = {round(i.depth, 6) for i in hidden}
     if not revealed:
         why["S2"] = "the first plane cuts no bore: there is nothing to step from"
-    elif len(depths) > 1:
-        why["S2"] = "the hidden interfaces lie at more than one depth: one step cannot reach them"
     else:
         step = offset_step(revealed, [second.extent])
         if step is None:

@@ -32,7 +32,10 @@ from .adapter import model_for_hidden_lines
 from .errors import SuperModelError
 
 __all__ = ["SectionView", "cut_away", "cut_faces", "section_view", "removed_section",
-           "rehatched"]
+           "rehatched", "FUZZY_MM"]
+
+#: The fuzzy value (mm) of the boolean tried when the exact one leaves the part whole.
+FUZZY_MM = 1e-5
 
 
 @dataclass(frozen=True)
@@ -95,15 +98,28 @@ def cut_away(solid: Part.Shape, spec: ViewSpec, removals) -> Part.Shape:
     prisms = [_removal_prism(solid, spec, r) for r in removals]
     tool = prisms[0].fuse(prisms[1:]) if len(prisms) > 1 else prisms[0]
     remaining = solid.cut(tool)
+    if _left_whole(solid, remaining):
+        # OCCT's boolean sometimes leaves an imported part whole (faces that meet within
+        # their tolerance, not exactly); a fuzzy boolean cuts it.
+        remaining = solid.cut(tool, max(FUZZY_MM, 10 * solid.getTolerance(1)))
     if remaining.isNull() or not remaining.Solids:
         raise SuperModelError("the section plane leaves nothing of the part behind it: "
                               "choose a plane that passes through the part")
+    if _left_whole(solid, remaining):
+        raise SuperModelError("the kernel's boolean left the part whole on this cutting plane "
+                              "(OCCT could not cut its surfaces there, even fuzzily): a plane "
+                              "elsewhere may cut")
     # The cut may part the material behind the planes into pieces; all of them are drawn.
     pieces = remaining.Solids
     return pieces[0] if len(pieces) == 1 else Part.CompSolid(pieces)
 
 
-def cut_faces(cut: Part.Shape, spec: ViewSpec, depth: float, tolerance: float = 1e-6) -> list:
+def _left_whole(solid: Part.Shape, remaining: Part.Shape) -> bool:
+    return not remaining.isNull() and bool(remaining.Solids) \
+        and remaining.Volume >= solid.Volume * (1 - 1e-7)
+
+
+def cut_faces(cut: Part.Shape, spec: ViewSpec, depth: float, tolerance: float = 1e-4) -> list:
     """The faces of the cut solid that lie on the cutting plane at ``depth``."""
     n = np.asarray(spec.direction, dtype=float)
     found = []

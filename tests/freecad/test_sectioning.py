@@ -241,3 +241,30 @@ def test_a_cut_that_parts_the_material_behind_the_plane_keeps_every_piece():
     xs = [float(np.mean([l.start, l.end], axis=0) @ [right[0], up[0]])
           for l in section.hatching]
     assert min(xs) < 30 and max(xs) > 70           # on both prongs, either side of the slot
+
+
+def test_a_part_the_exact_boolean_leaves_whole_is_cut_fuzzily():
+    """nist_ctc_02 (a STEP housing): OCCT's exact boolean with the removal prism on its
+    bearing bores' plane keeps the whole part; the fuzzy one cuts it."""
+    import os
+
+    from supermodel_wb.loaders import load_part
+    from supermodel_wb.objects import largest_solid
+    from supermodel_wb.sections import section_view
+
+    from .conftest import CORPUS
+
+    path = os.path.join(CORPUS, "nist", "nist_ctc_02_asme1_ap242-e2.stp")
+    if not os.path.isfile(path):
+        pytest.skip("the shared corpus is not here")
+    import FreeCAD
+
+    loaded = load_part(path)
+    try:
+        solid = largest_solid(loaded.obj.Shape)[0].copy()
+    finally:
+        FreeCAD.closeDocument(loaded.doc.Name)
+    spec = view_along((0, 0, -1))
+    section = section_view(solid, spec, [Removal(185.0)], scale=0.1)
+    assert section.shape.Volume < 0.6 * solid.Volume
+    assert section.cut_area > 5e4 and section.hatching

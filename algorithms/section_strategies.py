@@ -16,7 +16,8 @@ The thesis never built Algorithm E, and leaves two things open, read here as fol
   when none has one, the bores seen side-on with a profile (``sectioning.bores``) stand in,
   being where fits and screw seats are.
 - One interface is one feature: the faces of a bore, and bores that meet (a cross hole
-  into a bore), count once, as a draughtsman sees one passage.
+  into a bore), count once, as a draughtsman sees one passage; and a pattern of like
+  features (same shape) counts once, as it is dimensioned once.
 
 S4, the revolved section, is never drawn: it turns the cut of a plane square to the view
 through 90 degrees onto the view itself, but every plane Algorithm D and E choose among is
@@ -217,7 +218,7 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
     # plane's just in front of it (7.3.5), as cutting on a face leaves no cut face.
     features = [([f for b in g for f in b.faces],
                  float(np.dot(max(g, key=lambda b: len(b.faces)).point, d)))
-                for g in _meeting_groups(cut, side_on)]
+                for g in _one_per_shape(_meeting_groups(cut, side_on))]
     if face_classes:
         features += [([f.id], float(np.dot(f.normal_point, d)) + 1e-3 * span)
                      for f in cut.faces if f.kind is SurfaceKind.PLANE
@@ -234,20 +235,34 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
     return found
 
 
+def _one_per_shape(groups: list[list[Bore]]) -> list[list[Bore]]:
+    """One group of each shape: a pattern of like bores is one interface (dimensioned
+    once, "n x ...")."""
+    kept: dict[tuple, list[Bore]] = {}
+    for group in groups:
+        kept.setdefault(tuple(sorted(b.shape for b in group)), group)
+    return list(kept.values())
+
+
+def _largest_radius(model: BRepModel, bore: Bore) -> float:
+    """The bore's largest radius, by its edges' distance from the axis."""
+    axis, point = np.asarray(bore.axis), np.asarray(bore.point)
+    points = np.concatenate([model.edge(e).points for f in bore.faces
+                             for e in model.face(f).edge_ids()]) - point
+    return float(np.linalg.norm(points - np.outer(points @ axis, axis), axis=1).max())
+
+
 def _cut_away(model: BRepModel, spec: ViewSpec, plane_depth: float, shown: set) -> list:
-    """The profiled bores seen side-on in front of the plane, as unclear interfaces: one
-    group of meeting bores per shape not in ``shown``."""
+    """The profiled bores seen side-on wholly in front of the plane, as unclear
+    interfaces: one group of meeting bores per shape not in ``shown``."""
     d = np.asarray(spec.direction, dtype=float)
     span = float(np.ptp(np.concatenate([e.points for e in model.edges]) @ d))
+    # A bore the plane passes through, off its axis, is cut open: not wholly in front.
     ahead = [b for b in bores(model) if abs(float(np.dot(b.axis, d))) < 1e-6 and not b.plain
-             and float(np.dot(b.point, d)) > plane_depth + 1e-6 * max(span, 1.0)
-             and b.shape not in shown]
-    found, seen = [], set()
-    for group in _meeting_groups(model, ahead):
-        shapes = tuple(sorted(b.shape for b in group))
-        if shapes in seen:
-            continue
-        seen.add(shapes)
+             and float(np.dot(b.point, d)) > plane_depth + _largest_radius(model, b)
+             + 1e-6 * max(span, 1.0) and b.shape not in shown]
+    found = []
+    for group in _one_per_shape(_meeting_groups(model, ahead)):
         faces = [f for b in group for f in b.faces]
         depth = float(np.dot(max(group, key=lambda b: len(b.faces)).point, d))
         found.append(Interface("+".join(faces), tuple(faces),

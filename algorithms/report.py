@@ -153,7 +153,7 @@ def report_markdown(report: dict) -> str:
 def _section_lines(section: dict) -> list[str]:
     """A sectional view in words: its title and plane, Algorithm E, hatching, ribs."""
     hatching = section["hatching"]
-    depths = ", ".join(f"{r['depth']:g}" for r in section["removals"])
+    depths = ", ".join(f"{d:g}" for d in dict.fromkeys(r["depth"] for r in section["removals"]))
     lines = [f"  {section['label']} ({section['role']}), cutting plane on the "
              f"{section['parent']} view at depth {depths}; hatched at "
              f"{hatching['angle_deg']:g} degrees ({hatching['view_class']}), pitch "

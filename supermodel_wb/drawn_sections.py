@@ -57,7 +57,8 @@ class DrawnSection:
     def cut(self, scale: float) -> SectionCut:
         """The record the TechDraw page and our SVG share, hatching on the sheet."""
         n = tuple(map(float, self.spec.direction))
-        planes = tuple((tuple(c * r.depth for c in n), n) for r in self.removals)
+        planes = tuple((tuple(c * depth for c in n), n)
+                       for depth in dict.fromkeys(r.depth for r in self.removals))
         return SectionCut(self.spec.name, self.parent, self.letter, planes, self.profile,
                           self.geometry.angle.angle_deg, self.geometry.pitch * scale,
                           self.role, any(r.get("rib") for r in self.geometry.ribs))
@@ -288,12 +289,21 @@ def _offset(solid, section: DrawnSection, second: Interface, revealed, points, o
 
 
 def _broken_out(solid, model, section: DrawnSection, second: Interface) -> DrawnSection:
-    """S6: inside a break a little wider than ``second``, the material in front of its
-    plane is taken away too."""
-    region = _widened(second.extent, model, section.spec)
-    removals = section.removals + (Removal(second.depth, region),)
+    """S6: inside a break a little wider than ``second``, the cut goes to ``second``'s
+    plane: deeper where it lies behind the first plane (more is taken away there), less
+    deep where it lies in front (the first plane's cut then stops at the break)."""
+    u0, v0, u1, v1 = region = _widened(second.extent, model, section.spec)
+    first = section.removals[0].depth
+    if second.depth < first:
+        removals = section.removals + (Removal(second.depth, region),)
+    else:
+        far = 1e6
+        around = ((-far, -far, u0, far), (u1, -far, far, far), (u0, -far, u1, v0),
+                  (u0, v1, u1, far))
+        removals = tuple(Removal(first, r) for r in around) + (Removal(second.depth, region),)
     return replace(section, removals=removals, role="broken-out",
-                   geometry=section_view(solid, section.spec, removals, scale=1.0))
+                   geometry=section_view(solid, section.spec, removals, scale=1.0,
+                                         walls="break"))
 
 
 def hatch_alike(plan: SectionPlan, scale: float) -> None:

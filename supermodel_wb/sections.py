@@ -164,28 +164,29 @@ def _loops(faces, spec: ViewSpec, deflection: float) -> list[list]:
             for face in faces for wire in face.Wires]
 
 
-def _on_segment_of(curve, removals) -> str | None:
-    """How a line made by a removal's own walls is drawn: "step" (an offset section's
-    change of plane, not drawn, ISO 128-44) or "break" (a broken-out section's edge, thin,
-    ISO 128-20), else None. A wall's edges lie on the boundary of the removal's region."""
+def _on_a_wall(curve, removals) -> bool:
+    """Whether ``curve`` is an edge of a removal's own walls: a line on the boundary of
+    the removal's region."""
     if not isinstance(curve, Line):
-        return None
-    regional = [r for r in removals if r.region is not None]
-    for removal in regional:
+        return False
+    for removal in (r for r in removals if r.region is not None):
         u0, v0, u1, v1 = removal.region
         for fixed, along in ((0, (u0, u1)), (1, (v0, v1))):
             for value in along:
                 if abs(curve.start[fixed] - value) < 1e-6 and abs(curve.end[fixed] - value) < 1e-6:
-                    return "step" if len(regional) == len(removals) else "break"
-    return None
+                    return True
+    return False
 
 
-def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> SectionView:
+def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float,
+                 walls: str = "step") -> SectionView:
     """The sectional view of ``solid`` seen along ``spec`` with ``removals`` taken away:
     the cut solid's visible lines (ISO 128-50 leaves hidden lines out of sections) and the
     cut faces hatched by 8.5 at the drawing's ``scale``. Ribs cut lengthwise (8.3.3) are
     left out of the hatching, and the lines where they meet the hatched material, hidden
-    behind the cut face, are drawn continuous."""
+    behind the cut face, are drawn continuous. The edges of regional removals' walls are
+    an offset section's steps (``walls="step"``: not drawn, ISO 128-44) or a broken-out
+    section's break (``"break"``: a thin line, ISO 128-20)."""
     cut = cut_away(solid, spec, removals)
     model = model_for_hidden_lines(cut)
     deflection = max(model.mesh_deflection, 1e-3)
@@ -207,11 +208,11 @@ def section_view(solid: Part.Shape, spec: ViewSpec, removals, scale: float) -> S
     projected = core.project(spec, hidden=False)
     curves = []
     for curve in projected.curves:
-        wall = _on_segment_of(curve, removals)
-        if wall == "break":
+        if _on_a_wall(curve, removals):
+            if walls == "step":
+                continue
             curve = replace(curve, kind=LineKind.THIN)
-        if wall != "step":
-            curves.append(curve)
+        curves.append(curve)
     angle = hatch_angle([c for c in curves if isinstance(c, Line)])
     section = SectionView(tuple(curves), (), angle, 0.0, float(area), tuple(ribs),
                           tuple(map(tuple, loops)), tuple(map(tuple, clear)), tuple(junctions),

@@ -208,3 +208,35 @@ def test_a_pattern_of_counterbores_is_sectioned_once(doc):
     sections = [v for v in result.report["views"] if v.get("sectional_view")]
     assert len(sections) == 1, [v["name"] for v in sections]
     assert sections[0]["sectional_view"]["algorithm_e"]["model_class"] == "M1"
+
+
+def test_a_broken_out_section_reaches_forward_to_a_bore_the_first_plane_cut_away(doc):
+    """The first plane goes through the far counterbored and countersunk hole; a plain
+    counterbored hole in front of it is cut away with the material and shown nowhere
+    (Algorithm E: unclear). Asked for S6, the break keeps the material in front of the
+    first plane around that hole and cuts it on the hole's own plane."""
+    import Part
+
+    block = Part.makeBox(100, 60, 30)
+    far = Part.makeCylinder(4, 32, FreeCAD.Vector(25, 40, -1)).fuse(
+        [Part.makeCylinder(7, 9, FreeCAD.Vector(25, 40, 22)),
+         Part.makeCone(4, 7, 3, FreeCAD.Vector(25, 40, -0.0001))])
+    near = Part.makeCylinder(3, 32, FreeCAD.Vector(75, 15, -1)).fuse(
+        Part.makeCylinder(6, 6, FreeCAD.Vector(75, 15, 25)))
+    feature = doc.addObject("Part::Feature", "Holes")
+    feature.Shape = block.cut(far).cut(near).removeSplitter()
+    doc.recompute()
+    plain = supermodel_wb.build_drawing(doc, feature)
+    front = next(v for v in plain.report["views"] if v["name"] == "Front")["sectional_view"]
+    assert front["removals"][0]["depth"] == pytest.approx(-40.0)
+    interfaces = front["algorithm_e"]["interfaces"]
+    assert any(i["V"] == 0 and i["depth"] == pytest.approx(-15.0) for i in interfaces)
+    result = supermodel_wb.build_drawing(doc, feature, section_strategy="S6")
+    front = next(v for v in result.report["views"] if v["name"] == "Front")["sectional_view"]
+    assert front["role"] == "broken-out"
+    section = next(s for s in result.drawing.views if s.name == "Front")
+    cut = next(o for o in doc.Objects if o.TypeId == "Part::Feature"
+               and o.Name.endswith("_CutSolid") and o.InList)
+    kept, gone = FreeCAD.Vector(65, 20, 15), FreeCAD.Vector(40, 20, 15)
+    assert cut.Shape.isInside(kept, 1e-6, True) and not cut.Shape.isInside(gone, 1e-6, True)
+    assert any(c.kind is LineKind.THIN for c in section.curves)      # the break

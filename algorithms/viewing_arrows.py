@@ -16,6 +16,7 @@ from .drawing import Bounds, Line, LineKind, Polyline
 from .views import ViewSpec
 
 __all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OVERHANG_MM",
+           "LETTER_GAP_MM",
            "LETTER_HEIGHT_MM"]
 
 #: Arrow shaft and head, and its gap to the view, in sheet mm (ISO 128-30 leaves the size to
@@ -73,13 +74,14 @@ def viewing_arrow(parent: ViewSpec, direction, bounds: Bounds, scale: float, sou
 
 
 def cutting_plane(parent: ViewSpec, profile, normal, bounds: Bounds, scale: float,
-                  source: str):
+                  source: str, letter_gap_mm: float = LETTER_GAP_MM):
     """(curves, letter positions) of a cutting plane on ``parent`` (view coordinates):
     the chain line through ``profile`` (model points along the cut, its ends and changes
     of direction, as seen on the parent), its ends carried beyond ``bounds`` by
     :data:`CUTTING_PLANE_OVERHANG_MM`; at each end an arrow on the side the section's
     viewer stands, pointing along the section's line of sight (``-normal``), touching the
-    line's wide end; a letter position beside each arrow, beyond the line's end."""
+    line's wide end; a letter position beside each arrow, ``letter_gap_mm`` beyond the
+    line's end."""
     points = parent.project(np.asarray(profile, dtype=float))
     sight = _sight(parent, normal)
     mm = 1.0 / scale
@@ -95,7 +97,7 @@ def cutting_plane(parent: ViewSpec, profile, normal, bounds: Bounds, scale: floa
         # Centred beside the arrow's shaft, beyond the line's end (parallel planes close
         # together keep their letters apart); returned as the letter's baseline.
         outwards = (end - before) / np.linalg.norm(end - before)
-        centre = end + outwards * (LETTER_GAP_MM + LETTER_HEIGHT_MM / 2) * mm \
+        centre = end + outwards * (letter_gap_mm + LETTER_HEIGHT_MM / 2) * mm \
             - sight * SHAFT_MM / 2 * mm
         letters.append((float(centre[0]), float(centre[1] - LETTER_HEIGHT_MM / 2 * mm)))
     return tuple(curves), letters

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import datetime
 import json
+import math
 import time
 from dataclasses import dataclass
 
@@ -24,8 +25,8 @@ from algorithms.scales import format_scale
 from algorithms.svg_writer import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
 from algorithms.validation import validate
 from algorithms.view_selection import SelectedView, select_views
-from algorithms.viewing_arrows import (LETTER_HEIGHT_MM, cutting_plane, room_for_arrow,
-                                      viewing_arrow)
+from algorithms.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
+                                      room_for_arrow, viewing_arrow)
 
 from .adapter import model_for_hidden_lines
 from .drawn_sections import DrawnSection, hatch_alike, plan_sections
@@ -342,16 +343,24 @@ def _cutting_depths(section: DrawnSection | None) -> tuple[float, ...] | None:
 
 def _cutting_planes(plan, placed, layout, letters: list) -> dict[str, tuple]:
     """Each section's cutting plane with its arrows on its parent view, by section view
-    name; the letters by the arrows go to ``letters``."""
+    name; the letters by the arrows go to ``letters``, each moved out along its line
+    until it is clear of the letters already there (close parallel planes)."""
     boxes = {s.name: (s, b) for s, b in placed}
     planes = {}
     for section in plan.sections:
         if section.parent not in boxes or section.spec.name not in boxes:
             continue
         parent, box = boxes[section.parent]
-        curves, points = cutting_plane(parent, section.profile, section.spec.direction,
-                                       box.bounds, layout.scales[parent.name],
-                                       f"section {section.letter}")
+        scale = layout.scales[parent.name]
+        taken = [p for name, p, _ in letters if name == parent.name]
+        gap = LETTER_GAP_MM
+        while True:
+            curves, points = cutting_plane(parent, section.profile, section.spec.direction,
+                                           box.bounds, scale, f"section {section.letter}", gap)
+            if all(math.dist(p, q) * scale >= LETTER_HEIGHT_MM for p in points for q in taken) \
+                    or gap > 10 * LETTER_HEIGHT_MM:
+                break
+            gap += LETTER_HEIGHT_MM
         planes[section.spec.name] = curves
         letters += [(parent.name, point, section.letter) for point in points]
     return planes

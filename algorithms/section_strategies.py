@@ -35,7 +35,7 @@ from .sectioning import Bore, bores, twins_shown
 from .views import ViewSpec
 
 __all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
-           "model_class", "algorithm_e", "interfaces", "offset_step"]
+           "model_class", "algorithm_e", "interfaces", "offset_step", "faces_extent"]
 
 #: 7.4's strategies.
 STRATEGIES = {
@@ -170,7 +170,7 @@ def _meeting_groups(model: BRepModel, found: list[Bore]) -> list[list[Bore]]:
     return list(groups.values())
 
 
-def _extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[float, float, float, float]:
+def faces_extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[float, float, float, float]:
     """The faces' extent in the view, (u0, v0, u1, v1)."""
     seen = spec.project(np.concatenate([model.edge(e).points for f in faces
                                         for e in model.face(f).edge_ids()]))
@@ -229,7 +229,7 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
         points = cut.nodes_and_centres(faces)
         visible = int((~cut_core.hidden_points(spec, points, tuple(faces))).sum())
         found.append(Interface("+".join(faces), tuple(faces), len(points), visible, depth,
-                               _extent(cut, spec, faces)))
+                               faces_extent(cut, spec, faces)))
     if plane_depth is not None and not face_classes:
         found += _cut_away(model, spec, plane_depth, twins | {b.shape for b in side_on})
     return found
@@ -267,7 +267,7 @@ def _cut_away(model: BRepModel, spec: ViewSpec, plane_depth: float, shown: set) 
         depth = float(np.dot(max(group, key=lambda b: len(b.faces)).point, d))
         found.append(Interface("+".join(faces), tuple(faces),
                                len(model.nodes_and_centres(faces)), 0, depth,
-                               _extent(model, spec, faces)))
+                               faces_extent(model, spec, faces)))
     return found
 
 

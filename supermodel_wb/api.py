@@ -221,14 +221,14 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     decisions = {s.name: _view_decision(chosen[s.name]) for s, _ in placed}
     decision_report = json.dumps({
         "views": [dict({"name": s.name, "decision": decisions[s.name].as_dict()},
-                       **_section_records(plan, s.name, layout.scales[s.name]))
+                       **_section_records(plan, sectioned, s.name, layout.scales[s.name]))
                   for s, _ in placed],
         "view_selection": selection.evidence})
     labels = {v.name: v.label for v in views}
     cuts = {s.spec.name: s.cut(layout.scales[s.spec.name]) for s in plan.sections
             if s.spec.name in labels}
     solids = {s.spec.name: s.geometry.shape for s in plan.sections
-              if s.spec.name in labels and _drawn_from_solid(s, plan)}
+              if s.spec.name in labels and _drawn_from_solid(s, sectioned)}
     hatching = {s.spec.name: s.geometry.hatching for s in plan.sections}
     junctions = {s.spec.name: s.geometry.junctions for s in plan.sections}
     supermodel, page = _add_to_document(doc, obj, layout, placed, title, opts, centres,
@@ -244,7 +244,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     report["history_note"] = history_note(obj)
     for view in report["views"]:
         view["hlr"] = views_hlr[view["name"]].record
-        view.update(_section_records(plan, view["name"], view["scale"]))
+        view.update(_section_records(plan, sectioned, view["name"], view["scale"]))
     return DrawingResult(supermodel, page, drawing, report)
 
 
@@ -302,14 +302,14 @@ def _view_label(selected, section: DrawnSection | None, scale: float,
     return f"{name} ({format_scale(scale)})"
 
 
-def _section_records(plan, name: str, scale: float) -> dict:
+def _section_records(plan, sectioned: dict, name: str, scale: float) -> dict:
     """A view's Algorithm D decision ("section") and, drawn in section, what was drawn
     and Algorithm E's decision ("sectional_view"), for report.json and the panel."""
     records = {}
     if name in plan.decisions:
         records["section"] = plan.decisions[name].as_dict()
-    if name in plan.by_view():
-        records["sectional_view"] = plan.by_view()[name].as_dict(scale)
+    if name in sectioned:
+        records["sectional_view"] = sectioned[name].as_dict(scale)
     return records
 
 
@@ -366,10 +366,10 @@ def _cutting_planes(plan, placed, layout, letters: list) -> dict[str, tuple]:
     return planes
 
 
-def _drawn_from_solid(section: DrawnSection, plan) -> bool:
+def _drawn_from_solid(section: DrawnSection, sectioned: dict) -> bool:
     """Whether TechDraw gets our cut solid for ``section`` rather than cutting the part
     itself: all but single-plane sections on an exterior view."""
-    return section.role not in ("section", "additional") or section.parent in plan.by_view()
+    return section.role not in ("section", "additional") or section.parent in sectioned
 
 
 def _plan_with_arrows(boxes: list[ViewBox], chosen: dict, opts, sections):

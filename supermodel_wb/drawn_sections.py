@@ -19,8 +19,8 @@ import numpy as np
 
 from algorithms.brep import BRepModel
 from algorithms.drawing import ViewKind
-from algorithms.section_strategies import (Interface, SectionStrategy, algorithm_e, interfaces,
-                                           offset_step)
+from algorithms.section_strategies import (Interface, SectionStrategy, algorithm_e,
+                                           faces_extent, interfaces, offset_step)
 from algorithms.sectioning import (Removal, SectionCut, SectionDecision, algorithm_d,
                                    cutting_profile, section_letters, section_parent)
 from algorithms.views import ViewSpec
@@ -186,7 +186,7 @@ def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
     found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes,
                        decision.reveals, depth)
     hidden = [i for i in found if not i.clear]
-    revealed = _extents(model, main_spec, decision.reveals)
+    revealed = [faces_extent(model, main_spec, [f]) for f in decision.reveals]
     second = max(hidden, key=lambda i: (i.nodes - i.visible, i.depth)) if hidden else None
     infeasible = _infeasible(model, main_spec, hidden, revealed, second, orthographic,
                              sectioned)
@@ -224,17 +224,6 @@ def _carry_out(solid, model, section, parent, second, revealed, points, orthogra
                          make(solid, extra_spec, extra_removals, scale=1.0), section.decision,
                          None, role)
     return [section, extra]
-
-
-def _extents(model: BRepModel, spec: ViewSpec, faces) -> list[tuple]:
-    """Each face's extent in the view, (u0, v0, u1, v1)."""
-    boxes = []
-    for face in faces:
-        seen = spec.project(np.concatenate([model.edge(e).points
-                                            for e in model.face(face).edge_ids()]))
-        boxes.append((float(seen[:, 0].min()), float(seen[:, 1].min()),
-                      float(seen[:, 0].max()), float(seen[:, 1].max())))
-    return boxes
 
 
 def _infeasible(model, spec, hidden: list[Interface], revealed, second, orthographic,

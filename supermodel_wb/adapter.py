@@ -1,4 +1,4 @@
-"""FreeCAD Part.Shape -> the neutral B-rep model of ``algorithms.brep``.
+"""FreeCAD Part.Shape -> the neutral B-rep model of ``algorithms.model.brep``.
 
 World coordinates, millimetres. Ids are FreeCAD's sub-element names of the solid given:
 ``solid.Faces[i]`` is ``Face{i+1}``, ``solid.Edges[j]`` is ``Edge{j+1}``, so that a face
@@ -10,7 +10,7 @@ import FreeCAD
 import numpy as np
 import Part
 
-from algorithms.brep import (
+from algorithms.model.brep import (
     BRepModel,
     CurveKind,
     Edge,
@@ -57,7 +57,7 @@ def mesh_deflection_for(solid: Part.Shape) -> float:
 
 
 def model_for_hidden_lines(solid: Part.Shape) -> BRepModel:
-    """The neutral model with every face meshed, as ``algorithms.hidden_lines`` needs."""
+    """The neutral model with every face meshed, as ``algorithms.hidden_lines.core`` needs."""
     return model_from_solid(solid, mesh_deflection_for(solid))
 
 

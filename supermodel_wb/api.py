@@ -15,28 +15,40 @@ from dataclasses import dataclass
 
 import FreeCAD
 
-from algorithms.centre_lines import centre_lines
-from algorithms.drawing import Drawing, Sheet, Text, TitleBlock, View, union_bounds
-from algorithms.hidden_lines import HiddenLineCore
-from algorithms.layout import LayoutError, ViewBox, plan_layout
+from algorithms.annotation.centre_lines import centre_lines
+from algorithms.annotation.viewing_arrows import (
+    LETTER_GAP_MM,
+    LETTER_HEIGHT_MM,
+    cutting_plane,
+    room_for_arrow,
+    viewing_arrow,
+)
+from algorithms.decisions.view_selection import SelectedView, select_views
+from algorithms.drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
+from algorithms.hidden_lines.core import HiddenLineCore
+from algorithms.model.validation import validate
 from algorithms.options import DrawingOptions
-from algorithms.report import ViewDecision, drawing_report
-from algorithms.scales import format_scale
-from algorithms.svg_writer import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
-from algorithms.validation import validate
-from algorithms.view_selection import SelectedView, select_views
-from algorithms.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
-                                      room_for_arrow, viewing_arrow)
+from algorithms.output.report import ViewDecision, drawing_report
+from algorithms.output.svg_writer import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
+from algorithms.sheet.layout import LayoutError, ViewBox, plan_layout
+from algorithms.standards import format_scale
 
 from .adapter import model_for_hidden_lines
 from .drawn_sections import DrawnSection, hatch_alike, plan_sections
 from .errors import SuperModelError
+from .history import extract as extract_history
+from .history import history_note
 from .objects import SuperModel, largest_solid
-from .view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
-from .history import extract as extract_history, history_note
 from .taxonomy import DEFAULT_CLASS, face_class_records, get_face_classes, supermodel_of
-from .techdraw_page import (add_centre_lines, add_cutting_planes, add_section_hatching,
-                            add_viewing_arrows, build_page, wait_for_views)
+from .techdraw_page import (
+    add_centre_lines,
+    add_cutting_planes,
+    add_section_hatching,
+    add_viewing_arrows,
+    build_page,
+    wait_for_views,
+)
+from .view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 
 __all__ = ["make_drawing", "build_drawing", "DrawingResult"]
 

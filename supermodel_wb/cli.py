@@ -36,8 +36,8 @@ def draw_file(path: str, out_dir: str, **options) -> dict:
     """Draw the part in ``path`` into ``out_dir``; returns the report."""
     import FreeCAD
 
-    from algorithms.report import report_markdown
-    from algorithms.svg_writer import write_svg
+    from algorithms.output.report import report_markdown
+    from algorithms.output.svg_writer import write_svg
 
     from .api import build_drawing
     from .dxf_export import export_dxf

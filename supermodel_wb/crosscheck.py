@@ -1,11 +1,11 @@
 """Cross-check a hidden-line projection against TechDraw's two (issue 3).
 
 For a solid and a list of views, three projections of each view are compared, per line
-kind, with :func:`algorithms.agreement.agreement` at 0.05 mm (1:1), as a drawing shows
+kind, with :func:`algorithms.hidden_lines.agreement.agreement` at 0.05 mm (1:1), as a drawing shows
 them (:func:`.view_lines.as_drawn`: superposed lines merged, TechDraw's lines on our
 tangent edges left out), which is also how the drawing decides whose lines to draw:
 
-* *ours*: a pluggable projector, by default our core (``algorithms.hidden_lines.project``
+* *ours*: a pluggable projector, by default our core (``algorithms.hidden_lines.core.project``
   on the neutral model); ``None`` leaves the ours columns blank;
 * *projectEx*: ``TechDraw.projectEx`` in our view frame (:func:`.projection.project_view`),
   "theirs" in the report;
@@ -29,10 +29,10 @@ from typing import Callable, Sequence
 import FreeCAD
 import Part
 
-from algorithms.agreement import DEFAULT_TOLERANCE, Agreement, agreement
-from algorithms.drawing import Arc, Curve, Line, LineKind, Polyline, Projection
-from algorithms.overlay import OverlayLayer, overlay_svg
-from algorithms.views import ViewSpec, standard_views, view_frame
+from algorithms.drawing.primitives import Arc, Curve, Line, LineKind, Polyline, Projection
+from algorithms.drawing.views import ViewSpec, standard_views, view_frame
+from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE, Agreement, agreement
+from algorithms.output.overlay import OverlayLayer, overlay_svg
 
 from .projection import project_view
 from .techdraw_page import template_path
@@ -66,7 +66,7 @@ _PRINCIPAL = (
 
 def core_projector(solid: Part.Shape) -> ViewProjector:
     """Our hidden-line core on ``solid``'s neutral model (built once)."""
-    from algorithms.hidden_lines import HiddenLineCore
+    from algorithms.hidden_lines.core import HiddenLineCore
 
     from .adapter import model_for_hidden_lines
 
@@ -80,10 +80,10 @@ def projectex_stand_in(solid: Part.Shape) -> ViewProjector:
 
 
 def default_ours() -> tuple[OursFactory | None, str | None]:
-    """(our core's factory, its label), or (None, None) while ``algorithms.hidden_lines``
+    """(our core's factory, its label), or (None, None) while ``algorithms.hidden_lines.core``
     has no ``project``."""
     try:
-        from algorithms.hidden_lines import HiddenLineCore  # noqa: F401
+        from algorithms.hidden_lines.core import HiddenLineCore  # noqa: F401
     except ImportError:
         return None, None
     return core_projector, "ours"

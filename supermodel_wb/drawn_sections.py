@@ -17,13 +17,26 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from algorithms.brep import BRepModel
-from algorithms.drawing import ViewKind
-from algorithms.section_strategies import (Interface, SectionStrategy, algorithm_e,
-                                           faces_extent, interfaces, offset_step)
-from algorithms.sectioning import (Removal, SectionCut, SectionDecision, algorithm_d,
-                                   cutting_profile, section_letters, section_parent)
-from algorithms.views import ViewSpec
+from algorithms.decisions.section_strategies import (
+    Interface,
+    SectionStrategy,
+    algorithm_e,
+    faces_extent,
+    interfaces,
+    offset_step,
+)
+from algorithms.decisions.sectioning import (
+    Removal,
+    SectionCut,
+    SectionDecision,
+    algorithm_d,
+    cutting_profile,
+    section_letters,
+    section_parent,
+)
+from algorithms.drawing.primitives import ViewKind
+from algorithms.drawing.views import ViewSpec
+from algorithms.model.brep import BRepModel
 
 from .errors import SuperModelError
 from .sections import SectionView, rehatched, removed_section, section_view

@@ -4,7 +4,7 @@ TechDraw's writer (ImpExpDxfWrite) dereferences a null spline when OCCT cannot
 approximate a B-spline edge of a view, and the whole process dies with SIGSEGV: seen on
 a corpus part (Flange_or_Mounting_bracket) with FreeCAD 0.20.2. So where the system can
 fork, the writer runs in a forked child that shares the computed page; if the child dies
-or stalls, our own writer (``algorithms.dxf_writer``) writes the same views instead and
+or stalls, our own writer (``algorithms.output.dxf_writer``) writes the same views instead and
 the caller gets a warning that says so.
 """
 from __future__ import annotations
@@ -16,8 +16,8 @@ import time
 
 import TechDraw
 
-from algorithms.drawing import Drawing
-from algorithms.dxf_writer import write_dxf
+from algorithms.drawing.primitives import Drawing
+from algorithms.output.dxf_writer import write_dxf
 
 __all__ = ["export_dxf"]
 

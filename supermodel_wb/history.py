@@ -4,7 +4,7 @@ Hypothesis 10.1.1: the parameters the designer typed are the right dimensions, a
 routines imply more (a rotation a pitch circle, a translation a pitch line, the parallel
 and perpendicular routines parallelism and squareness). :func:`extract` reads them from
 the feature tree as records in the canonical form of Table 10.2
-(:class:`~algorithms.history_records.HistoryRecord`), each with the faces and edges of the
+(:class:`~algorithms.model.history_records.HistoryRecord`), each with the faces and edges of the
 final solid it governs, found geometrically: a face of the final solid is governed when it
 lies on, and overlaps, a governed face of the solid a feature added or removed, of a
 primitive, or of a pattern's copy of either. The edges governed bound the governed faces
@@ -24,7 +24,7 @@ What each source governs:
   feature's own records (and its sketch's) govern the copies too. A MultiTransform's Scaled
   step is recorded (it implies concentricity) but its copies are not mapped.
 - Sketch constraints: the faces swept from the elements
-  :func:`~algorithms.history_records.sketch_reach` names.
+  :func:`~algorithms.model.history_records.sketch_reach` names.
 A plain shape (STEP, BREP) has no history: :func:`extract` returns [] and
 :func:`history_note` says so.
 """
@@ -37,12 +37,28 @@ import FreeCAD
 import numpy as np
 import Part
 
-from algorithms.brep import Face
-from algorithms.history_records import (
-    IMPLIED, NO_GEOMETRY, PRIMITIVE_DIMENSIONS, HistoryRecord, SketchCurve, coaxial_faces,
-    compose_transformations, constraint_value, end_faces, hole_faces, linear_pattern_matrices,
-    mirror_matrices, planes_in, planes_through, polar_pattern_matrices, primitive_faces,
-    share_an_axis, sketch_element_name, sketch_reach, surfaces_coincide,
+from algorithms.model.brep import Face
+from algorithms.model.history_records import (
+    IMPLIED,
+    NO_GEOMETRY,
+    PRIMITIVE_DIMENSIONS,
+    HistoryRecord,
+    SketchCurve,
+    coaxial_faces,
+    compose_transformations,
+    constraint_value,
+    end_faces,
+    hole_faces,
+    linear_pattern_matrices,
+    mirror_matrices,
+    planes_in,
+    planes_through,
+    polar_pattern_matrices,
+    primitive_faces,
+    share_an_axis,
+    sketch_element_name,
+    sketch_reach,
+    surfaces_coincide,
 )
 
 from .adapter import model_from_solid

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import FreeCAD
 
-from algorithms.drawing import SHEET_SIZES
-from algorithms.scales import STANDARD_SCALES, format_scale
+from algorithms.drawing.primitives import SHEET_SIZES
+from algorithms.standards import STANDARD_SCALES, format_scale
 
 __all__ = ["SuperModel", "SHEET_CHOICES", "SCALE_CHOICES", "largest_solid"]
 

@@ -14,8 +14,8 @@ import FreeCAD
 import Part
 import TechDraw
 
-from algorithms.drawing import Arc, Ellipse, Line, LineKind, Polyline
-from algorithms.views import ViewSpec
+from algorithms.drawing.primitives import Arc, Ellipse, Line, LineKind, Polyline
+from algorithms.drawing.views import ViewSpec
 
 __all__ = ["project_view", "ProjectedView", "VISIBLE_GROUPS", "HIDDEN_GROUPS"]
 

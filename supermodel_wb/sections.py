@@ -1,13 +1,13 @@
 """A section of the solid: what is left behind the cutting planes, its cut faces, hatched
 (7.3.5, 7.4, 8.3.3, 8.5).
 
-Algorithms D and E (``algorithms.sectioning``, ``algorithms.section_strategies``) say what
+Algorithms D and E (``algorithms.decisions.sectioning``, ``algorithms.decisions.section_strategies``) say what
 to cut away, as removals: the material in front of a depth, everywhere (a single plane) or
 inside a region of the view (the two halves of an offset section, the break of a
 broken-out section). This module does the cut with the kernel (a boolean with a prism per
 removal) and turns the faces left on the cutting planes into loops of lines and arcs in the
-view, which ``algorithms.hatching`` hatches at the decided angle and pitch, leaving out the
-ribs cut lengthwise (``algorithms.ribs``). The lines of the cut solid come from our
+view, which ``algorithms.decisions.hatching`` hatches at the decided angle and pitch, leaving out the
+ribs cut lengthwise (``algorithms.features.ribs``). The lines of the cut solid come from our
 hidden-line core; ISO 128-44 does not draw the step of an offset section, and ISO 128-20
 draws the edge of a break as a thin line.
 """
@@ -20,13 +20,19 @@ import FreeCAD
 import numpy as np
 import Part
 
-from algorithms.brep import BRepModel
-from algorithms.drawing import Arc, Line, LineKind
-from algorithms.hatching import HatchDecision, hatch_angle, hatch_extent, hatch_lines, hatch_pitch
-from algorithms.hidden_lines import HiddenLineCore
-from algorithms.ribs import find_ribs
-from algorithms.sectioning import Removal
-from algorithms.views import ViewSpec
+from algorithms.decisions.hatching import (
+    HatchDecision,
+    hatch_angle,
+    hatch_extent,
+    hatch_lines,
+    hatch_pitch,
+)
+from algorithms.decisions.sectioning import Removal
+from algorithms.drawing.primitives import Arc, Line, LineKind
+from algorithms.drawing.views import ViewSpec
+from algorithms.features.ribs import find_ribs
+from algorithms.hidden_lines.core import HiddenLineCore
+from algorithms.model.brep import BRepModel
 
 from .adapter import model_for_hidden_lines
 from .errors import SuperModelError

@@ -6,7 +6,7 @@ Boundary. With the class goes where it came from (``user``, ``suggested``) and, 
 cylinders, a thread designation (C.22: "M6x1"). They live in the object's ``FaceClasses``
 property as JSON with each face's signature, so that after the source recomputes (a Pad
 length or a hole position edited) every face is found again geometrically
-(``algorithms.face_signatures``); faces that cannot be matched are listed in
+(``algorithms.model.face_signatures``); faces that cannot be matched are listed in
 ``UnmatchedFaces`` and lose nothing silently. Every change is one undoable transaction.
 """
 from __future__ import annotations
@@ -14,9 +14,9 @@ from __future__ import annotations
 import json
 import math
 
-from algorithms.brep import SurfaceKind
-from algorithms.face_signatures import FaceSignature, match_faces, signatures
-from algorithms.surface_functions import DEFAULT_CLASS, FUNCTION_CLASSES
+from algorithms.model.brep import SurfaceKind
+from algorithms.model.face_signatures import FaceSignature, match_faces, signatures
+from algorithms.model.function_classes import DEFAULT_CLASS, FUNCTION_CLASSES
 
 from .adapter import model_from_solid
 from .errors import SuperModelError

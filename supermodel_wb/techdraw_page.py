@@ -42,12 +42,12 @@ import FreeCAD
 import numpy as np
 import Part
 
-from algorithms.drawing import Line, LineKind, Polyline, TitleBlock, ViewKind
-from algorithms.layout import Layout, ViewBox
-from algorithms.scales import format_scale
-from algorithms.sectioning import SectionCut
-from algorithms.svg_writer import CUTTING_PLANE_END_LENGTH, cutting_plane_ends
-from algorithms.views import ViewSpec
+from algorithms.decisions.sectioning import SectionCut
+from algorithms.drawing.primitives import Line, LineKind, Polyline, TitleBlock, ViewKind
+from algorithms.drawing.views import ViewSpec
+from algorithms.output.svg_writer import CUTTING_PLANE_END_LENGTH, cutting_plane_ends
+from algorithms.sheet.layout import Layout, ViewBox
+from algorithms.standards import format_scale
 
 __all__ = ["build_page", "add_centre_lines", "add_viewing_arrows", "add_cutting_planes",
            "add_section_hatching",
@@ -400,7 +400,7 @@ def add_cutting_planes(views: dict, specs: list[ViewSpec], sections: dict[str, S
     """The cutting planes TechDraw does not draw itself, as cosmetic lines on the parents:
     those of sections that are no DrawViewSection (an offset section on FreeCAD before
     1.0). ``planes`` holds per section view name its plane's curves on the parent (view
-    coordinates, as ``algorithms.viewing_arrows.cutting_plane`` makes them): the chain
+    coordinates, as ``algorithms.annotation.viewing_arrows.cutting_plane`` makes them): the chain
     line thin chain with wide pieces at its ends and changes of direction (ISO 128-40),
     the arrows continuous. Same conditions as :func:`add_centre_lines`; the letters are
     the caller's, as for :func:`add_viewing_arrows`."""

@@ -1,6 +1,6 @@
 """The lines of one view: our hidden-line core, checked against TechDraw's projection.
 
-Every view is projected twice, by our core (``algorithms.hidden_lines``, thesis 8.2) and
+Every view is projected twice, by our core (``algorithms.hidden_lines.core``, thesis 8.2) and
 by TechDraw (``projectEx``), and the lines a drawing would show compared length for length
 (within 0.05 mm at 1:1): both sets first go through the merge of superposed lines (8.3.1),
 because the two projections differ most in which hidden duplicates they keep under visible
@@ -14,12 +14,12 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from algorithms.agreement import agreement
-from algorithms.brep import BRepModel
-from algorithms.clarification import clarify, merge_superposed, remove_covered
-from algorithms.drawing import LineKind
-from algorithms.hidden_lines import HiddenLineCore
-from algorithms.views import ViewSpec
+from algorithms.drawing.primitives import LineKind
+from algorithms.drawing.views import ViewSpec
+from algorithms.hidden_lines.agreement import agreement
+from algorithms.hidden_lines.clarification import clarify, merge_superposed, remove_covered
+from algorithms.hidden_lines.core import HiddenLineCore
+from algorithms.model.brep import BRepModel
 
 from .projection import project_view
 

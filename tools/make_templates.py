@@ -1,7 +1,7 @@
 """Write SuperModel's TechDraw page templates into resources/templates/.
 
 One file per ISO sheet (A4..A0, landscape) and projection method, drawn by
-``algorithms.sheet_svg.template_svg`` so templates and our own SVG drawings share one
+``algorithms.output.sheet_svg.template_svg`` so templates and our own SVG drawings share one
 title block. Run from anywhere: ``/usr/bin/python3 tools/make_templates.py [--check]``;
 ``--check`` reports (exit 1) templates that are missing or out of date instead of writing.
 """
@@ -14,8 +14,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from algorithms.drawing import SHEET_SIZES, Projection  # noqa: E402
-from algorithms.sheet_svg import template_file_name, template_svg  # noqa: E402
+from algorithms.drawing.primitives import SHEET_SIZES, Projection  # noqa: E402
+from algorithms.output.sheet_svg import template_file_name, template_svg  # noqa: E402
 
 TEMPLATE_DIR = REPO / "resources" / "templates"
 

@@ -24,7 +24,7 @@ ensure_module_paths()
 
 import FreeCAD  # noqa: E402
 
-from algorithms.hidden_lines import HiddenLineCore  # noqa: E402
+from algorithms.hidden_lines.core import HiddenLineCore  # noqa: E402
 from supermodel_wb.adapter import model_for_hidden_lines  # noqa: E402
 from supermodel_wb.crosscheck import crosscheck_views  # noqa: E402
 from supermodel_wb.errors import SuperModelError  # noqa: E402

@@ -16,7 +16,7 @@ faces (least-squares slope of log time over log faces, 100 to 800 holes, summed 
 four views). "ours model s" is the one-off cost of our neutral model (adapter, face meshes,
 the core's view-independent set-up); "ours_with_model" spreads it over the four views.
 
-"ours" is our core (``algorithms.hidden_lines.project``) when it is there; until then the
+"ours" is our core (``algorithms.hidden_lines.core.project``) when it is there; until then the
 column is blank, or with ``--stand-in`` projectEx stands in and the column says so.
 """
 from __future__ import annotations
@@ -36,11 +36,13 @@ ensure_module_paths()
 import FreeCAD  # noqa: E402
 import Part  # noqa: E402
 
-from algorithms.agreement import agreement  # noqa: E402
-from algorithms.drawing import LineKind, Projection  # noqa: E402
-from algorithms.views import standard_views  # noqa: E402
+from algorithms.drawing.primitives import LineKind, Projection  # noqa: E402
+from algorithms.drawing.views import standard_views  # noqa: E402
+from algorithms.hidden_lines.agreement import agreement  # noqa: E402
 from supermodel_wb.crosscheck import (  # noqa: E402
-    DrawViewPartSession, default_ours, projectex_stand_in,
+    DrawViewPartSession,
+    default_ours,
+    projectex_stand_in,
 )
 from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402

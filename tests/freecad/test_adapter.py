@@ -4,12 +4,12 @@ from __future__ import annotations
 import math
 import os
 
-import pytest
 import FreeCAD
 import Part
+import pytest
 
-from algorithms.brep import CurveKind, SurfaceKind
-from algorithms.validation import validate
+from algorithms.model.brep import CurveKind, SurfaceKind
+from algorithms.model.validation import validate
 from supermodel_wb.adapter import model_from_solid
 from supermodel_wb.objects import largest_solid
 

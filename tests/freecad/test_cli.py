@@ -6,9 +6,9 @@ import os
 import subprocess
 import sys
 
-import pytest
 import FreeCAD
 import Part
+import pytest
 
 from supermodel_wb.cli import OUTPUT_SUFFIXES
 

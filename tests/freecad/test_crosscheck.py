@@ -6,14 +6,18 @@ import os
 import subprocess
 import sys
 
-import pytest
 import FreeCAD
 import Part
+import pytest
 
-from algorithms.drawing import LineKind
-from algorithms.views import ViewSpec
+from algorithms.drawing.primitives import LineKind
+from algorithms.drawing.views import ViewSpec
 from supermodel_wb.crosscheck import (
-    DrawViewPartSession, crosscheck, crosscheck_views, hlr_summary, projectex_stand_in,
+    DrawViewPartSession,
+    crosscheck,
+    crosscheck_views,
+    hlr_summary,
+    projectex_stand_in,
     write_overlays,
 )
 
@@ -74,7 +78,7 @@ def test_a_wrong_frame_would_be_caught():
                         tuple(-v for v in spec.right), spec.up)
     with DrawViewPartSession(solid) as session:
         dvp, _ = session.project(mirrored)
-    from algorithms.agreement import agreement
+    from algorithms.hidden_lines.agreement import agreement
     from supermodel_wb.projection import project_view
 
     theirs = project_view(solid, spec).curves

@@ -22,10 +22,9 @@ for _mod_root in ("/usr/share/freecad/Mod", "/usr/lib/freecad/Mod"):
         sys.path.append(_mod_root)
         break
 
-import pytest  # noqa: E402
-
 import FreeCAD  # noqa: E402
 import Part  # noqa: E402
+import pytest  # noqa: E402
 from FreeCAD import Vector  # noqa: E402
 
 EXAMPLES_DIR = os.path.join(REPO_ROOT, "resources", "examples")

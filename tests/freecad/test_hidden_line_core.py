@@ -3,13 +3,13 @@ from __future__ import annotations
 
 import math
 
-import pytest
 import FreeCAD
 import Part
+import pytest
 
-from algorithms.clarification import merge_superposed
-from algorithms.drawing import Arc, Ellipse, LineKind, Polyline
-from algorithms.hidden_lines import HiddenLineCore
+from algorithms.drawing.primitives import Arc, Ellipse, LineKind, Polyline
+from algorithms.hidden_lines.clarification import merge_superposed
+from algorithms.hidden_lines.core import HiddenLineCore
 from supermodel_wb.adapter import model_for_hidden_lines
 from supermodel_wb.crosscheck import crosscheck_views
 from supermodel_wb.view_lines import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw

@@ -3,13 +3,13 @@ from __future__ import annotations
 
 import os
 
-import pytest
 import FreeCAD
 import Part
+import pytest
 
 import supermodel_wb
+from algorithms.standards import STANDARD_SCALES
 from supermodel_wb.errors import SuperModelError
-from algorithms.scales import STANDARD_SCALES
 
 
 def views_by_label(page):
@@ -229,8 +229,8 @@ def test_views_are_drawn_from_our_core_when_it_agrees_with_techdraw(doc, plate):
 
 
 def test_out_of_budget_views_fall_back_to_techdraw(plate):
-    from algorithms.views import standard_views
-    from algorithms.drawing import Projection
+    from algorithms.drawing.primitives import Projection
+    from algorithms.drawing.views import standard_views
     from supermodel_wb.adapter import model_for_hidden_lines
     from supermodel_wb.view_lines import TimeBudget, own_or_techdraw
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from algorithms.sectioning import algorithm_d, bores, section_break_even
+from algorithms.decisions.sectioning import algorithm_d, bores, section_break_even
 
 from .test_sectioning import view_along
 from .test_view_selection import example

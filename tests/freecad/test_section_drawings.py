@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import os
 
+import FreeCAD
 import numpy as np
 import pytest
-import FreeCAD
 
 import supermodel_wb
-from algorithms.drawing import LineKind, Polyline, ViewKind
+from algorithms.drawing.primitives import LineKind, Polyline, ViewKind
 
 from .test_view_selection import EXAMPLES, MANIFEST
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from algorithms.drawing import ViewKind
-from algorithms.sectioning import Removal, algorithm_d, section_break_even, section_planes
-from algorithms.views import ViewSpec, view_frame
+from algorithms.decisions.sectioning import Removal, algorithm_d, section_break_even, section_planes
+from algorithms.drawing.primitives import ViewKind
+from algorithms.drawing.views import ViewSpec, view_frame
 
 from .test_view_selection import MANIFEST, example, face_at
 
@@ -183,7 +183,7 @@ def test_the_rib_of_the_ribbed_bracket_cut_lengthwise_is_not_hatched(direction):
     lengthwise; the rib's far side, 4 behind the plane (r = 4/40), passes the three tests.
     Its triangle (30 mm legs in the inside corner) is left clear, the flanges hatched, and
     the rib's junctions with the flanges drawn continuous."""
-    from algorithms.drawing import Line, LineKind
+    from algorithms.drawing.primitives import Line, LineKind
 
     entry = MANIFEST["ribbed_bracket.FCStd"]
     x = entry["key_dimensions"]["rib_plane_x"]

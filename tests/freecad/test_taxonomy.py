@@ -5,9 +5,8 @@ import json
 import os
 import sys
 
-import pytest
-
 import FreeCAD
+import pytest
 from FreeCAD import Placement, Rotation, Vector
 
 for _root in ("/usr/share/freecad/Mod", "/usr/lib/freecad/Mod"):

@@ -14,15 +14,21 @@ import Part
 import pytest
 import TechDraw
 
-from algorithms.drawing import Line, LineKind, Polyline, Projection, TitleBlock
-from algorithms.layout import ViewBox, plan_layout
-from algorithms.sectioning import SectionCut
-from algorithms.svg_writer import CUTTING_PLANE_END_LENGTH
-from algorithms.views import standard_views
+from algorithms.decisions.sectioning import SectionCut
+from algorithms.drawing.primitives import Line, LineKind, Polyline, Projection, TitleBlock
+from algorithms.drawing.views import standard_views
+from algorithms.output.svg_writer import CUTTING_PLANE_END_LENGTH
+from algorithms.sheet.layout import ViewBox, plan_layout
 from supermodel_wb.crosscheck import drawviewpart_curves
 from supermodel_wb.techdraw_page import (
-    SECTION_HATCH_PATTERN, add_cutting_planes, build_page, hatch_cut_surface, pat_pattern,
-    view_centre, wait_for_views)
+    SECTION_HATCH_PATTERN,
+    add_cutting_planes,
+    build_page,
+    hatch_cut_surface,
+    pat_pattern,
+    view_centre,
+    wait_for_views,
+)
 
 V = FreeCAD.Vector
 HOLE_RADIUS, BORE_RADIUS, BORE_DEPTH = 8.0, 14.0, 8.0

@@ -8,16 +8,20 @@ from __future__ import annotations
 import json
 import os
 
+import FreeCAD  # noqa: F401  (conftest puts FreeCAD on the path)
 import numpy as np
 import pytest
 
-import FreeCAD  # noqa: F401  (conftest puts FreeCAD on the path)
-
-from algorithms.drawing import Projection
-from algorithms.hidden_lines import HiddenLineCore
-from algorithms.view_selection import (
-    ARROWS, algorithm_a, choose_direction, parallel_sets, select_views, visibility_matrix,
+from algorithms.decisions.view_selection import (
+    ARROWS,
+    algorithm_a,
+    choose_direction,
+    parallel_sets,
+    select_views,
+    visibility_matrix,
 )
+from algorithms.drawing.primitives import Projection
+from algorithms.hidden_lines.core import HiddenLineCore
 from supermodel_wb.adapter import model_for_hidden_lines
 
 from .conftest import REPO

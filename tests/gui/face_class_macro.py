@@ -12,9 +12,8 @@ import os
 
 import FreeCAD as App
 import FreeCADGui as Gui
-from PySide import QtCore, QtGui
-
 from macro_support import REPO, MacroRun, last_free_solid, settle
+from PySide import QtCore, QtGui
 
 WORKBENCH = "SuperModelWorkbench"
 COMMAND = "SuperModel_FaceClasses"

@@ -9,9 +9,8 @@ import os
 
 import FreeCAD as App
 import FreeCADGui as Gui
-from PySide import QtCore, QtGui
-
 from macro_support import REPO, MacroRun, last_free_solid
+from PySide import QtCore, QtGui
 
 WORKBENCH = "SuperModelWorkbench"
 COMMAND = "SuperModel_MakeDrawing"

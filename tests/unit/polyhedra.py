@@ -8,7 +8,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from algorithms.brep import BRepModel, CurveKind, Edge, EdgeUse, Face, Loop, Surface, SurfaceKind, Vertex
+from algorithms.model.brep import (
+    BRepModel,
+    CurveKind,
+    Edge,
+    EdgeUse,
+    Face,
+    Loop,
+    Surface,
+    SurfaceKind,
+    Vertex,
+)
 
 
 def polyhedron(points, faces) -> BRepModel:

@@ -7,8 +7,8 @@ import time
 import numpy as np
 import pytest
 
-from algorithms.agreement import agreement, coverage, sample_curve
-from algorithms.drawing import Arc, Ellipse, Line, LineKind, Polyline
+from algorithms.drawing.primitives import Arc, Ellipse, Line, LineKind, Polyline
+from algorithms.hidden_lines.agreement import agreement, coverage, sample_curve
 
 V, H = LineKind.VISIBLE, LineKind.HIDDEN
 

@@ -3,10 +3,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from algorithms.brep import EdgeUse, Loop
-from algorithms.validation import validate
+from algorithms.model.brep import EdgeUse, Loop
+from algorithms.model.validation import validate
 
-from .polyhedra import block_with_square_hole, polyhedron, unit_cube, box_points, BOX_FACES
+from .polyhedra import BOX_FACES, block_with_square_hole, box_points, polyhedron, unit_cube
 
 
 def test_cube_is_valid_with_genus_zero():

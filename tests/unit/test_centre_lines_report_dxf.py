@@ -2,13 +2,33 @@
 import numpy as np
 import pytest
 
-from algorithms.brep import BRepModel, CurveKind, Edge, Face, Loop, EdgeUse, Surface, SurfaceKind
-from algorithms.centre_lines import OVERSHOOT_MM, centre_lines
-from algorithms.drawing import (Arc, Drawing, Ellipse, Line, LineKind, Polyline, Projection,
-                                Sheet, TitleBlock, View, ViewKind)
-from algorithms.dxf_writer import write_dxf
-from algorithms.report import ViewDecision, drawing_report, report_markdown
-from algorithms.views import standard_views
+from algorithms.annotation.centre_lines import OVERSHOOT_MM, centre_lines
+from algorithms.drawing.primitives import (
+    Arc,
+    Drawing,
+    Ellipse,
+    Line,
+    LineKind,
+    Polyline,
+    Projection,
+    Sheet,
+    TitleBlock,
+    View,
+    ViewKind,
+)
+from algorithms.drawing.views import standard_views
+from algorithms.model.brep import (
+    BRepModel,
+    CurveKind,
+    Edge,
+    EdgeUse,
+    Face,
+    Loop,
+    Surface,
+    SurfaceKind,
+)
+from algorithms.output.dxf_writer import write_dxf
+from algorithms.output.report import ViewDecision, drawing_report, report_markdown
 
 
 def circle_arc(edge_id, centre, radius, a0, a1, axis=(0, 0, 1)):

@@ -7,8 +7,17 @@ import time
 import numpy as np
 import pytest
 
-from algorithms.brep import BRepModel, CurveKind, Edge, EdgeUse, Face, Loop, Surface, SurfaceKind
-from algorithms.clarification import (
+from algorithms.drawing.primitives import (
+    Arc,
+    Ellipse,
+    Line,
+    LineKind,
+    LineWeights,
+    Polyline,
+    Projection,
+)
+from algorithms.drawing.views import standard_views
+from algorithms.hidden_lines.clarification import (
     ROOT_ARC_END_DEG,
     ROOT_ARC_START_DEG,
     ClarifyOptions,
@@ -20,8 +29,16 @@ from algorithms.clarification import (
     parse_thread,
     superposition_tolerance,
 )
-from algorithms.drawing import Arc, Ellipse, Line, LineKind, LineWeights, Polyline, Projection
-from algorithms.views import standard_views
+from algorithms.model.brep import (
+    BRepModel,
+    CurveKind,
+    Edge,
+    EdgeUse,
+    Face,
+    Loop,
+    Surface,
+    SurfaceKind,
+)
 
 from .polyhedra import unit_cube
 
@@ -458,7 +475,7 @@ def test_threads_on_oblique_views_misfits_and_unseen_faces_are_recorded_not_draw
 # --- on the hidden-line core's own output ------------------------------------------------
 
 def test_the_cores_superposed_back_edges_are_dropped_under_the_front_outline():
-    from algorithms.hidden_lines import project
+    from algorithms.hidden_lines.core import project
 
     from .polyhedra import BOX_FACES, box_points, polyhedron
     from .test_hidden_lines import with_meshes

@@ -1,4 +1,4 @@
-"""Decision theory of thesis chapter 5 and eqs. 6.1-6.8 (algorithms.decision).
+"""Decision theory of thesis chapter 5 and eqs. 6.1-6.8 (algorithms.decisions.odds).
 
 The expected numbers are the thesis's own worked examples, typed from the text; where the
 text and its arithmetic disagree the arithmetic is asserted and the text quoted.
@@ -11,9 +11,19 @@ import math
 import numpy as np
 import pytest
 
-from algorithms.decision import (
-    Choice, bayes_update, clear_surface_odds, complexity_table, expected_utility, maximax, maximin,
-    minimax_regret, partial_averages, poisson_complexity, ranked_expected_range, regret_matrix,
+from algorithms.decisions.odds import (
+    Choice,
+    bayes_update,
+    clear_surface_odds,
+    complexity_table,
+    expected_utility,
+    maximax,
+    maximin,
+    minimax_regret,
+    partial_averages,
+    poisson_complexity,
+    ranked_expected_range,
+    regret_matrix,
     utilities,
 )
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from algorithms.drawing import (
+from algorithms.drawing.primitives import (
     SHEET_SIZES,
     Arc,
     Dimension,
@@ -27,7 +27,7 @@ from algorithms.drawing import (
     ViewKind,
     aligned_text_rotation,
 )
-from algorithms.line_types import dash_pattern, fitted_dash_array
+from algorithms.output.line_types import dash_pattern, fitted_dash_array
 
 ALGORITHMS = Path(__file__).resolve().parents[2] / "algorithms"
 V = LineKind.VISIBLE

@@ -1,7 +1,7 @@
-"""Finding faces again after an edit (algorithms.face_signatures)."""
+"""Finding faces again after an edit (algorithms.model.face_signatures)."""
 from __future__ import annotations
 
-from algorithms.face_signatures import MATCH_THRESHOLD, FaceSignature, match_faces, signatures
+from algorithms.model.face_signatures import MATCH_THRESHOLD, FaceSignature, match_faces, signatures
 
 from .polyhedra import polyhedron
 

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from algorithms.drawing import Arc, Line, LineKind
-from algorithms.hatching import hatch_angle, hatch_lines, hatch_pitch
+from algorithms.decisions.hatching import hatch_angle, hatch_lines, hatch_pitch
+from algorithms.drawing.primitives import Arc, Line, LineKind
 
 V = LineKind.VISIBLE
 

@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 
-from algorithms.brep import BRepModel
-from algorithms.drawing import Line, LineKind, Projection
-from algorithms.hidden_lines import edge_classes, project
-from algorithms.views import standard_views
-from algorithms.visibility import DepthIndex, ModelTriangles
+from algorithms.drawing.primitives import Line, LineKind, Projection
+from algorithms.drawing.views import standard_views
+from algorithms.hidden_lines.core import edge_classes, project
+from algorithms.hidden_lines.visibility import DepthIndex, ModelTriangles
+from algorithms.model.brep import BRepModel
 
-from .polyhedra import block_with_square_hole, box_points, polyhedron, BOX_FACES
+from .polyhedra import BOX_FACES, block_with_square_hole, box_points, polyhedron
 
 
 def with_meshes(model: BRepModel) -> BRepModel:
@@ -113,7 +113,7 @@ def test_edge_classes_of_a_box_are_all_sharp():
 def test_plane_face_domains_know_holes_far_from_the_face_s_origin():
     """Plane parameters are lengths, not angles: a hole 20 mm from the face's reference
     point must not be dropped as if it lay beyond half a turn."""
-    from algorithms.surfaces import FaceDomain
+    from algorithms.model.surfaces import FaceDomain
 
     points = box_points(0, 0, 0, 60, 60, 10) + box_points(45, 45, 0, 55, 55, 10)
     bottom = [[0, 3, 2, 1], [8, 9, 10, 11]]

@@ -7,12 +7,30 @@ import math
 import numpy as np
 import pytest
 
-from algorithms.brep import Face, Surface, SurfaceKind
-from algorithms.history_records import (
-    CENTRE, END, NO_GEOMETRY, START, WHOLE_CURVE, HistoryRecord, SketchCurve,
-    coaxial_faces, compose_transformations, constraint_value, end_faces, hole_faces,
-    linear_pattern_matrices, mirror_matrices, planes_in, planes_square_to, planes_through,
-    polar_pattern_matrices, primitive_faces, share_an_axis, sketch_element_name, sketch_reach,
+from algorithms.model.brep import Face, Surface, SurfaceKind
+from algorithms.model.history_records import (
+    CENTRE,
+    END,
+    NO_GEOMETRY,
+    START,
+    WHOLE_CURVE,
+    HistoryRecord,
+    SketchCurve,
+    coaxial_faces,
+    compose_transformations,
+    constraint_value,
+    end_faces,
+    hole_faces,
+    linear_pattern_matrices,
+    mirror_matrices,
+    planes_in,
+    planes_square_to,
+    planes_through,
+    polar_pattern_matrices,
+    primitive_faces,
+    share_an_axis,
+    sketch_element_name,
+    sketch_reach,
     surfaces_coincide,
 )
 

@@ -1,4 +1,4 @@
-"""Contours wholly behind one plane face (algorithms.occluders)."""
+"""Contours wholly behind one plane face (algorithms.hidden_lines.occluders)."""
 from __future__ import annotations
 
 import dataclasses
@@ -6,11 +6,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from algorithms.brep import BRepModel
-from algorithms.drawing import Projection
-from algorithms.occluders import PlaneOccluders, chord_sagitta, chord_sagittas
-from algorithms.surfaces import FaceDomain
-from algorithms.views import standard_views
+from algorithms.drawing.primitives import Projection
+from algorithms.drawing.views import standard_views
+from algorithms.hidden_lines.occluders import PlaneOccluders, chord_sagitta, chord_sagittas
+from algorithms.model.brep import BRepModel
+from algorithms.model.surfaces import FaceDomain
 
 from .polyhedra import polyhedron
 

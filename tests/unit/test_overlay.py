@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from algorithms.agreement import coverage
-from algorithms.drawing import Arc, Line, LineKind
-from algorithms.overlay import HIGHLIGHT_COLOUR, OverlayLayer, overlay_svg
+from algorithms.drawing.primitives import Arc, Line, LineKind
+from algorithms.hidden_lines.agreement import coverage
+from algorithms.output.overlay import HIGHLIGHT_COLOUR, OverlayLayer, overlay_svg
 
 
 def test_overlay_has_layers_dashes_rings_and_legend():

@@ -12,11 +12,11 @@ import json
 import numpy as np
 import pytest
 
-from algorithms.brep import Surface, SurfaceKind
-from algorithms.drawing import Line, LineKind, ViewKind
-from algorithms.hatching import hatch_lines
-from algorithms.ribs import RIB_FACTOR, face_outline, find_ribs
-from algorithms.views import view_spec
+from algorithms.decisions.hatching import hatch_lines
+from algorithms.drawing.primitives import Line, LineKind, ViewKind
+from algorithms.drawing.views import view_spec
+from algorithms.features.ribs import RIB_FACTOR, face_outline, find_ribs
+from algorithms.model.brep import Surface, SurfaceKind
 
 from .polyhedra import BOX_FACES, box_points, polyhedron
 

@@ -15,7 +15,7 @@ import pytest
 if __name__ == "__main__":  # run as a script from anywhere: make the repo importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from algorithms.drawing import (
+from algorithms.drawing.primitives import (
     Arc,
     Dimension,
     DimensionKind,
@@ -32,7 +32,7 @@ from algorithms.drawing import (
     ViewKind,
     aligned_text_rotation,
 )
-from algorithms.svg_writer import write_svg
+from algorithms.output.svg_writer import write_svg
 from supermodel_wb.rendering import svg_to_pdf, svg_to_png
 
 V, H, C, T = LineKind.VISIBLE, LineKind.HIDDEN, LineKind.CENTRE, LineKind.THIN

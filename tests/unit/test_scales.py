@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from algorithms.scales import STANDARD_SCALES, format_scale, largest_standard_scale_at_most
+from algorithms.standards import STANDARD_SCALES, format_scale, largest_standard_scale_at_most
 
 
 def test_series_is_the_iso_5455_list_largest_first() -> None:

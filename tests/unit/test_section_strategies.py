@@ -3,8 +3,14 @@ from __future__ import annotations
 
 import pytest
 
-from algorithms.section_strategies import (MODEL_CLASSES, TABLE_7_1, Interface, algorithm_e,
-                                           model_class, offset_step)
+from algorithms.decisions.section_strategies import (
+    MODEL_CLASSES,
+    TABLE_7_1,
+    Interface,
+    algorithm_e,
+    model_class,
+    offset_step,
+)
 
 
 def interface(name, nodes, visible, extent=(0, 0, 1, 1)):

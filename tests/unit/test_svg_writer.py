@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from algorithms.drawing import (
+from algorithms.drawing.primitives import (
     SHEET_SIZES,
     Arc,
     Dimension,
@@ -28,15 +28,15 @@ from algorithms.drawing import (
     View,
     ViewKind,
 )
-from algorithms.line_types import fitted_dash_array
-from algorithms.sheet_svg import (
+from algorithms.output.line_types import fitted_dash_array
+from algorithms.output.sheet_svg import (
     FREECAD_NAMESPACE,
     TitleBlockField,
     sheet_svg_fragment,
     template_file_name,
     template_svg,
 )
-from algorithms.svg_writer import ARROW_LENGTH, write_svg
+from algorithms.output.svg_writer import ARROW_LENGTH, write_svg
 
 REPO = Path(__file__).resolve().parents[2]
 SVG = "{http://www.w3.org/2000/svg}"

@@ -4,8 +4,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from algorithms.view_selection import (
-    algorithm_c, normal_components, parallel_sets, relative_distances, view_selection_matrix,
+from algorithms.decisions.view_selection import (
+    algorithm_c,
+    normal_components,
+    parallel_sets,
+    relative_distances,
+    view_selection_matrix,
 )
 
 from .polyhedra import polyhedron
@@ -93,9 +97,9 @@ def test_algorithm_c_follows_function_classes_first():
 
 
 def test_viewing_arrow_stands_outside_the_parent_on_the_viewers_side():
-    from algorithms.drawing import Projection
-    from algorithms.viewing_arrows import room_for_arrow, viewing_arrow
-    from algorithms.views import standard_views
+    from algorithms.annotation.viewing_arrows import room_for_arrow, viewing_arrow
+    from algorithms.drawing.primitives import Projection
+    from algorithms.drawing.views import standard_views
 
     front = next(s for s in standard_views(Projection.FIRST_ANGLE) if s.name == "Front")
     # An auxiliary viewer on the +x side looks along -x: in the front view (right = +x)
@@ -113,9 +117,9 @@ def test_viewing_arrow_stands_outside_the_parent_on_the_viewers_side():
 
 
 def test_cutting_plane_runs_past_the_outline_with_arrows_towards_the_kept_material():
-    from algorithms.drawing import LineKind, Projection
-    from algorithms.viewing_arrows import CUTTING_PLANE_OVERHANG_MM, cutting_plane
-    from algorithms.views import standard_views
+    from algorithms.annotation.viewing_arrows import CUTTING_PLANE_OVERHANG_MM, cutting_plane
+    from algorithms.drawing.primitives import LineKind, Projection
+    from algorithms.drawing.views import standard_views
 
     top = next(s for s in standard_views(Projection.FIRST_ANGLE) if s.name == "Top")
     # A plane y = 0 seen edge-on in the plan (right = +x, up = +y), the section seen from

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from algorithms.drawing import Projection, Sheet
-from algorithms.layout import VIEW_GAP_MM, LayoutError, ViewBox, plan_layout
+from algorithms.drawing.primitives import Projection, Sheet
+from algorithms.drawing.views import standard_views, view_frame
 from algorithms.options import DrawingOptions, parse_scale
-from algorithms.views import standard_views, view_frame
+from algorithms.sheet.layout import VIEW_GAP_MM, LayoutError, ViewBox, plan_layout
 
 
 def test_frames_are_right_handed_and_orthonormal():

@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .brep import BRepModel, CurveKind, SurfaceKind
-from .decision import clear_surface_odds
-from .drawing import Projection, ViewKind
-from .views import ViewSpec, standard_views, view_frame, view_spec
+from ..drawing.primitives import Projection, ViewKind
+from ..drawing.views import ViewSpec, standard_views, view_frame, view_spec
+from ..model.brep import BRepModel, CurveKind, SurfaceKind
+from .odds import clear_surface_odds
 
 __all__ = [
     "ARROWS", "arrow_name", "select_views", "SelectedView", "ViewSelection", "ParallelSet",

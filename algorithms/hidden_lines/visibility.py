@@ -11,9 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .brep import BRepModel
-from .ragged import expand_ranges
-from .views import ViewSpec
+from ..drawing.views import ViewSpec
+from ..geometry import expand_ranges
+from ..model.brep import BRepModel
 
 __all__ = ["DepthIndex", "ModelTriangles"]
 

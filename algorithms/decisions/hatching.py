@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .drawing import Arc, Line, LineKind
+from ..drawing.primitives import Arc, Line, LineKind
 
 __all__ = ["HatchDecision", "hatch_angle", "hatch_pitch", "hatch_extent", "hatch_lines",
            "STANDARD_PITCHES_MM", "CUSTOMARY_ANGLES"]

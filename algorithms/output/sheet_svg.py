@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from enum import Enum
 from xml.sax.saxutils import escape, quoteattr
 
-from .drawing import (
+from ..drawing.primitives import (
     CHARACTER_WIDTH_RATIO,
     LineKind,
     LineWeights,
@@ -23,8 +23,8 @@ from .drawing import (
     Sheet,
     TitleBlock,
 )
+from ..standards import format_scale
 from .line_types import fitted_dash_array
-from .scales import format_scale
 
 __all__ = [
     "FONT_FAMILY", "TEMPLATE_FONT_FAMILY", "FONT_SIZE_PER_HEIGHT", "FRAME_WIDTH",

@@ -20,9 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .drawing import Arc, Curve, Ellipse, Line, LineKind, Point, Polyline
-from .ragged import expand_ranges
-from .segments import point_segment_distance
+from ..drawing.primitives import Arc, Curve, Ellipse, Line, LineKind, Point, Polyline
+from ..geometry import expand_ranges, point_segment_distance
 
 __all__ = [
     "DEFAULT_TOLERANCE", "Disagreement", "Coverage", "Agreement",
@@ -333,7 +332,7 @@ def agreement(a: list[Curve] | tuple[Curve, ...], b: list[Curve] | tuple[Curve, 
               worst: int = DEFAULT_WORST) -> Agreement:
     """A in B and B in A for the curves of one ``kind`` (all curves when None).
 
-    >>> from algorithms.drawing import Line, LineKind
+    >>> from algorithms.drawing.primitives import Line, LineKind
     >>> ours = [Line((0, 0), (10, 0), LineKind.VISIBLE)]
     >>> theirs = [Line((0, 0.01), (5, 0.01), LineKind.VISIBLE)]
     >>> result = agreement(ours, theirs, LineKind.VISIBLE)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from .drawing import LineKind, LineWeights
+from ..drawing.primitives import LineKind, LineWeights
 
 __all__ = ["dash_pattern", "fitted_dash_array"]
 

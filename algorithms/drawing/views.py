@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .drawing import Projection, ViewKind
+from .primitives import Projection, ViewKind
 
 __all__ = ["ViewSpec", "view_frame", "view_spec", "standard_views", "ISOMETRIC_DIRECTION"]
 

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .brep import BRepModel, CurveKind, SurfaceKind
-from .drawing import Line, LineKind
-from .views import ViewSpec
+from ..drawing.primitives import Line, LineKind
+from ..drawing.views import ViewSpec
+from ..model.brep import BRepModel, CurveKind, SurfaceKind
 
 __all__ = ["centre_lines", "OVERSHOOT_MM"]
 

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry import expand_ranges
 from .brep import BRepModel, Face, SurfaceKind
-from .ragged import expand_ranges
 
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
 

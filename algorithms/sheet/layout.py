@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .drawing import Bounds, Sheet, SHEET_SIZES
-from .scales import STANDARD_SCALES
+from ..drawing.primitives import SHEET_SIZES, Bounds, Sheet
+from ..standards import STANDARD_SCALES
 
 __all__ = ["ViewBox", "Layout", "LayoutError", "plan_layout", "VIEW_GAP_MM"]
 
@@ -36,7 +36,7 @@ class LayoutError(ValueError):
 class ViewBox:
     """A view to place: its name, its extent in view coordinates at 1:1, and its cell.
 
-    ``cell`` (column, row) as in :class:`algorithms.views.ViewSpec`; ``None`` places
+    ``cell`` (column, row) as in :class:`algorithms.drawing.views.ViewSpec`; ``None`` places
     the view freely. ``label_room_mm`` is kept clear under the view for its title
     ("SECTION A-A"), in sheet mm.
     """

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .drawing import Bounds, Line, LineKind, Polyline
-from .views import ViewSpec
+from ..drawing.primitives import Bounds, Line, LineKind, Polyline
+from ..drawing.views import ViewSpec
 
 __all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OVERHANG_MM",
            "LETTER_GAP_MM",

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from .drawing import Arc, Drawing, Ellipse, Line, LineKind, Polyline, View
+from ..drawing.primitives import Arc, Drawing, Ellipse, Line, LineKind, Polyline, View
 
 __all__ = ["write_dxf", "LAYERS"]
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .drawing import Dimension, Drawing, View
-from .scales import format_scale
+from ..drawing.primitives import Dimension, Drawing, View
+from ..standards import format_scale
 
 __all__ = ["ViewDecision", "drawing_report", "report_markdown"]
 

@@ -19,11 +19,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .brep import BRepModel, SurfaceKind
-from .ragged import expand_ranges
-from .segments import box_pairs, point_segment_distance
-from .surfaces import FaceDomain
-from .views import ViewSpec
+from ..drawing.views import ViewSpec
+from ..geometry import box_pairs, expand_ranges, point_segment_distance
+from ..model.brep import BRepModel, SurfaceKind
+from ..model.surfaces import FaceDomain
 
 __all__ = ["PlaneOccluders", "chord_sagitta", "chord_sagittas"]
 

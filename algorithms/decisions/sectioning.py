@@ -29,10 +29,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .brep import BRepModel, SurfaceKind
-from .surface_functions import DEFAULT_CLASS, precedence
+from ..drawing.views import ViewSpec
+from ..model.brep import BRepModel, SurfaceKind
+from ..model.function_classes import DEFAULT_CLASS, precedence
 from .view_selection import normal_planes, relative_distances, whole_surfaces
-from .views import ViewSpec
 
 __all__ = ["Bore", "bores", "twins_shown", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
            "SectionPlane", "algorithm_d", "section_parent", "cutting_profile",

@@ -36,9 +36,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .brep import BRepModel, Face, SurfaceKind
-from .drawing import Arc, Line, LineKind
-from .views import ViewSpec
+from ..drawing.primitives import Arc, Line, LineKind
+from ..drawing.views import ViewSpec
+from ..model.brep import BRepModel, Face, SurfaceKind
 
 __all__ = ["RIB_FACTOR", "RibCandidate", "RibFinding", "find_ribs", "face_outline"]
 

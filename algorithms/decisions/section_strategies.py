@@ -30,9 +30,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .brep import BRepModel, SurfaceKind
+from ..drawing.views import ViewSpec
+from ..model.brep import BRepModel, SurfaceKind
 from .sectioning import Bore, bores, twins_shown
-from .views import ViewSpec
 
 __all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
            "model_class", "algorithm_e", "interfaces", "offset_step", "faces_extent"]

@@ -12,8 +12,8 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
-from .agreement import Disagreement, sample_curve
-from .drawing import Bounds, Curve, LineKind, union_bounds
+from ..drawing.primitives import Bounds, Curve, LineKind, union_bounds
+from ..hidden_lines.agreement import Disagreement, sample_curve
 
 __all__ = ["OverlayLayer", "overlay_svg", "HIGHLIGHT_COLOUR"]
 

@@ -29,12 +29,20 @@ from enum import Enum
 
 import numpy as np
 
-from .brep import BRepModel, CurveKind, Face, SurfaceKind
-from .drawing import SHEET_SIZES, Arc, Curve, Ellipse, Line, LineKind, LineWeights, Polyline
-from .hidden_lines import edge_classes
-from .ragged import expand_ranges
-from .segments import box_pairs, point_segment_distance
-from .views import ViewSpec
+from ..drawing.primitives import (
+    SHEET_SIZES,
+    Arc,
+    Curve,
+    Ellipse,
+    Line,
+    LineKind,
+    LineWeights,
+    Polyline,
+)
+from ..drawing.views import ViewSpec
+from ..geometry import box_pairs, expand_ranges, point_segment_distance
+from ..model.brep import BRepModel, CurveKind, Face, SurfaceKind
+from .core import edge_classes
 
 __all__ = [
     "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "ThreadSpec", "WeightChoice",

@@ -21,12 +21,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .brep import BRepModel, CurveKind, Edge, SurfaceKind
-from .drawing import Arc, Ellipse, Line, LineKind, Polyline
+from ..drawing.primitives import Arc, Ellipse, Line, LineKind, Polyline
+from ..drawing.views import ViewSpec
+from ..geometry import expand_ranges
+from ..model.brep import BRepModel, CurveKind, Edge, SurfaceKind
+from ..model.surfaces import FaceDomain, outward_normals, silhouettes
 from .occluders import PlaneOccluders, chord_sagittas
-from .ragged import expand_ranges
-from .surfaces import FaceDomain, outward_normals, silhouettes
-from .views import ViewSpec
 from .visibility import DepthIndex, ModelTriangles
 
 __all__ = ["HiddenLineCore", "HiddenLineResult", "project", "edge_classes", "SMOOTH_ANGLE_DEG"]

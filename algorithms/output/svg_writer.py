@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from xml.sax.saxutils import escape, quoteattr
 
-from .drawing import (
+from ..drawing.primitives import (
     Arc,
     Curve,
     Dimension,

@@ -1,0 +1,1 @@
+"""The drawing's data: curves, views, sheet, and the view frames."""

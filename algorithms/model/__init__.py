@@ -1,0 +1,1 @@
+"""The neutral model: the B-rep, its checks, surfaces, face signatures, function classes and draughting history."""

@@ -1,0 +1,1 @@
+"""Writers: SVG, DXF, the report, the cross-check overlay."""

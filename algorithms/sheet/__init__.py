@@ -1,0 +1,1 @@
+"""The sheet: views laid out with their annotations, scale and sheet size chosen."""

@@ -13,8 +13,6 @@ import math
 import time
 from dataclasses import dataclass
 
-import FreeCAD
-
 from algorithms.annotation.centre_lines import centre_lines
 from algorithms.annotation.viewing_arrows import (
     LETTER_GAP_MM,
@@ -34,20 +32,13 @@ from algorithms.sheet.layout import LayoutError, ViewBox, plan_layout
 from algorithms.standards import format_scale
 
 from .adapter import model_for_hidden_lines
+from .document import add_to_document
 from .drawn_sections import DrawnSection, hatch_alike, plan_sections
 from .errors import SuperModelError
 from .history import extract as extract_history
 from .history import history_note
-from .objects import SuperModel, largest_solid
+from .objects import largest_solid
 from .taxonomy import DEFAULT_CLASS, face_class_records, get_face_classes, supermodel_of
-from .techdraw_page import (
-    add_centre_lines,
-    add_cutting_planes,
-    add_section_hatching,
-    add_viewing_arrows,
-    build_page,
-    wait_for_views,
-)
 from .view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 
 __all__ = ["make_drawing", "build_drawing", "DrawingResult"]
@@ -243,8 +234,8 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
               if s.spec.name in labels and _drawn_from_solid(s, sectioned)}
     hatching = {s.spec.name: s.geometry.hatching for s in plan.sections}
     junctions = {s.spec.name: s.geometry.junctions for s in plan.sections}
-    supermodel, page = _add_to_document(doc, obj, layout, placed, title, opts, centres,
-                                        arrows, labels, decision_report,
+    supermodel, page = add_to_document(doc, obj, layout, placed, title, opts, centres,
+                                       arrows, labels, decision_report,
                                         (cuts, solids, planes, hatching, junctions))
     clock.lap("techdraw_page")
     clock.total()
@@ -258,50 +249,6 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         view["hlr"] = views_hlr[view["name"]].record
         view.update(_section_records(plan, sectioned, view["name"], view["scale"]))
     return DrawingResult(supermodel, page, drawing, report)
-
-
-def _add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, labels,
-                     decision_report: str, sections: tuple):
-    """The page and the SuperModel object, in one transaction; nothing left on failure."""
-    cuts, section_solids, planes, hatching, junctions = sections
-    before = {o.Name for o in doc.Objects}
-    doc.openTransaction("Make drawing")
-    try:
-        page, views = build_page(doc, obj, obj.Name, layout, placed, title, opts.projection,
-                                 opts.hidden_lines, labels, sections=cuts,
-                                 section_solids=section_solids)
-        supermodel = doc.addObject("App::FeaturePython", f"{obj.Name}_SuperModel")
-        SuperModel(supermodel)
-        supermodel.Label = f"{obj.Label} SuperModel"
-        supermodel.Source = obj
-        supermodel.Page = page
-        supermodel.Projection = opts.projection
-        supermodel.Sheet = opts.sheet or "auto"
-        supermodel.Scale = _scale_choice(opts.scale)
-        supermodel.HiddenLines = opts.hidden_lines
-        supermodel.PictorialView = opts.pictorial
-        supermodel.DecisionReport = decision_report
-        earlier = next((o for o in obj.InList if o is not supermodel
-                        and getattr(o, "FaceClasses", "")), None)
-        if earlier is not None:  # the classes set before this drawing come with it
-            supermodel.FaceClasses = earlier.FaceClasses
-        if FreeCAD.GuiUp:
-            from .view_providers import ViewProviderSuperModel
-
-            ViewProviderSuperModel(supermodel.ViewObject)
-        wait_for_views(page)
-        add_centre_lines(views, [spec for spec, _ in placed], centres)
-        add_viewing_arrows(views, [spec for spec, _ in placed], arrows)
-        add_cutting_planes(views, [spec for spec, _ in placed], cuts, planes)
-        add_section_hatching(views, [spec for spec, _ in placed], cuts, hatching, junctions)
-        doc.commitTransaction()
-    except Exception:
-        doc.abortTransaction()
-        for name in [o.Name for o in doc.Objects if o.Name not in before][::-1]:
-            if doc.getObject(name) is not None:
-                doc.removeObject(name)
-        raise
-    return supermodel, page
 
 
 def _view_label(selected, section: DrawnSection | None, scale: float,
@@ -429,7 +376,3 @@ def _viewing_arrows(chosen: dict, placed, layout):
         arrows[parent.name] = arrows.get(parent.name, ()) + curves
         letters.append((parent.name, point, selected.letter))
     return arrows, letters
-
-
-def _scale_choice(scale: float | None) -> str:
-    return "auto" if scale is None else format_scale(scale)

@@ -5,9 +5,10 @@ A refactoring must leave the drawings as they were. Run it before and after:
     ./supermodel run tools/drawing_snapshot.py draw OUT_DIR [--jobs N]
     ./supermodel run tools/drawing_snapshot.py compare BEFORE_DIR AFTER_DIR
 
-``draw`` writes NAME.svg, NAME.report.json and NAME.report.md for each input (the corpus
-is found as the tests find it: ``$SUPERMODEL_CORPUS`` or ``../shared/corpus``), one
-FreeCAD process per input, ``--jobs`` at a time. ``compare`` prints every file whose
+``draw`` writes NAME.svg, NAME.report.json and NAME.report.md for each input into a folder
+named after the input's path (the corpus is found as the tests find it:
+``$SUPERMODEL_CORPUS`` or ``../shared/corpus``), one FreeCAD process per input, ``--jobs``
+at a time; an input whose folder is already there is skipped, so a cut-off run resumes. ``compare`` prints every file whose
 content differs, timings and absolute paths aside, and exits 1 if any does.
 """
 from __future__ import annotations
@@ -35,39 +36,45 @@ def corpus_folder() -> str:
     return os.path.normpath(folder)
 
 
-def inputs() -> list[str]:
+def inputs() -> dict[str, str]:
+    """Every input by its id: its path below the corpus or the repo, "/" written "__"."""
     corpus = corpus_folder()
     parts = {f for p in ("*.step", "*.stp", "*.STEP", "*.STP")
              for f in glob.glob(os.path.join(corpus, "**", p), recursive=True)}
     examples = glob.glob(os.path.join(REPO_DIR, "resources", "examples", "*.FCStd"))
     examples += glob.glob(os.path.join(REPO_DIR, "resources", "examples", "*.scad"))
-    return sorted(parts) + sorted(examples)
+    found = {os.path.relpath(f, corpus): f for f in parts}
+    found.update({os.path.relpath(f, REPO_DIR): f for f in examples})
+    return {key.replace(os.sep, "__"): found[key] for key in sorted(found)}
 
 
-def draw_one(path: str, out_dir: str) -> str:
-    """Draw ``path`` in its own process; returns one line of outcome."""
-    name = os.path.basename(path)
-    scratch = os.path.join(out_dir, ".work", name)
+def draw_one(key: str, path: str, out_dir: str) -> str:
+    """Draw ``path`` in its own process into ``out_dir/key``; returns one line of outcome."""
+    folder = os.path.join(out_dir, key)
+    if os.path.isdir(folder):
+        return f"{key}: there already, skipped"
+    scratch = os.path.join(out_dir, ".work", key)
     os.makedirs(scratch, exist_ok=True)
     completed = subprocess.run(
         [sys.executable, "-m", "supermodel_wb.cli", "draw", path, "--out", scratch],
         capture_output=True, text=True, check=False)
-    kept = 0
-    for produced in os.listdir(scratch):
-        if produced.endswith(KEPT_SUFFIXES):
-            os.replace(os.path.join(scratch, produced), os.path.join(out_dir, produced))
-            kept += 1
-    status = "drawn" if completed.returncode == 0 else f"exit {completed.returncode}"
+    kept = [n for n in os.listdir(scratch) if n.endswith(KEPT_SUFFIXES)]
     if completed.returncode:
-        with open(os.path.join(out_dir, name + ".refused.txt"), "w", encoding="utf-8") as f:
-            f.write(completed.stderr.strip().splitlines()[-1] if completed.stderr else "")
-    return f"{name}: {status}, {kept} files"
+        with open(os.path.join(scratch, "refused.txt"), "w", encoding="utf-8") as handle:
+            handle.write(completed.stderr.strip().splitlines()[-1] if completed.stderr else "")
+        kept.append("refused.txt")
+    os.makedirs(folder + ".partial", exist_ok=True)
+    for name in kept:
+        os.replace(os.path.join(scratch, name), os.path.join(folder + ".partial", name))
+    os.replace(folder + ".partial", folder)
+    status = "drawn" if completed.returncode == 0 else f"exit {completed.returncode}"
+    return f"{key}: {status}, {len(kept)} files"
 
 
 def draw(out_dir: str, jobs: int) -> int:
     os.makedirs(out_dir, exist_ok=True)
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        for line in pool.map(lambda p: draw_one(p, out_dir), inputs()):
+        for line in pool.map(lambda item: draw_one(*item, out_dir), inputs().items()):
             print(line, flush=True)
     return 0
 
@@ -88,8 +95,10 @@ def normalised(path: str) -> list[str]:
 
 def compare(before: str, after: str) -> int:
     def names(folder: str) -> set[str]:
-        return {n for n in os.listdir(folder)
-                if n.endswith(KEPT_SUFFIXES) or n.endswith(".refused.txt")}
+        return {os.path.relpath(os.path.join(root, n), folder)
+                for root, _, files in os.walk(folder) if ".work" not in root
+                and not root.endswith(".partial")
+                for n in files if n.endswith(KEPT_SUFFIXES) or n == "refused.txt"}
 
     left, right = names(before), names(after)
     differing = 0

@@ -2,7 +2,7 @@
 
 For a solid and a list of views, three projections of each view are compared, per line
 kind, with :func:`algorithms.hidden_lines.agreement.agreement` at 0.05 mm (1:1), as a drawing shows
-them (:func:`.view_lines.as_drawn`: superposed lines merged, TechDraw's lines on our
+them (:func:`algorithms.hidden_lines.view_lines.as_drawn`: superposed lines merged, TechDraw's lines on our
 tangent edges left out), which is also how the drawing decides whose lines to draw:
 
 * *ours*: a pluggable projector, by default our core (``algorithms.hidden_lines.core.project``
@@ -31,12 +31,12 @@ import Part
 
 from algorithms.drawing.primitives import Arc, Curve, Line, LineKind, Polyline, Projection
 from algorithms.drawing.views import ViewSpec, standard_views, view_frame
+from algorithms.hidden_lines.view_lines import as_drawn
 from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE, Agreement, agreement
 from algorithms.output.overlay import OverlayLayer, overlay_svg
 
 from .projection import project_view
 from .techdraw_page import template_path
-from .view_lines import as_drawn
 
 __all__ = [
     "ViewProjector", "OursFactory", "core_projector", "projectex_stand_in",

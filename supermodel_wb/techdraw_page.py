@@ -45,7 +45,7 @@ import Part
 from algorithms.decisions.sectioning import SectionCut
 from algorithms.drawing.primitives import Line, LineKind, Polyline, TitleBlock, ViewKind
 from algorithms.drawing.views import ViewSpec
-from algorithms.output.svg_writer import CUTTING_PLANE_END_LENGTH, cutting_plane_ends
+from algorithms.annotation.viewing_arrows import CUTTING_PLANE_END_LENGTH, cutting_plane_ends
 from algorithms.sheet.layout import Layout, ViewBox
 from algorithms.standards import format_scale
 

@@ -10,13 +10,15 @@ section is seen and the section's letter by each arrow (thesis 7.3.5, 7.4).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ..drawing.primitives import Bounds, Line, LineKind, Polyline
+from ..drawing.primitives import Bounds, Line, LineKind, Point, Polyline
 from ..drawing.views import ViewSpec
 
-__all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "CUTTING_PLANE_OVERHANG_MM",
-           "LETTER_GAP_MM",
+__all__ = ["viewing_arrow", "room_for_arrow", "cutting_plane", "cutting_plane_ends",
+           "CUTTING_PLANE_OVERHANG_MM", "CUTTING_PLANE_END_LENGTH", "LETTER_GAP_MM",
            "LETTER_HEIGHT_MM"]
 
 #: Arrow shaft and head, and its gap to the view, in sheet mm (ISO 128-30 leaves the size to
@@ -27,6 +29,9 @@ SHAFT_MM, HEAD_MM, HEAD_HALF_WIDTH_MM, GAP_MM = 12.0, 3.5, 0.95, 5.0
 #: How far a cutting plane runs beyond the view's outline, and its letters beyond its
 #: ends, sheet mm; the letters' height (ISO 3098), sheet mm.
 CUTTING_PLANE_OVERHANG_MM, LETTER_GAP_MM, LETTER_HEIGHT_MM = 6.0, 4.0, 5.0
+
+#: Length of each thick piece of a cutting plane line, sheet mm (ISO 128-40).
+CUTTING_PLANE_END_LENGTH = 6.0
 
 #: How far beyond the view the arrow and its letter reach, sheet mm.
 REACH_MM = GAP_MM + SHAFT_MM + 4.0 + 5.0
@@ -112,3 +117,21 @@ def _beyond(point: np.ndarray, outwards: np.ndarray, bounds: Bounds, overhang: f
              ((y1 if unit[1] > 0 else y0) - point[1]) / unit[1] if abs(unit[1]) > 1e-12
              else np.inf]
     return point + unit * (max(min(reach), 0.0) + overhang)
+
+
+def cutting_plane_ends(points, half: float = CUTTING_PLANE_END_LENGTH) -> list[list[Point]]:
+    """The wide pieces of a cutting plane through ``points`` (ISO 128-40): ``half`` long at
+    both ends and on each side of each change of direction."""
+    def along(p: Point, q: Point, distance: float) -> Point:
+        length = math.dist(p, q)
+        t = min(1.0, distance / length) if length else 0.0
+        return (p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]))
+
+    pieces = [[points[0], along(points[0], points[1], half)],
+              [points[-1], along(points[-1], points[-2], half)]]
+    for prev, here, nxt in zip(points, points[1:], points[2:]):
+        u = (here[0] - prev[0], here[1] - prev[1])
+        v = (nxt[0] - here[0], nxt[1] - here[1])
+        if abs(u[0] * v[1] - u[1] * v[0]) > 1e-9 * math.hypot(*u) * math.hypot(*v):
+            pieces.append([along(here, prev, half), here, along(here, nxt, half)])
+    return pieces

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..drawing.views import ViewSpec
+from ..kernel import Removal
 from ..model.brep import BRepModel, SurfaceKind
 from ..model.function_classes import DEFAULT_CLASS, precedence
 from .view_selection import normal_planes, relative_distances, whole_surfaces
@@ -137,21 +138,6 @@ class SectionCut:
                 "profile": [list(p) for p in self.profile],
                 "hatch_angle_deg": self.hatch_angle_deg, "hatch_pitch_mm": self.hatch_pitch_mm,
                 "kind": self.kind, "ribs": self.ribs}
-
-
-@dataclass(frozen=True)
-class Removal:
-    """Material taken away for a section (7.3.5's half-space, 7.4's S2 and S6): all that
-    lies in front of ``depth`` (along the section view's direction, towards its viewer)
-    and, when ``region`` is given, inside it ((u0, v0, u1, v1) in the view's coordinates).
-    One removal without a region is a single-plane section."""
-
-    depth: float
-    region: tuple[float, float, float, float] | None = None
-
-    def as_dict(self) -> dict:
-        return {"depth": round(self.depth, 6),
-                "region": None if self.region is None else [round(c, 4) for c in self.region]}
 
 
 def section_parent(spec: ViewSpec, others: list[ViewSpec], along=None,

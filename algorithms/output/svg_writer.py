@@ -38,23 +38,16 @@ from ..drawing.primitives import (
     Text,
     View,
 )
+from ..annotation.viewing_arrows import cutting_plane_ends
+from ..sheet.layout import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
 from .line_types import fitted_dash_array
 from .sheet_svg import FONT_FAMILY, FONT_SIZE_PER_HEIGHT, sheet_svg_fragment, svg_number
 
-__all__ = [
-    "write_svg", "cutting_plane_ends", "ARROW_LENGTH", "ARROW_ANGLE_DEG",
-    "CUTTING_PLANE_END_LENGTH",
-    "VIEW_LABEL_HEIGHT", "VIEW_LABEL_GAP",
-]
+__all__ = ["write_svg", "ARROW_LENGTH", "ARROW_ANGLE_DEG"]
 
 #: ISO 129-1 closed filled arrow: 3 mm long, 15 degrees included angle.
 ARROW_LENGTH = 3.0
 ARROW_ANGLE_DEG = 15.0
-#: Length of each thick piece of a cutting plane line, sheet mm.
-CUTTING_PLANE_END_LENGTH = 6.0
-VIEW_LABEL_HEIGHT = 5.0
-#: Gap between the bottom of a view and the top of its label, sheet mm.
-VIEW_LABEL_GAP = 6.0
 class _Canvas:
     """Sheet-to-SVG coordinate helper for one drawing."""
 
@@ -112,24 +105,6 @@ def _sheet_curve(curve: Curve, view: View) -> Curve:
 
 def _points_svg(canvas: _Canvas, points: tuple[Point, ...] | list[Point]) -> str:
     return " ".join(canvas.xy(p) for p in points)
-
-
-def cutting_plane_ends(points, half: float = CUTTING_PLANE_END_LENGTH) -> list[list[Point]]:
-    """The wide pieces of a cutting plane through ``points`` (ISO 128-40): ``half`` long at
-    both ends and on each side of each change of direction."""
-    def along(p: Point, q: Point, distance: float) -> Point:
-        length = math.dist(p, q)
-        t = min(1.0, distance / length) if length else 0.0
-        return (p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]))
-
-    pieces = [[points[0], along(points[0], points[1], half)],
-              [points[-1], along(points[-1], points[-2], half)]]
-    for prev, here, nxt in zip(points, points[1:], points[2:]):
-        u = (here[0] - prev[0], here[1] - prev[1])
-        v = (nxt[0] - here[0], nxt[1] - here[1])
-        if abs(u[0] * v[1] - u[1] * v[0]) > 1e-9 * math.hypot(*u) * math.hypot(*v):
-            pieces.append([along(here, prev, half), here, along(here, nxt, half)])
-    return pieces
 
 
 def _curve_svg(canvas: _Canvas, curve: Curve, weights: LineWeights) -> str:

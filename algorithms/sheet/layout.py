@@ -17,13 +17,19 @@ from dataclasses import dataclass
 from ..drawing.primitives import SHEET_SIZES, Bounds, Sheet
 from ..standards import STANDARD_SCALES
 
-__all__ = ["ViewBox", "Layout", "LayoutError", "plan_layout", "VIEW_GAP_MM"]
+__all__ = ["ViewBox", "Layout", "LayoutError", "plan_layout", "VIEW_GAP_MM", "VIEW_LABEL_HEIGHT",
+           "VIEW_LABEL_GAP", "LABEL_ROOM_MM"]
 
 #: Clear space between views on the sheet, room for a row of dimensions (ISO 129-1:
 #: first dimension line about 10 mm from the outline, text above it).
 VIEW_GAP_MM = 20.0
 #: Clear space kept from the frame and the title block.
 MARGIN_MM = 8.0
+#: A view's title ("SECTION A-A"): its text height and its gap above the view, sheet mm.
+VIEW_LABEL_HEIGHT = 5.0
+VIEW_LABEL_GAP = 6.0
+#: Room kept under a titled view for its title, sheet mm.
+LABEL_ROOM_MM = VIEW_LABEL_GAP + VIEW_LABEL_HEIGHT + 1.0
 _PREFERRED_SHEETS = ("A4", "A3", "A2")
 _FALLBACK_SHEET = "A3"
 

@@ -5,7 +5,7 @@ Run: ``./supermodel run tests/bench/agreement_corpus.py [--corpus DIR] [--views 
 
 Each view (the drawing's four, or with ``--views all`` also the rest of the six
 principal views) is projected by our core and by ``projectEx`` and compared as the
-drawing does (``supermodel_wb.view_lines``: after merging superposed lines, within
+drawing does (``algorithms.hidden_lines.view_lines``: after merging superposed lines, within
 0.05 mm). One row per view: the four shares (visible ours-in-theirs, theirs-in-ours,
 hidden the same), the worst, and both times; then how many views reach 99.5%, 99%, 95%,
 90%, and the median worst share and times.
@@ -30,7 +30,8 @@ from supermodel_wb.crosscheck import crosscheck_views  # noqa: E402
 from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
-from supermodel_wb.view_lines import TimeBudget, own_or_techdraw  # noqa: E402
+from algorithms.hidden_lines.view_lines import TimeBudget, own_or_techdraw  # noqa: E402
+from supermodel_wb.kernel import FreeCADKernel  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.normpath(os.path.join(HERE, "..", "..", "resources", "examples"))
@@ -55,7 +56,7 @@ def view_rows(path: str, all_views: bool) -> list[dict]:
         specs = specs if all_views else specs[:4]
         rows = []
         for spec in specs:
-            lines = own_or_techdraw(solid, core, spec, True, TimeBudget(float("inf")))
+            lines = own_or_techdraw(FreeCADKernel(solid), core, spec, True, TimeBudget(float("inf")))
             record = lines.record
             shares = [record.get(kind, {}).get(way) for kind in ("visible", "hidden")
                       for way in ("ours_in_theirs", "theirs_in_ours")]

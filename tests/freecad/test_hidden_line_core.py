@@ -12,7 +12,8 @@ from algorithms.hidden_lines.clarification import merge_superposed
 from algorithms.hidden_lines.core import HiddenLineCore
 from supermodel_wb.adapter import model_for_hidden_lines
 from supermodel_wb.crosscheck import crosscheck_views
-from supermodel_wb.view_lines import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
+from supermodel_wb.kernel import FreeCADKernel
+from algorithms.hidden_lines.view_lines import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
 
 
 def cone_frustum():
@@ -57,7 +58,8 @@ def test_curved_solids_agree_with_techdraw_in_every_view(make):
     solid = make()
     core = HiddenLineCore(model_for_hidden_lines(solid))
     for spec in crosscheck_views():
-        record = own_or_techdraw(solid, core, spec, True, TimeBudget(float("inf"))).record
+        record = own_or_techdraw(FreeCADKernel(solid), core, spec, True,
+                                 TimeBudget(float("inf"))).record
         shares = [v for kind in ("visible", "hidden") for v in record[kind].values()
                   if v is not None]
         assert min(shares) >= AGREEMENT_NEEDED, (spec.name, record)

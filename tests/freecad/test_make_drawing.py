@@ -232,10 +232,12 @@ def test_out_of_budget_views_fall_back_to_techdraw(plate):
     from algorithms.drawing.primitives import Projection
     from algorithms.drawing.views import standard_views
     from supermodel_wb.adapter import model_for_hidden_lines
-    from supermodel_wb.view_lines import TimeBudget, own_or_techdraw
+    from algorithms.hidden_lines.view_lines import TimeBudget, own_or_techdraw
+    from supermodel_wb.kernel import FreeCADKernel
 
     spec = standard_views(Projection.FIRST_ANGLE)[0]
     solid = plate.Shape.Solids[0]
-    lines = own_or_techdraw(solid, model_for_hidden_lines(solid), spec, True, TimeBudget(0.0))
+    lines = own_or_techdraw(FreeCADKernel(solid), model_for_hidden_lines(solid), spec, True,
+                            TimeBudget(0.0))
     assert lines.source == "techdraw" and "skipped" in lines.record
     assert any(c.kind.value == "hidden" for c in lines.curves)

@@ -114,8 +114,9 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
 
     import FreeCAD
 
-    from supermodel_wb.errors import SuperModelError
-    from supermodel_wb.sections import section_view
+    from algorithms.kernel import KernelError
+    from algorithms.sections.views import section_view
+    from supermodel_wb.kernel import FreeCADKernel
 
     from .test_view_selection import EXAMPLES
 
@@ -126,7 +127,7 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
     finally:
         FreeCAD.closeDocument(document.Name)
     spec = view_along((1, 0, 0))
-    section = section_view(solid, spec, [Removal(30.0)], scale=1.0)
+    section = section_view(FreeCADKernel(solid), spec, [Removal(30.0)], scale=1.0)
     # 8.5: the block's lines are horizontal and vertical (class M1): 45 degrees; the pitch
     # is 5 % of the distance covered, rounded to a standard pitch (about 4 to 6 mm here).
     assert section.angle.angle_deg == 45.0 and section.angle.view_class == "M1"
@@ -144,8 +145,8 @@ def test_a_section_on_plane_p_p_of_fig_7_3_is_hatched_on_the_cut_faces_only():
         assert solid.isInside(point, 1e-6, True), (u, v)
     assert sum(l.length() for l in section.hatching) * section.pitch == pytest.approx(
         cut_faces_area, rel=0.05)
-    with pytest.raises(SuperModelError, match="leaves nothing|cuts no material"):
-        section_view(solid, spec, [Removal(-10.0)], scale=1.0)
+    with pytest.raises(KernelError, match="leaves nothing|cuts no material"):
+        section_view(FreeCADKernel(solid), spec, [Removal(-10.0)], scale=1.0)
 
 
 def _section_of_example(name, direction, point):
@@ -153,7 +154,8 @@ def _section_of_example(name, direction, point):
 
     import FreeCAD
 
-    from supermodel_wb.sections import section_view
+    from algorithms.sections.views import section_view
+    from supermodel_wb.kernel import FreeCADKernel
 
     from .test_view_selection import EXAMPLES
 
@@ -163,7 +165,7 @@ def _section_of_example(name, direction, point):
     finally:
         FreeCAD.closeDocument(document.Name)
     spec = view_along(direction)
-    return spec, section_view(solid, spec, [Removal(float(np.dot(point, spec.direction)))],
+    return spec, section_view(FreeCADKernel(solid), spec, [Removal(float(np.dot(point, spec.direction)))],
                               scale=1.0)
 
 
@@ -228,11 +230,12 @@ def test_a_cut_that_parts_the_material_behind_the_plane_keeps_every_piece():
     import FreeCAD
     import Part
 
-    from supermodel_wb.sections import section_view
+    from algorithms.sections.views import section_view
+    from supermodel_wb.kernel import FreeCADKernel
 
     fork = Part.makeBox(100, 60, 20).cut(Part.makeBox(40, 41, 22, FreeCAD.Vector(30, 20, -1)))
     spec = view_along((0, -1, 0))
-    section = section_view(fork, spec, [Removal(-30.0)], scale=1.0)
+    section = section_view(FreeCADKernel(fork), spec, [Removal(-30.0)], scale=1.0)
     assert len(section.shape.Solids) == 2
     assert section.cut_area == pytest.approx(2 * 30 * 20)
     hatched = sum(l.length() for l in section.hatching) * section.pitch
@@ -250,7 +253,8 @@ def test_a_part_the_exact_boolean_leaves_whole_is_cut_fuzzily():
 
     from supermodel_wb.loaders import load_part
     from supermodel_wb.objects import largest_solid
-    from supermodel_wb.sections import section_view
+    from algorithms.sections.views import section_view
+    from supermodel_wb.kernel import FreeCADKernel
 
     from .conftest import CORPUS
 
@@ -265,6 +269,6 @@ def test_a_part_the_exact_boolean_leaves_whole_is_cut_fuzzily():
     finally:
         FreeCAD.closeDocument(loaded.doc.Name)
     spec = view_along((0, 0, -1))
-    section = section_view(solid, spec, [Removal(185.0)], scale=0.1)
+    section = section_view(FreeCADKernel(solid), spec, [Removal(185.0)], scale=0.1)
     assert section.shape.Volume < 0.6 * solid.Volume
     assert section.cut_area > 5e4 and section.hatching

@@ -17,29 +17,15 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from algorithms.decisions.section_strategies import (
-    Interface,
-    SectionStrategy,
-    algorithm_e,
-    faces_extent,
-    interfaces,
-    offset_step,
-)
-from algorithms.decisions.sectioning import (
-    Removal,
-    SectionCut,
-    SectionDecision,
-    algorithm_d,
-    cutting_profile,
-    section_letters,
-    section_parent,
-)
-from algorithms.drawing.primitives import ViewKind
-from algorithms.drawing.views import ViewSpec
-from algorithms.model.brep import BRepModel
-
-from .errors import SuperModelError
-from .sections import SectionView, rehatched, removed_section, section_view
+from ..decisions.section_strategies import (Interface, SectionStrategy, algorithm_e,
+                                            faces_extent, interfaces, offset_step)
+from ..decisions.sectioning import (SectionCut, SectionDecision, algorithm_d, cutting_profile,
+                                    section_letters, section_parent)
+from ..drawing.primitives import ViewKind
+from ..drawing.views import ViewSpec
+from ..kernel import Kernel, KernelError, Removal
+from ..model.brep import BRepModel
+from .views import SectionView, rehatched, removed_section, section_view
 
 __all__ = ["DrawnSection", "SectionPlan", "plan_sections", "hatch_alike"]
 
@@ -48,7 +34,7 @@ __all__ = ["DrawnSection", "SectionPlan", "plan_sections", "hatch_alike"]
 BREAK_MARGIN_SHARE = 0.08
 
 
-@dataclass
+@dataclass(frozen=True)
 class DrawnSection:
     """One sectional view to draw: its spec (kind SECTION), the view carrying its cutting
     plane, its letter, what is cut away, its lines and hatching, and the decisions."""
@@ -93,13 +79,14 @@ class DrawnSection:
                 "algorithm_e": None if self.strategy is None else self.strategy.as_dict()}
 
 
-@dataclass
+@dataclass(frozen=True)
 class SectionPlan:
-    """The drawing's sections, the extra views they add (S3, S5), and what was not done."""
+    """The drawing's sections, the extra views they add (S3, S5), the decisions of
+    Algorithm D by view, and what was not done."""
 
-    sections: list[DrawnSection] = field(default_factory=list)
+    sections: tuple[DrawnSection, ...] = ()
     decisions: dict[str, SectionDecision] = field(default_factory=dict)
-    warnings: list[str] = field(default_factory=list)
+    warnings: tuple[str, ...] = ()
 
     def by_view(self) -> dict[str, DrawnSection]:
         return {s.spec.name: s for s in self.sections}
@@ -109,42 +96,43 @@ class SectionPlan:
         return [s.spec for s in self.sections if s.spec.cell is None]
 
 
-def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
+def plan_sections(kernel: Kernel, model: BRepModel, core, specs: list[ViewSpec],
                   face_classes: dict | None, taken_letters=(), online: bool = True,
                   asked: str | None = None) -> SectionPlan:
     """Algorithms D (``online`` or off-line, 7.3) and E (``asked``: a strategy the user
     wants where it can be carried out) for the drawing's orthographic ``specs`` (see the
     module doc)."""
-    plan = SectionPlan()
     orthographic = [s for s in specs if s.cell is not None]
-    plan.decisions = _fewest_sections(model, core, orthographic, face_classes, online)
-    sectioned = frozenset(n for n, d in plan.decisions.items() if d.section)
+    decisions = _fewest_sections(model, core, orthographic, face_classes, online)
+    sectioned = frozenset(n for n, d in decisions.items() if d.section)
+    sections: list[DrawnSection] = []
+    warnings: list[str] = []
     parents: dict[str, str] = {}
     for spec in orthographic:
         if spec.name not in sectioned:
             continue
-        decision = plan.decisions[spec.name]
+        decision = decisions[spec.name]
         # A parent cut from this section itself is the last resort: TechDraw then draws
         # the section from our cut solid.
         allowed = [o for o in orthographic if not _carries(o.name, spec.name, parents)]
         parent = section_parent(spec, allowed, sectioned=sectioned) \
             or section_parent(spec, orthographic, sectioned=sectioned)
         if parent is None:
-            plan.warnings.append(f"Algorithm D calls for a section of the {spec.name} view, "
-                                 "but no view of the drawing sees its plane edge-on to carry "
-                                 "the cutting plane: the exterior view is drawn")
+            warnings.append(f"Algorithm D calls for a section of the {spec.name} view, "
+                            "but no view of the drawing sees its plane edge-on to carry "
+                            "the cutting plane: the exterior view is drawn")
             continue
         try:
-            plan.sections += _sections_for(solid, model, spec, parent, allowed, sectioned,
-                                           decision, face_classes, asked)
-        except SuperModelError as error:
-            plan.warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
-                                 f"could not be made ({error}): the exterior view is drawn")
+            sections += _sections_for(kernel, model, spec, parent, allowed, sectioned,
+                                      decision, face_classes, asked)
+        except KernelError as error:
+            warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
+                            f"could not be made ({error}): the exterior view is drawn")
             continue
         parents[spec.name] = parent.name
-    letters = section_letters(len(plan.sections), taken_letters)
-    plan.sections = [_lettered(s, letter) for s, letter in zip(plan.sections, letters)]
-    return plan
+    letters = section_letters(len(sections), taken_letters)
+    return SectionPlan(tuple(_lettered(s, letter) for s, letter in zip(sections, letters)),
+                       decisions, tuple(warnings))
 
 
 def _fewest_sections(model, core, orthographic, face_classes,
@@ -188,14 +176,14 @@ def _lettered(section: DrawnSection, letter: str) -> DrawnSection:
     return replace(section, letter=letter, spec=spec)
 
 
-def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
+def _sections_for(kernel, model, spec, parent, orthographic, sectioned, decision,
                   face_classes, asked):
     """The section Algorithm D decided on, and what Algorithm E adds to it."""
     n = np.asarray(spec.direction, dtype=float)
     depth = float(np.dot(decision.plane_point, n))
     removals = (Removal(depth),)
     main_spec = replace(spec, kind=ViewKind.SECTION)
-    geometry = section_view(solid, main_spec, removals, scale=1.0)
+    geometry = section_view(kernel, main_spec, removals, scale=1.0)
     found = interfaces(model, geometry.model, geometry.core, main_spec, face_classes,
                        decision.reveals, depth)
     hidden = [i for i in found if not i.clear]
@@ -209,24 +197,24 @@ def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
                            cutting_profile(main_spec, parent, points, list(removals)),
                            geometry, decision, strategy)
     try:
-        return _carry_out(solid, model, section, parent, second, revealed, points,
+        return _carry_out(kernel, model, section, parent, second, revealed, points,
                           orthographic, sectioned)
-    except SuperModelError as error:
+    except KernelError as error:
         failed = replace(strategy, sentence=f"{strategy.sentence}; it could not be carried "
                                             f"out ({error}), so the section stays as it is")
         return [replace(section, strategy=failed)]
 
 
-def _carry_out(solid, model, section, parent, second, revealed, points, orthographic,
+def _carry_out(kernel, model, section, parent, second, revealed, points, orthographic,
                sectioned):
     """The views Algorithm E's strategy draws for ``section``."""
     strategy = section.strategy.strategy
     if strategy == "S1":
         return [section]
     if strategy == "S2":
-        return [_offset(solid, section, second, revealed, points, orthographic, sectioned)]
+        return [_offset(kernel, section, second, revealed, points, orthographic, sectioned)]
     if strategy == "S6":
-        return [_broken_out(solid, model, section, second)]
+        return [_broken_out(kernel, model, section, second)]
     main_spec = section.spec
     extra_removals = (Removal(second.depth),)
     extra_spec = replace(main_spec, name="Section 2", cell=None)
@@ -234,7 +222,7 @@ def _carry_out(solid, model, section, parent, second, revealed, points, orthogra
     make = section_view if role == "additional" else removed_section
     extra = DrawnSection(extra_spec, section.parent, "", extra_removals,
                          cutting_profile(main_spec, parent, points, list(extra_removals)),
-                         make(solid, extra_spec, extra_removals, scale=1.0), section.decision,
+                         make(kernel, extra_spec, extra_removals, scale=1.0), section.decision,
                          None, role)
     return [section, extra]
 
@@ -272,7 +260,7 @@ def _widened(extent, model: BRepModel, spec: ViewSpec):
     return (extent[0] - margin, extent[1] - margin, extent[2] + margin, extent[3] + margin)
 
 
-def _offset(solid, section: DrawnSection, second: Interface, revealed, points, orthographic,
+def _offset(kernel, section: DrawnSection, second: Interface, revealed, points, orthographic,
             sectioned):
     """S2: the cutting plane steps back to ``second``'s plane beyond the line that parts
     it from the revealed interfaces."""
@@ -287,10 +275,10 @@ def _offset(solid, section: DrawnSection, second: Interface, revealed, points, o
     parent = section_parent(spec, orthographic, along, sectioned)
     profile = cutting_profile(spec, parent, points, list(removals), (axis, position))
     return replace(section, removals=removals, parent=parent.name, profile=profile,
-                   geometry=section_view(solid, spec, removals, scale=1.0), role="offset")
+                   geometry=section_view(kernel, spec, removals, scale=1.0), role="offset")
 
 
-def _broken_out(solid, model, section: DrawnSection, second: Interface) -> DrawnSection:
+def _broken_out(kernel, model, section: DrawnSection, second: Interface) -> DrawnSection:
     """S6: inside a break a little wider than ``second``, the cut goes to ``second``'s
     plane: deeper where it lies behind the first plane (more is taken away there), less
     deep where it lies in front (the first plane's cut then stops at the break)."""
@@ -304,15 +292,16 @@ def _broken_out(solid, model, section: DrawnSection, second: Interface) -> Drawn
                   (u0, v1, u1, far))
         removals = tuple(Removal(first, r) for r in around) + (Removal(second.depth, region),)
     return replace(section, removals=removals, role="broken-out",
-                   geometry=section_view(solid, section.spec, removals, scale=1.0,
+                   geometry=section_view(kernel, section.spec, removals, scale=1.0,
                                          walls="break"))
 
 
-def hatch_alike(plan: SectionPlan, scale: float) -> None:
-    """Hatch every section at ``scale`` with the first section's angle and pitch
+def hatch_alike(plan: SectionPlan, scale: float) -> SectionPlan:
+    """Every section hatched at ``scale`` with the first section's angle and pitch
     (ISO 128-50: one part is hatched alike in every section)."""
     if not plan.sections:
-        return
+        return plan
     first = rehatched(plan.sections[0].geometry, scale)
-    for section in plan.sections:
-        section.geometry = rehatched(section.geometry, scale, first.angle, first.pitch)
+    return replace(plan, sections=tuple(
+        replace(s, geometry=rehatched(s.geometry, scale, first.angle, first.pitch))
+        for s in plan.sections))

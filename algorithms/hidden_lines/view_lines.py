@@ -1,7 +1,8 @@
-"""The lines of one view: our hidden-line core, checked against TechDraw's projection.
+"""The lines of one view: our hidden-line core, checked against the kernel's projection.
 
 Every view is projected twice, by our core (``algorithms.hidden_lines.core``, thesis 8.2) and
-by TechDraw (``projectEx``), and the lines a drawing would show compared length for length
+by the kernel (TechDraw's ``projectEx`` in FreeCAD: :meth:`algorithms.kernel.Kernel.project`),
+and the lines a drawing would show compared length for length
 (within 0.05 mm at 1:1): both sets first go through the merge of superposed lines (8.3.1),
 because the two projections differ most in which hidden duplicates they keep under visible
 outlines, and no drawing shows those. Our lines are drawn when they agree to 99.5% both ways for visible and for hidden
@@ -12,16 +13,15 @@ the scale is known (:func:`clarified`).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 
-from algorithms.drawing.primitives import LineKind
-from algorithms.drawing.views import ViewSpec
-from algorithms.hidden_lines.agreement import agreement
-from algorithms.hidden_lines.clarification import clarify, merge_superposed, remove_covered
-from algorithms.hidden_lines.core import HiddenLineCore
-from algorithms.model.brep import BRepModel
-
-from .projection import project_view
+from ..drawing.primitives import LineKind
+from ..drawing.views import ViewSpec
+from ..kernel import Kernel
+from ..model.brep import BRepModel
+from .agreement import agreement
+from .clarification import clarify, merge_superposed, remove_covered
+from .core import HiddenLineCore
 
 __all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "as_drawn",
            "AGREEMENT_NEEDED",
@@ -47,15 +47,15 @@ class TimeBudget:
         self.left -= seconds
 
 
-@dataclass
+@dataclass(frozen=True)
 class ViewLines:
     """The curves chosen for a view, where they came from, and the record for the report."""
 
-    curves: list
+    curves: tuple
     source: str
     record: dict
-    warnings: list[str] = field(default_factory=list)
-    tangent_curves: list = field(default_factory=list)
+    warnings: tuple[str, ...] = ()
+    tangent_curves: tuple = ()
 
 
 def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...]:
@@ -81,18 +81,18 @@ def _share(coverage) -> float | None:
     return None if coverage.total_length < 10 * TOLERANCE_MM else round(coverage.share, 6)
 
 
-def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
+def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
                     budget: TimeBudget) -> ViewLines:
     """Project ``spec`` both ways and choose (see the module docstring)."""
     started = time.perf_counter()
-    theirs = project_view(solid, spec, hidden)
+    theirs = kernel.project(spec, hidden)
     time_theirs = time.perf_counter() - started
     warnings = [theirs.warning] if theirs.warning else []
     if budget.left <= 0:
         record = {"time_ours_s": None, "time_projectex_s": round(time_theirs, 4),
                   "tolerance_mm": TOLERANCE_MM, "drawn": "techdraw",
                   "skipped": f"our core used up its {budget.seconds:.0f} s for this drawing"}
-        return ViewLines(theirs.curves, "techdraw", record, warnings)
+        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
     started = time.perf_counter()
     try:
         result = core.project(spec, hidden)
@@ -107,7 +107,7 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         warnings.append(f"our hidden-line core failed on the {spec.name} view ({error}); "
                         "TechDraw's projection is drawn")
         record.update(drawn="techdraw", error=error)
-        return ViewLines(theirs.curves, "techdraw", record, warnings)
+        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
     kinds = [("visible", LineKind.VISIBLE)] + ([("hidden", LineKind.HIDDEN)] if hidden else [])
     drawn_ours, drawn_theirs = as_drawn(ours, tangent, theirs.curves)
     for name, kind in kinds:
@@ -119,14 +119,16 @@ def own_or_techdraw(solid, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
         worst = min(shares)
         warnings.append(f"our hidden-line core agrees with TechDraw on only {100 * worst:.1f}% "
                         f"of the {spec.name} view's lines; TechDraw's projection is drawn")
-        return ViewLines(theirs.curves, "techdraw", record, warnings)
-    return ViewLines(ours, "ours", record, warnings, tangent)
+        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
+    return ViewLines(tuple(ours), "ours", record, tuple(warnings), tuple(tangent))
 
 
-def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> list:
-    """Algorithm F on our core's lines at the view's scale; TechDraw's lines as they are."""
+def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> ViewLines:
+    """Algorithm F on our core's lines at the view's scale, its counts in the record;
+    TechDraw's lines as they are."""
     if lines.source != "ours":
-        return lines.curves
-    result = clarify(lines.curves, model, spec, scale, tangent_curves=lines.tangent_curves)
-    lines.record["clarification"] = result.counts()
-    return list(result.curves)
+        return lines
+    result = clarify(list(lines.curves), model, spec, scale,
+                     tangent_curves=list(lines.tangent_curves))
+    return replace(lines, curves=tuple(result.curves),
+                   record={**lines.record, "clarification": result.counts()})

@@ -1,0 +1,415 @@
+"""The drawing as a pipeline of stages, each from immutable data to immutable data.
+
+    part ─model─▶ checked model + core ─views─▶ views chosen (A, B, C)
+         ─sections─▶ sections (D, E, hatching) ─lines─▶ each view's lines (core ⇄ kernel)
+         ─annotations─▶ centre lines, arrows, cutting planes (at a scale)
+         ─layout─▶ sheet, scale, places (the views' boxes *with* their annotations, 10.2)
+         ─sheet─▶ the drawing (Algorithm F at the scale, titles, letters, title block)
+
+Each stage is a function that can be tested, timed and replaced alone; :func:`draw` runs
+them in order and times them. Dimensions (Algorithm J) will be one more annotation stage,
+run before the layout, whose room the layout keeps like the arrows'. What needs the CAD
+kernel reaches the stages through :class:`algorithms.kernel.Kernel`.
+"""
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+
+from .annotation.centre_lines import centre_lines
+from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
+                                        room_for_arrow, viewing_arrow)
+from .decisions.view_selection import SelectedView, ViewSelection, select_views
+from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
+from .drawing.views import ViewSpec
+from .hidden_lines.core import HiddenLineCore
+from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
+from .kernel import Kernel
+from .model.brep import BRepModel
+from .model.validation import ValidationReport, validate
+from .options import DrawingOptions
+from .output.report import ViewDecision
+from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
+from .sheet.layout import LABEL_ROOM_MM, Layout, ViewBox, plan_layout
+from .standards import format_scale
+
+__all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
+           "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
+           "project_lines", "annotate", "lay_out", "compose_sheet", "draw"]
+
+
+@dataclass(frozen=True)
+class PartToDraw:
+    """The pipeline's input: the part's neutral model, its kernel, its faces' function
+    classes (None: all Boundaries), and its name and label for the title block."""
+
+    model: BRepModel
+    kernel: Kernel
+    label: str
+    name: str
+    face_classes: dict[str, str] | None = None
+
+
+@dataclass(frozen=True)
+class ModelStage:
+    """The checked model and our hidden-line core on it (and what building it took)."""
+
+    part: PartToDraw
+    validation: ValidationReport
+    core: HiddenLineCore
+    core_seconds: float
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class ViewsStage:
+    """The views to draw, in section where Algorithm D says so: their specs in drawing
+    order, the decision behind each, and the sections."""
+
+    selection: ViewSelection
+    sections: SectionPlan
+    chosen: dict[str, SelectedView]
+    specs: tuple[ViewSpec, ...]
+
+    @property
+    def sectioned(self) -> dict[str, DrawnSection]:
+        return self.sections.by_view()
+
+
+@dataclass(frozen=True)
+class LinesStage:
+    """Each view's lines, by view name, and the warnings projecting them gave."""
+
+    lines: dict[str, ViewLines]
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Annotations:
+    """What is drawn on the views besides their lines, at one scale: per view the curves
+    (centre lines, viewing arrows, cutting planes) and the letters by the arrows and
+    cutting planes as (view, point, letter)."""
+
+    centres: dict[str, tuple] = field(default_factory=dict)
+    arrows: dict[str, tuple] = field(default_factory=dict)
+    planes: dict[str, tuple] = field(default_factory=dict)
+    letters: tuple[tuple[str, tuple[float, float], str], ...] = ()
+
+    def on_parent(self, sections: SectionPlan) -> dict[str, tuple]:
+        """The cutting planes by the view that carries them."""
+        carried: dict[str, tuple] = {}
+        for section in sections.sections:
+            if section.spec.name in self.planes:
+                carried[section.parent] = carried.get(section.parent, ()) \
+                    + self.planes[section.spec.name]
+        return carried
+
+
+@dataclass(frozen=True)
+class SheetStage:
+    """The drawing, its views' lines after Algorithm F, and the views placed."""
+
+    drawing: Drawing
+    lines: dict[str, ViewLines]
+    placed: tuple[tuple[ViewSpec, ViewBox], ...]
+
+
+@dataclass(frozen=True)
+class DrawingPlan:
+    """Everything the pipeline made: what the page builder and the report read."""
+
+    model: ModelStage
+    views: ViewsStage
+    lines: LinesStage
+    layout: Layout
+    annotations: Annotations
+    sheet: SheetStage
+    timings: dict[str, float]
+    warnings: tuple[str, ...]
+
+    @property
+    def drawing(self) -> Drawing:
+        return self.sheet.drawing
+
+
+def check_model(part: PartToDraw) -> ModelStage:
+    """The model checked (its problems become warnings) and our core built on it."""
+    validation = validate(part.model)
+    started = time.perf_counter()
+    core = HiddenLineCore(part.model)
+    return ModelStage(part, validation, core, time.perf_counter() - started,
+                      tuple(f"model check: {p}" for p in validation.problems))
+
+
+def choose_views(stage: ModelStage, options: DrawingOptions) -> ViewSelection:
+    """Chapter 6: Algorithm B (or A) for the principal views, C for the others."""
+    return select_views(stage.part.model, stage.core, options.projection_method,
+                        options.view_selection, options.auxiliary_views, options.pictorial,
+                        stage.part.face_classes)
+
+
+def plan_view_sections(stage: ModelStage, selection: ViewSelection,
+                       options: DrawingOptions) -> ViewsStage:
+    """Chapter 7: Algorithm D on each orthographic view, E on each section it calls for;
+    the views as drawn, the sections Algorithm E adds after the others."""
+    part = stage.part
+    specs = [v.spec for v in selection.views] if options.sections else []
+    plan = plan_sections(part.kernel, part.model, stage.core, specs, part.face_classes,
+                         [v.letter for v in selection.views if v.letter],
+                         options.section_mode == "on-line", options.section_strategy)
+    sectioned = plan.by_view()
+    chosen = {v.spec.name: v for v in selection.views}
+    chosen.update({s.spec.name: SelectedView(s.spec, _section_decision(s))
+                   for s in plan.sections if s.spec.cell is None})
+    drawn = [sectioned[v.spec.name].spec if v.spec.name in sectioned else v.spec
+             for v in selection.views] + plan.extra_specs
+    return ViewsStage(selection, plan, chosen, tuple(drawn))
+
+
+def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions) -> LinesStage:
+    """8.2: each view's lines from our core, checked against the kernel's projection (a
+    section's from the core on the cut solid); the kernel's where they disagree or our
+    core has spent its time budget."""
+    budget = TimeBudget()
+    budget.spend(stage.core_seconds)
+    sectioned = views.sectioned
+    lines = {s.name: _section_lines(sectioned[s.name]) if s.name in sectioned else
+             own_or_techdraw(stage.part.kernel, stage.core, s,
+                             options.hidden_lines and s.cell is not None, budget)
+             for s in views.specs}
+    warnings = []
+    skipped = [name for name, v in lines.items() if "skipped" in v.record]
+    if skipped:
+        warnings.append(f"our hidden-line core ran out of its {budget.seconds:.0f} s budget; "
+                        f"TechDraw's projection is drawn for {', '.join(skipped)}")
+    warnings += [w for v in lines.values() for w in v.warnings]
+    return LinesStage(lines, tuple(warnings))
+
+
+def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
+    """Each view's extent at 1:1, its cell, and the room its title needs."""
+    return [ViewBox(s.name, union_bounds([c.bounds() for c in lines.lines[s.name].curves]),
+                    s.cell, LABEL_ROOM_MM if s.cell is None or s.name in views.sectioned
+                    else 0.0)
+            for s in views.specs]
+
+
+def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float) -> list[ViewBox]:
+    """``boxes`` widened at ``scale`` by the room beside each parent view for its auxiliary
+    views' arrows and its sections' cutting planes and letters (sheet mm, so it depends on
+    the scale)."""
+    room = {b.name: b.bounds for b in boxes}
+    chosen = views.chosen
+    for selected in chosen.values():
+        if selected.parent in room:
+            room[selected.parent] = room_for_arrow(chosen[selected.parent].spec,
+                                                   selected.spec.direction,
+                                                   room[selected.parent], scale)
+    for section in views.sections.sections:
+        if section.parent in room:
+            parent = chosen[section.parent].spec
+            curves, letters = cutting_plane(parent, section.profile, section.spec.direction,
+                                            room[section.parent], scale, "room")
+            room[section.parent] = union_bounds(
+                [room[section.parent]] + [c.bounds() for c in curves]
+                + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
+                   for x, y in letters])
+    return [ViewBox(b.name, room[b.name], b.cell, b.label_room_mm) for b in boxes]
+
+
+def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
+            room: Callable[[ViewsStage, list[ViewBox], float], list[ViewBox]] = annotation_room
+            ) -> Layout:
+    """10.2: the sheet, the scale and the views' places, each view's box with the room its
+    annotations take. That room is in sheet mm, so it depends on the scale: the views are
+    planned at the asked scale (or 1:1), then again at the scale that came out.
+
+    Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
+    trial = options.scale or 1.0
+    layout = plan_layout(room(views, boxes, trial), options.sheet, options.scale)
+    needs_room = any(v.parent for v in views.chosen.values()) or bool(views.sections.sections)
+    if needs_room and layout.scale != trial:
+        layout = plan_layout(room(views, boxes, layout.scale), options.sheet, options.scale)
+    return layout
+
+
+def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout) -> Annotations:
+    """The centre lines, viewing arrows and cutting planes of the placed views at the
+    layout's scales."""
+    sectioned = views.sectioned
+    centres = {s.name: tuple(centre_lines(stage.part.model, s, layout.scales[s.name],
+                                          _cutting_depths(sectioned.get(s.name)),
+                                          _model_of(sectioned.get(s.name), None)))
+               for s, _ in placed}
+    arrows, letters = _viewing_arrows(views.chosen, placed, layout)
+    planes = _cutting_planes(views.sections, placed, layout, letters)
+    return Annotations(centres, arrows, planes, tuple(letters))
+
+
+def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layout: Layout,
+                  annotations: Annotations, placed, title: TitleBlock) -> SheetStage:
+    """The drawing: each placed view's lines after Algorithm F (8.3) at its scale, its
+    annotations, sections' hatching and rib junctions, its title; the letters by arrows
+    and cutting planes; the sheet and title block."""
+    sectioned = views.sectioned
+    carried = annotations.on_parent(views.sections)
+    clarified_lines = {s.name: clarified(lines.lines[s.name],
+                                         _model_of(sectioned.get(s.name), stage.part.model), s,
+                                         layout.scales[s.name])
+                       for s, _ in placed}
+    drawn = tuple(
+        View(s.name, s.kind, s.direction, s.up, layout.scales[s.name], layout.origins[s.name],
+             tuple(clarified_lines[s.name].curves) + annotations.centres[s.name]
+             + annotations.arrows.get(s.name, ()) + carried.get(s.name, ())
+             + (sectioned[s.name].geometry.junctions + sectioned[s.name].geometry.hatching
+                if s.name in sectioned else ()),
+             label=_view_label(views.chosen[s.name], sectioned.get(s.name),
+                               layout.scales[s.name], layout.scale))
+        for s, _ in placed)
+    by_name = {v.name: v for v in drawn}
+    texts = tuple(Text(by_name[parent].to_sheet(point), letter, LETTER_HEIGHT_MM)
+                  for parent, point, letter in annotations.letters if parent in by_name)
+    drawing = Drawing(Sheet(layout.sheet.size), title, drawn, texts=texts)
+    return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
+
+
+class _Stopwatch:
+    def __init__(self) -> None:
+        self.timings: dict[str, float] = {}
+        self._last = time.perf_counter()
+
+    def lap(self, name: str) -> None:
+        now = time.perf_counter()
+        self.timings[name] = self.timings.get(name, 0.0) + now - self._last
+        self._last = now
+
+
+def draw(part: PartToDraw, options: DrawingOptions,
+         title_block: Callable[[Layout], TitleBlock]) -> DrawingPlan:
+    """Every stage in order, timed; ``title_block`` fills the title block once the
+    layout's scale is known. Raises :class:`algorithms.sheet.layout.LayoutError` when the
+    views cannot fit the sheet."""
+    clock = _Stopwatch()
+    model = check_model(part)
+    clock.lap("validate")
+    selection = choose_views(model, options)
+    clock.lap("view_selection")
+    views = plan_view_sections(model, selection, options)
+    clock.lap("sectioning")
+    lines = project_lines(model, views, options)
+    clock.lap("project")
+    boxes = view_boxes(views, lines)
+    layout = lay_out(views, boxes, options)
+    placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
+    views = replace(views, sections=hatch_alike(views.sections, layout.scale))
+    annotations = annotate(model, views, placed, layout)
+    sheet = compose_sheet(model, views, lines, layout, annotations, placed,
+                          title_block(layout))
+    clock.lap("layout")
+    warnings = model.warnings + views.sections.warnings + lines.warnings + tuple(
+        f"no room for the {name} view on {layout.sheet.size}; it is left out"
+        for name in layout.omitted)
+    return DrawingPlan(model, views, lines, layout, annotations, sheet, clock.timings, warnings)
+
+
+def view_decision(selected: SelectedView) -> ViewDecision:
+    """The report's record of why a view is drawn."""
+    decision = selected.decision
+    return ViewDecision(algorithm=decision["algorithm"], chosen=str(decision["chosen"]),
+                        sentence=decision["sentence"], evidence=decision["evidence"],
+                        criterion=decision.get("criterion", ""),
+                        runner_up=decision.get("runner_up"))
+
+
+def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:
+    """A view's Algorithm D decision ("section") and, drawn in section, what was drawn
+    and Algorithm E's decision ("sectional_view"), for report.json and the panel."""
+    records = {}
+    sections = plan.views.sections
+    if name in sections.decisions:
+        records["section"] = sections.decisions[name].as_dict()
+    if name in plan.views.sectioned:
+        records["sectional_view"] = plan.views.sectioned[name].as_dict(scale)
+    return records
+
+
+def _view_label(selected, section: DrawnSection | None, scale: float,
+                sheet_scale: float) -> str | None:
+    """A section is titled "SECTION A-A" (ISO 128-40), an auxiliary view with its arrow's
+    letter; a view drawn at another scale than the sheet's says so under it (ISO 5455)."""
+    name = section.label if section else (selected.letter or selected.spec.name.upper())
+    if scale == sheet_scale:
+        return section.label if section else selected.letter
+    return f"{name} ({format_scale(scale)})"
+
+
+def _section_decision(section: DrawnSection) -> dict:
+    """The decision record of a view Algorithm E added (S3, S5)."""
+    strategy = section.decision.view
+    return {"algorithm": "E", "chosen": section.role, "criterion": "Table 7.1, certainty",
+            "evidence": section.as_dict(),
+            "sentence": f"{section.label}: the {section.role} section Algorithm E adds to "
+                        f"the {strategy} view's, on the plane through the interface the "
+                        "first section still hides."}
+
+
+def _section_lines(section: DrawnSection) -> ViewLines:
+    """A section's lines as a view's: from our core on the cut solid (a removed section's
+    are its cut faces' outlines, drawn as they are)."""
+    source = "ours" if section.geometry.model is not None else "cut faces"
+    record = {"drawn": "ours", "of": "the cut solid" if source == "ours" else "the cut faces"}
+    return ViewLines(tuple(section.geometry.curves), source, record,
+                     tangent_curves=tuple(section.geometry.tangent_curves))
+
+
+def _model_of(section: DrawnSection | None, model):
+    return section.geometry.model if section and section.geometry.model else model
+
+
+def _cutting_depths(section: DrawnSection | None) -> tuple[float, ...] | None:
+    """The depths of a section's cutting planes (for its centre lines)."""
+    return tuple(r.depth for r in section.removals) if section else None
+
+
+def _cutting_planes(plan: SectionPlan, placed, layout: Layout, letters: list) -> dict:
+    """Each section's cutting plane with its arrows on its parent view, by section view
+    name; the letters by the arrows go to ``letters``, each moved out along its line
+    until it is clear of the letters already there (close parallel planes)."""
+    boxes = {s.name: (s, b) for s, b in placed}
+    planes = {}
+    for section in plan.sections:
+        if section.parent not in boxes or section.spec.name not in boxes:
+            continue
+        parent, box = boxes[section.parent]
+        scale = layout.scales[parent.name]
+        taken = [p for name, p, _ in letters if name == parent.name]
+        gap = LETTER_GAP_MM
+        while True:
+            curves, points = cutting_plane(parent, section.profile, section.spec.direction,
+                                           box.bounds, scale, f"section {section.letter}", gap)
+            if all(math.dist(p, q) * scale >= LETTER_HEIGHT_MM for p in points for q in taken) \
+                    or gap > 10 * LETTER_HEIGHT_MM:
+                break
+            gap += LETTER_HEIGHT_MM
+        planes[section.spec.name] = curves
+        letters += [(parent.name, point, section.letter) for point in points]
+    return planes
+
+
+def _viewing_arrows(chosen: dict, placed, layout: Layout):
+    """The arrows auxiliary views put on their parent views, and their letters."""
+    boxes = {s.name: b for s, b in placed}
+    arrows: dict[str, tuple] = {}
+    letters = []
+    for spec, _ in placed:
+        selected = chosen[spec.name]
+        if selected.parent is None or selected.parent not in boxes:
+            continue
+        parent = chosen[selected.parent].spec
+        curves, point = viewing_arrow(parent, spec.direction, boxes[parent.name].bounds,
+                                      layout.scales[parent.name], f"arrow {selected.letter}")
+        arrows[parent.name] = arrows.get(parent.name, ()) + curves
+        letters.append((parent.name, point, selected.letter))
+    return arrows, letters

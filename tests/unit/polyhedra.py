@@ -73,3 +73,19 @@ def block_with_square_hole() -> BRepModel:
     top = [[4, 5, 6, 7], [12, 15, 14, 13]]
     walls = [[[8, 12, 13, 9]], [[9, 13, 14, 10]], [[10, 14, 15, 11]], [[11, 15, 12, 8]]]
     return polyhedron(points, [bottom, top] + outer[2:] + walls)
+
+
+def with_meshes(model: BRepModel) -> BRepModel:
+    """Fan-triangulate each planar face's outer loop (convex faces only)."""
+    faces = []
+    for face in model.faces:
+        loop = face.loops[0]
+        points = []
+        for use in loop.uses:
+            edge = model.edge(use.edge)
+            points.append(edge.end if use.reversed else edge.start)
+        vertices = np.array(points)
+        triangles = np.array([[0, k, k + 1] for k in range(1, len(points) - 1)])
+        faces.append(type(face)(**{**face.__dict__, "mesh": (vertices, triangles)}))
+    return BRepModel(tuple(faces), model.edges, model.vertices, model.volume,
+                     mesh_deflection=0.0)

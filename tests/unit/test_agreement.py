@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -115,14 +114,19 @@ def test_empty_sets():
     assert both.a_in_b.share == 1.0 and both.b_in_a.share == 1.0
 
 
-def test_many_curves_stay_fast():
+def circles_and_their_polylines() -> tuple[list, list]:
+    """300 circles and each as a 721-point polyline: the workload of this test and of
+    tests/bench/merge_and_agreement.py."""
     rng = np.random.default_rng(1)
     centres = rng.uniform(0, 500, size=(300, 2))
     ours = [Arc(tuple(c), 3.0, 0.0, 360.0, V) for c in centres]
-    theirs = [Polyline(tuple(a.point_at(t) for t in np.linspace(0, 360, 721)), V) for a in ours]
-    started = time.perf_counter()
+    return ours, [Polyline(tuple(a.point_at(t) for t in np.linspace(0, 360, 721)), V)
+                  for a in ours]
+
+
+def test_many_curves_agree_exactly():
+    ours, theirs = circles_and_their_polylines()
     result = agreement(ours, theirs, V)
-    assert time.perf_counter() - started < 5.0
     assert result.a_in_b.share == pytest.approx(1.0)
     assert result.b_in_a.share == pytest.approx(1.0)
 

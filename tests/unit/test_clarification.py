@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -178,7 +177,9 @@ def test_other_kinds_pass_through_in_order():
     assert curves == [centre, visible]
 
 
-def test_thousands_of_curves_merge_fast_and_exactly():
+def thousands_of_curves() -> list:
+    """4000 random visible lines, 1000 hidden twins of them, 1000 circles and 500 twins of
+    those: the workload of this test and of tests/bench/merge_and_agreement.py."""
     rng = np.random.default_rng(7)
     n = 4000
     starts = rng.uniform(0, 300, (n, 2))
@@ -189,14 +190,15 @@ def test_thousands_of_curves_merge_fast_and_exactly():
     hidden = [Line(c.start, c.end, H, f"Edge{n + i}") for i, c in enumerate(visible[:1000])]
     arcs = [Arc(tuple(p), 2.0, 0.0, 360.0, V, f"Edge{2 * n + i}") for i, p in
             enumerate(starts[:1000])]
-    began = time.perf_counter()
-    curves, decisions = merge_superposed(visible + hidden + arcs + arcs[:500], 0.1)
-    elapsed = time.perf_counter() - began
+    return visible + hidden + arcs + arcs[:500]
+
+
+def test_thousands_of_curves_merge_exactly():
+    curves, decisions = merge_superposed(thousands_of_curves(), 0.1)
     counts = {d.action: d.count for d in decisions}
     assert counts["dropped_under_nearer"] == 1000
     assert counts["collapsed_duplicate"] == 500
     assert len([c for c in curves if c.kind is H]) == 0
-    assert elapsed < 10.0
 
 
 # --- seams and tangent edges (3.4.2, 8.3) -----------------------------------------------
@@ -477,8 +479,7 @@ def test_threads_on_oblique_views_misfits_and_unseen_faces_are_recorded_not_draw
 def test_the_cores_superposed_back_edges_are_dropped_under_the_front_outline():
     from algorithms.hidden_lines.core import project
 
-    from .polyhedra import BOX_FACES, box_points, polyhedron
-    from .test_hidden_lines import with_meshes
+    from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
 
     box = with_meshes(polyhedron(box_points(0, 0, 0, 100, 60, 20), BOX_FACES))
     core = project(box, VIEWS["Front"])

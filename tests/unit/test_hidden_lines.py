@@ -8,23 +8,7 @@ from algorithms.hidden_lines.core import edge_classes, project
 from algorithms.hidden_lines.visibility import DepthIndex, ModelTriangles
 from algorithms.model.brep import BRepModel
 
-from .polyhedra import BOX_FACES, block_with_square_hole, box_points, polyhedron
-
-
-def with_meshes(model: BRepModel) -> BRepModel:
-    """Fan-triangulate each planar face's outer loop (convex faces only)."""
-    faces = []
-    for face in model.faces:
-        loop = face.loops[0]
-        points = []
-        for use in loop.uses:
-            edge = model.edge(use.edge)
-            points.append(edge.end if use.reversed else edge.start)
-        vertices = np.array(points)
-        triangles = np.array([[0, k, k + 1] for k in range(1, len(points) - 1)])
-        faces.append(type(face)(**{**face.__dict__, "mesh": (vertices, triangles)}))
-    return BRepModel(tuple(faces), model.edges, model.vertices, model.volume,
-                     mesh_deflection=0.0)
+from .polyhedra import BOX_FACES, block_with_square_hole, box_points, polyhedron, with_meshes
 
 
 def lengths(curves, kind):

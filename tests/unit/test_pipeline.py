@@ -1,0 +1,85 @@
+"""The drawing pipeline's stages run alone and together on a hand-built part, with a
+kernel that is no CAD system: the core needs nothing but the Kernel interface."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from algorithms.drawing.primitives import TitleBlock, ViewKind
+from algorithms.hidden_lines.core import HiddenLineCore
+from algorithms.kernel import KernelError, KernelProjection
+from algorithms.options import DrawingOptions
+from algorithms.pipeline import (PartToDraw, annotation_room, check_model, choose_views, draw,
+                                 lay_out, plan_view_sections, project_lines, view_boxes)
+
+from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
+
+
+class CoreAsKernel:
+    """A kernel whose projection is our own core's and which cannot cut."""
+
+    def __init__(self, model):
+        self.core = HiddenLineCore(model)
+        self.projected: list[str] = []
+
+    def cut(self, spec, removals):
+        raise KernelError("this kernel cannot cut")
+
+    cut_faces = cut
+
+    def project(self, spec, hidden):
+        self.projected.append(spec.name)
+        return KernelProjection(tuple(self.core.project(spec, hidden).curves))
+
+
+def block_part() -> PartToDraw:
+    model = with_meshes(polyhedron(box_points(0, 0, 0, 100, 60, 20), BOX_FACES))
+    return PartToDraw(model, CoreAsKernel(model), "Block", "Block001")
+
+
+def title(layout) -> TitleBlock:
+    return TitleBlock(title="Block", drawing_number="Block001", scale=layout.scale)
+
+
+def test_the_pipeline_draws_a_block_through_the_kernel_interface():
+    part = block_part()
+    plan = draw(part, DrawingOptions(), title)
+    names = [v.name for v in plan.drawing.views]
+    assert len([v for v in plan.drawing.views if v.kind != ViewKind.PICTORIAL]) >= 2
+    assert any(v.kind == ViewKind.PICTORIAL for v in plan.drawing.views)
+    # Every view was checked against the kernel's projection, and our lines were drawn.
+    assert sorted(part.kernel.projected) == sorted(names)
+    assert {plan.sheet.lines[n].record["drawn"] for n in names} == {"ours"}
+    assert plan.drawing.title_block.scale == plan.layout.scale
+    assert set(plan.timings) == {"validate", "view_selection", "sectioning", "project",
+                                 "layout"}
+
+
+def test_the_stages_run_alone_give_what_the_pipeline_gives():
+    part = block_part()
+    options = DrawingOptions(pictorial=False)
+    model = check_model(part)
+    views = plan_view_sections(model, choose_views(model, options), options)
+    lines = project_lines(model, views, options)
+    layout = lay_out(views, view_boxes(views, lines), options)
+    whole = draw(block_part(), options, title)
+    assert [s.name for s in views.specs] == [v.name for v in whole.drawing.views]
+    assert layout.scale == whole.layout.scale and layout.sheet == whole.layout.sheet
+    assert layout.origins == whole.layout.origins
+
+
+def test_the_layout_keeps_the_room_the_annotations_ask_for():
+    """Replace the annotation stage's room: a wide one forces a smaller scale."""
+    part = block_part()
+    options = DrawingOptions(pictorial=False, sheet="A4")
+    model = check_model(part)
+    views = plan_view_sections(model, choose_views(model, options), options)
+    boxes = view_boxes(views, project_lines(model, views, options))
+
+    def wide_room(views, boxes, scale):
+        return [replace(b, bounds=(b.bounds[0] - 150 / scale, b.bounds[1],
+                                   b.bounds[2] + 150 / scale, b.bounds[3]))
+                for b in annotation_room(views, boxes, scale)]
+
+    plain = lay_out(views, boxes, options)
+    roomy = lay_out(views, boxes, options, room=wide_room)
+    assert roomy.scale < plain.scale

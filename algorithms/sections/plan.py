@@ -4,12 +4,11 @@ section it calls for, and what they draw (thesis 7.3-7.4, 8.3.3, 8.5; ISO 128-40
 Of the views that call for a section, the one revealing most bores goes first; a bore
 shown in section by one view no longer counts as hidden in the others (it is dimensioned
 on the section), so a part is not sectioned twice for one feature. For each section,
-Algorithm E looks at the cut
-model and picks a strategy from Table 7.1: S1 leaves the section as it is; S2 steps the
-cutting plane back through the interface still hidden (an offset section); S3 draws a
-second section on that interface's plane; S5 draws that plane's cut faces alone, beside
-the view (a removed section); S6 breaks the material away in front of the interface
-inside its extent (a broken-out section). Every section of the part is hatched alike
+Algorithm E looks at the cut model and picks a strategy from Table 7.1: S1 leaves the
+section as it is; S2 steps the cutting plane back through the interface still hidden (an
+offset section); S3 draws a second section on that interface's plane; S5 draws that
+plane's cut faces alone, beside the view (a removed section); S6 breaks the material away
+in front of the interface inside its extent (a broken-out section). Every section of the part is hatched alike
 (ISO 128-50): at the angle and pitch decided for the first.
 """
 from __future__ import annotations

@@ -17,7 +17,7 @@ import TechDraw
 from algorithms.decisions.sectioning import SectionCut
 from algorithms.drawing.primitives import Line, LineKind, Polyline, Projection, TitleBlock
 from algorithms.drawing.views import standard_views
-from algorithms.output.svg_writer import CUTTING_PLANE_END_LENGTH
+from algorithms.annotation.viewing_arrows import CUTTING_PLANE_END_LENGTH
 from algorithms.sheet.layout import ViewBox, plan_layout
 from supermodel_wb.crosscheck import drawviewpart_curves
 from supermodel_wb.techdraw_page import (

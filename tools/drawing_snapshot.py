@@ -18,14 +18,19 @@ import difflib
 import glob
 import json
 import os
+import re
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
 REPO_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEPT_SUFFIXES = (".svg", ".report.json", ".report.md")
-#: Report keys that change from run to run without the drawing changing.
-VOLATILE_KEYS = ("timings_s", "input")
+#: Report keys that change from run to run without the drawing changing: the input's
+#: absolute path and, anywhere, times in seconds (keys ending in "_s").
+VOLATILE_KEYS = ("input",)
+SECONDS = re.compile(r"\d+(\.\d+)? s\b")
+#: An example's path differs between two checkouts of the repo.
+CHECKOUT_PATH = re.compile(r"\S*/(resources/examples/)")
 
 
 def corpus_folder() -> str:
@@ -79,17 +84,22 @@ def draw(out_dir: str, jobs: int) -> int:
     return 0
 
 
+def _without_times(value):
+    if isinstance(value, dict):
+        return {k: _without_times(v) for k, v in value.items()
+                if not (k.endswith("_s") or k in VOLATILE_KEYS)}
+    if isinstance(value, list):
+        return [_without_times(v) for v in value]
+    return value
+
+
 def normalised(path: str) -> list[str]:
     with open(path, encoding="utf-8") as handle:
         text = handle.read()
     if path.endswith(".report.json"):
-        report = json.loads(text)
-        for key in VOLATILE_KEYS:
-            report.pop(key, None)
-        text = json.dumps(report, indent=1, sort_keys=True)
+        text = json.dumps(_without_times(json.loads(text)), indent=1, sort_keys=True)
     elif path.endswith(".report.md"):
-        text = "\n".join(line for line in text.splitlines()
-                         if "timing" not in line.lower() and " s |" not in line)
+        text = CHECKOUT_PATH.sub(r"\1", SECONDS.sub("<time> s", text))
     return text.splitlines()
 
 

@@ -5,6 +5,8 @@ command calls the same function. The names below load on first use, so that
 ``supermodel_wb.freecad_env`` can put FreeCAD on ``sys.path`` before FreeCAD is imported.
 """
 
+from .drawing_hook import provide as _provide_drawing_path
+
 __all__ = ["make_drawing", "build_drawing", "SuperModelError"]
 
 
@@ -18,3 +20,11 @@ def __getattr__(name):
 
         return SuperModelError
     raise AttributeError(f"module 'supermodel_wb' has no attribute {name!r}")
+
+
+def _build_drawing(doc, obj, **options):
+    return __getattr__("build_drawing")(doc, obj, **options)
+
+
+# The document object redraws its page through the drawing path, which lies above it.
+_provide_drawing_path(_build_drawing)

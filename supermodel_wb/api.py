@@ -133,8 +133,9 @@ def _solid_summary(solid, model, validation) -> dict:
     }
 
 
-def build_drawing(doc, obj, **options) -> DrawingResult:
-    """:func:`make_drawing` that also returns our drawing model and the report."""
+def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
+    """:func:`make_drawing` that also returns our drawing model and the report; given
+    ``supermodel`` (a SuperModel object of ``obj``), its page is drawn again instead."""
     clock = _Stopwatch()
     try:
         opts = DrawingOptions(**options)
@@ -236,7 +237,8 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     junctions = {s.spec.name: s.geometry.junctions for s in plan.sections}
     supermodel, page = add_to_document(doc, obj, layout, placed, title, opts, centres,
                                        arrows, labels, decision_report,
-                                        (cuts, solids, planes, hatching, junctions))
+                                        (cuts, solids, planes, hatching, junctions),
+                                       supermodel=supermodel)
     clock.lap("techdraw_page")
     clock.total()
     report = drawing_report(obj.Label, _solid_summary(solid, model, validation), drawing,

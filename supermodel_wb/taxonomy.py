@@ -6,25 +6,26 @@ Boundary. With the class goes where it came from (``user``, ``suggested``) and, 
 cylinders, a thread designation (C.22: "M6x1"). They live in the object's ``FaceClasses``
 property as JSON with each face's signature, so that after the source recomputes (a Pad
 length or a hole position edited) every face is found again geometrically
-(``algorithms.model.face_signatures``); faces that cannot be matched are listed in
-``UnmatchedFaces`` and lose nothing silently. Every change is one undoable transaction.
+(``algorithms.model.face_signatures``, by ``supermodel_wb.face_records``); faces that
+cannot be matched are listed in ``UnmatchedFaces`` and lose nothing silently. Every change
+is one undoable transaction.
 """
 from __future__ import annotations
 
-import json
 import math
 
 from algorithms.model.brep import SurfaceKind
-from algorithms.model.face_signatures import FaceSignature, match_faces, signatures
+from algorithms.model.face_signatures import signatures
 from algorithms.model.function_classes import DEFAULT_CLASS, FUNCTION_CLASSES
 
 from .adapter import model_from_solid
 from .errors import SuperModelError
-from .objects import largest_solid
+from .face_records import read_records, store_records
+from .objects import SuperModel, largest_solid
 
 __all__ = ["FUNCTION_CLASSES", "DEFAULT_CLASS", "attach", "supermodel_of", "set_face_class",
            "get_face_classes",
-           "face_class_records", "suggest_face_classes", "apply_suggestions", "rematch"]
+           "face_class_records", "suggest_face_classes", "apply_suggestions"]
 
 #: ISO 261 coarse threads: nominal diameter -> (pitch, ISO 2306 tapping drill).
 _METRIC_THREADS = {3: (0.5, 2.5), 4: (0.7, 3.3), 5: (0.8, 4.2), 6: (1.0, 5.0), 8: (1.25, 6.8),
@@ -36,8 +37,6 @@ _CLEARANCE_HOLES = (3.4, 4.5, 5.5, 6.6, 9.0, 11.0, 13.5, 17.5, 22.0)
 def attach(doc, source):
     """The ``SuperModel`` object of ``source`` (made, in one transaction, if it has none):
     faces can be classed before any drawing is made."""
-    from .objects import SuperModel
-
     found = supermodel_of(source)
     if found is not None:
         return found
@@ -59,11 +58,6 @@ def supermodel_of(source):
     """The first ``SuperModel`` object whose source is ``source``, or None."""
     return next((o for o in source.InList if type(getattr(o, "Proxy", None)).__name__
                  == "SuperModel" and o.Source == source), None)
-
-
-def _records(sm) -> dict:
-    text = getattr(sm, "FaceClasses", "") or ""
-    return json.loads(text) if text else {}
 
 
 def _solid_model(sm):
@@ -88,12 +82,6 @@ def _transaction_on(doc, name: str, change) -> None:
         raise
 
 
-def _store(sm, records: dict, unmatched: list[str] | None = None) -> None:
-    sm.FaceClasses = json.dumps(records, sort_keys=True)
-    if unmatched is not None:
-        sm.UnmatchedFaces = json.dumps(unmatched)
-
-
 def set_face_class(sm, face: str, class_name: str, threaded: str | None = None,
                    source: str = "user") -> None:
     """Give ``face`` ("Face3") of ``sm``'s source solid a function class (and a thread
@@ -112,51 +100,29 @@ def set_face_class(sm, face: str, class_name: str, threaded: str | None = None,
     signature = signatures(model)[face].as_dict()
 
     def change():
-        records = _records(sm)
+        records = read_records(sm)
         records[face] = {"class": class_name, "source": source, "threaded": threaded or "",
                          "signature": signature}
-        _store(sm, records)
+        store_records(sm, records)
 
     _transaction(sm, f"Set {face} to {class_name}", change)
 
 
 def get_face_classes(sm) -> dict[str, str]:
     """Every face of the source solid and its class (Boundary when nobody set one)."""
-    records = _records(sm)
+    records = read_records(sm)
     return {f.id: records.get(f.id, {}).get("class", DEFAULT_CLASS)
             for f in _solid_model(sm).faces}
 
 
 def face_class_records(sm) -> list[dict]:
     """report.json's ``faces``: id, kind, class, class_source and threaded per face."""
-    records = _records(sm)
+    records = read_records(sm)
     return [{"id": f.id, "kind": f.kind.value,
              "class": records.get(f.id, {}).get("class", DEFAULT_CLASS),
              "class_source": records.get(f.id, {}).get("source", "default"),
              "threaded": records.get(f.id, {}).get("threaded", "")}
             for f in _solid_model(sm).faces]
-
-
-def rematch(sm) -> list[str]:
-    """After the source recomputed: find every classed face again by its signature and
-    rename its record; returns (and stores in ``UnmatchedFaces``) the faces that could
-    not be found. Called by ``SuperModel.execute``, inside the recompute."""
-    records = _records(sm)
-    if not records:
-        return []
-    model = _solid_model(sm)
-    new = signatures(model)
-    old = {face: FaceSignature.from_dict(r["signature"]) for face, r in records.items()}
-    matched, unmatched = match_faces(old, new)
-    moved = {}
-    for face, (new_face, confidence) in matched.items():
-        moved[new_face] = dict(records[face], signature=new[new_face].as_dict(),
-                               confidence=confidence)
-    # An unmatched face keeps its record under its old name, marked, so nothing is lost.
-    for face in unmatched:
-        moved.setdefault(f"unmatched:{face}", dict(records[face], unmatched=True))
-    _store(sm, moved, unmatched)
-    return unmatched
 
 
 def suggest_face_classes(sm) -> list[dict]:
@@ -224,13 +190,13 @@ def apply_suggestions(sm, suggestions: list[dict]) -> None:
     sigs = signatures(model)
 
     def change():
-        records = _records(sm)
+        records = read_records(sm)
         for s in suggestions:
             if s["class"] not in FUNCTION_CLASSES or s["face"] not in sigs:
                 raise SuperModelError(f"cannot apply {s}: unknown class or face")
             records[s["face"]] = {"class": s["class"], "source": "suggested",
                                   "threaded": s.get("threaded", ""),
                                   "signature": sigs[s["face"]].as_dict()}
-        _store(sm, records)
+        store_records(sm, records)
 
     _transaction(sm, "Apply suggested face classes", change)

@@ -461,8 +461,17 @@ def wait_for_views(page, timeout_s: float = 300.0) -> None:
 
     DrawViewPart runs hidden-line removal in threads on FreeCAD 1.0 and later; a page
     read or exported too early has empty views. Raises ``TimeoutError``.
+
+    While the document recomputes (SuperModel redraws a page just before a recompute)
+    FreeCAD refuses a nested recompute: the template, the views (listed by
+    :func:`build_page` after those they depend on) and the page are then recomputed one
+    by one.
     """
-    page.Document.recompute()
+    if page.Document.Recomputing:
+        for obj in [page.Template, *page.Views, page]:
+            obj.recompute()
+    else:
+        page.Document.recompute()
     deadline = time.monotonic() + timeout_s
     pending = [v for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewPart")]
     while pending:

@@ -39,6 +39,25 @@ def show_page(page) -> bool:
     return True
 
 
+def _paint_views_after_recompute(page) -> None:
+    """Have TechDraw paint ``page``'s views again, from the event loop, once the page's
+    document is not recomputing."""
+    from PySide import QtCore
+
+    def paint() -> None:
+        try:
+            recomputing, views = page.Document.Recomputing, page.Views
+        except ReferenceError:  # the page went (an undo of the drawing) before this ran
+            return
+        if recomputing:
+            QtCore.QTimer.singleShot(0, paint)
+            return
+        for view in views:
+            view.requestPaint()
+
+    QtCore.QTimer.singleShot(0, paint)
+
+
 class ViewProviderSuperModel:
     """Shows the SuperModel object in the tree with its icon, the page as its child."""
 
@@ -50,6 +69,14 @@ class ViewProviderSuperModel:
 
     def getIcon(self):
         return icon_path("SuperModel.svg")
+
+    def updateData(self, obj, prop: str) -> None:
+        """When the page was drawn again (``DrawnOptions`` set: a redraw, or an undo of
+        one), paint its views once more when the document has finished recomputing: a
+        tab showing the page lays out a view moved onto it before the recompute has
+        finished the view, its caption on top of its label."""
+        if prop == "DrawnOptions" and getattr(obj, "Page", None) is not None:
+            _paint_views_after_recompute(obj.Page)
 
     def claimChildren(self):
         page = self._page()

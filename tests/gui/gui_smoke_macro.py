@@ -1,7 +1,8 @@
 """GUI smoke test, run as a FreeCAD macro: ``freecad gui_smoke_macro.py`` (under Xvfb).
 
 Activates the SuperModel workbench, makes a drawing of a solid with the toolbar command,
-undoes and redoes it, takes a screenshot, writes a JSON record of every step and exits.
+undoes and redoes it, redraws it with an edited option and undoes that, takes a
+screenshot, writes a JSON record of every step and exits.
 Driven by ``test_gui_smoke.py``; writes ``out/gui/screenshot.png`` and ``result.json``
 beside it unless the environment says otherwise (see ``macro_support.py``).
 """
@@ -9,7 +10,7 @@ import os
 
 import FreeCAD as App
 import FreeCADGui as Gui
-from macro_support import REPO, MacroRun, last_free_solid
+from macro_support import REPO, MacroRun, last_free_solid, settle
 from PySide import QtCore, QtGui
 
 WORKBENCH = "SuperModelWorkbench"
@@ -117,6 +118,46 @@ def redo():
     return summary
 
 
+def page_tabs():
+    return [w.windowTitle() for w in Gui.getMainWindow().findChildren(QtGui.QMdiSubWindow)]
+
+
+def redraw_edited_option():
+    """Projection edited as the property editor edits it (one transaction around the
+    edit and the recompute it runs), the page open in its tab: the page is redrawn in
+    place, its tab stays, and the edit with the new page is one undo step."""
+    doc = state["doc"]
+    sm = next(o for o in doc.Objects if type(getattr(o, "Proxy", None)).__name__ == "SuperModel")
+    page, old_views = sm.Page, sorted(v.Name for v in sm.Page.Views)
+    state["supermodel"], state["old_views"] = sm, old_views
+    App.setActiveTransaction(f"Edit {sm.Name}.Projection")
+    sm.Projection = "third"
+    doc.recompute()
+    App.closeActiveTransaction()
+    settle(1.0)
+    template = os.path.basename(page.Template.Template)
+    if not sm.isValid() or sm.Page is not page or not template.endswith("_third.svg"):
+        raise AssertionError(f"not redrawn: {sm.getStatusString()}, {template}")
+    if sorted(v.Name for v in page.Views) == old_views:
+        raise AssertionError("the page kept its old views")
+    if not any(page.Label in title for title in page_tabs()):
+        raise AssertionError(f"the page's tab closed: {page_tabs()}")
+    if doc.UndoNames[0] != f"Edit {sm.Name}.Projection":
+        raise AssertionError(f"undo steps {doc.UndoNames}")
+    return {"template": template, "tabs": page_tabs(), "undo": doc.UndoNames[:2]}
+
+
+def undo_redraw():
+    doc, sm = state["doc"], state["supermodel"]
+    doc.undo()
+    doc.recompute()
+    settle(1.0)
+    views = sorted(v.Name for v in sm.Page.Views)
+    if sm.Projection != "first" or views != state["old_views"] or not sm.isValid():
+        raise AssertionError(f"undo left {sm.Projection}, {views}")
+    return {"views": views, "tabs": page_tabs()}
+
+
 def run_steps():
     Gui.getMainWindow().showMaximized()
     run.step("activate workbench", activate_workbench)
@@ -126,7 +167,8 @@ def run_steps():
         if run.step("run command", run_command):
             run.step("decision panel", decision_panel)
             run.step("undo", undo)
-            run.step("redo", redo)
+            if run.step("redo", redo) and run.step("redraw", redraw_edited_option):
+                run.step("undo redraw", undo_redraw)
     # Let the page's views and the 3D view paint before the screenshot.
     QtCore.QTimer.singleShot(
         2500, lambda: (run.step("screenshot", run.save_screenshot), run.finish()))

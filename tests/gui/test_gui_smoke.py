@@ -36,6 +36,12 @@ def test_undo_removes_the_drawing_and_redo_restores_it(gui_run):
     step_of(gui_run, "redo")
 
 
+def test_an_edited_option_redraws_the_open_page_in_one_undo_step(gui_run):
+    detail = step_of(gui_run, "redraw")["detail"]
+    assert detail["template"].endswith("_third.svg"), detail
+    step_of(gui_run, "undo redraw")
+
+
 def test_screenshot_is_a_real_picture(gui_run):
     with screenshot_of(gui_run) as image:
         colours = image.convert("RGB").resize((200, 125)).getcolors(maxcolors=100_000)

@@ -95,8 +95,9 @@ def _solid_summary(solid, model, validation) -> dict:
     }
 
 
-def build_drawing(doc, obj, **options) -> DrawingResult:
-    """:func:`make_drawing` that also returns our drawing model and the report."""
+def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
+    """:func:`make_drawing` that also returns our drawing model and the report; given
+    ``supermodel`` (a SuperModel object of ``obj``), its page is drawn again instead."""
     started = time.perf_counter()
     try:
         opts = DrawingOptions(**options)
@@ -117,7 +118,8 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     supermodel, page = add_to_document(doc, obj, plan.layout, list(plan.sheet.placed),
                                        plan.drawing.title_block, opts, plan.annotations.centres,
                                        plan.annotations.arrows, _labels(plan),
-                                       _panel_report(plan), _page_sections(plan))
+                                       _panel_report(plan), _page_sections(plan),
+                                       supermodel=supermodel)
     timings = {"model": model_seconds, **plan.timings,
                "techdraw_page": time.perf_counter() - placed_started}
     timings["total"] = time.perf_counter() - started

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .drawing.primitives import SHEET_SIZES, Projection
-from .standards import STANDARD_SCALES, format_scale
+from .drawing.primitives import Projection
+from .standards import SHEET_SIZES, STANDARD_SCALES, format_scale
 
 __all__ = ["DrawingOptions", "parse_scale"]
 

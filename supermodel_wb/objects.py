@@ -9,8 +9,7 @@ from __future__ import annotations
 
 import FreeCAD
 
-from algorithms.drawing.primitives import SHEET_SIZES
-from algorithms.standards import STANDARD_SCALES, format_scale
+from algorithms.standards import SHEET_SIZES, STANDARD_SCALES, format_scale
 
 __all__ = ["SuperModel", "SHEET_CHOICES", "SCALE_CHOICES", "largest_solid"]
 

@@ -17,6 +17,7 @@ import math
 from algorithms.model.brep import SurfaceKind
 from algorithms.model.face_signatures import FaceSignature, match_faces, signatures
 from algorithms.model.function_classes import DEFAULT_CLASS, FUNCTION_CLASSES
+from algorithms.standards import CLEARANCE_HOLES, COARSE_PITCH, TAPPING_DRILLS
 
 from .adapter import model_from_solid
 from .errors import SuperModelError
@@ -25,12 +26,6 @@ from .objects import largest_solid
 __all__ = ["FUNCTION_CLASSES", "DEFAULT_CLASS", "attach", "supermodel_of", "set_face_class",
            "get_face_classes",
            "face_class_records", "suggest_face_classes", "apply_suggestions", "rematch"]
-
-#: ISO 261 coarse threads: nominal diameter -> (pitch, ISO 2306 tapping drill).
-_METRIC_THREADS = {3: (0.5, 2.5), 4: (0.7, 3.3), 5: (0.8, 4.2), 6: (1.0, 5.0), 8: (1.25, 6.8),
-                   10: (1.5, 8.5), 12: (1.75, 10.2), 16: (2.0, 14.0), 20: (2.5, 17.5)}
-#: ISO 273 medium clearance holes for the same bolts.
-_CLEARANCE_HOLES = (3.4, 4.5, 5.5, 6.6, 9.0, 11.0, 13.5, 17.5, 22.0)
 
 
 def attach(doc, source):
@@ -195,14 +190,14 @@ def _suggest(face, solid, void_faces, base, lettering, total) -> dict | None:
         return {"class": "Dam", "confidence": 0.8, "rule": "face of a closed cavity"}
     if hole:
         diameter = 2 * face.surface.radius
-        thread = next((m for m, (_, drill) in _METRIC_THREADS.items()
+        thread = next((m for m, drill in TAPPING_DRILLS.items()
                        if math.isclose(diameter, drill, abs_tol=0.05)), None)
         if thread is not None:
-            pitch = _METRIC_THREADS[thread][0]
-            return {"class": "HardInterface", "confidence": 0.6, "threaded": f"M{thread}x{pitch:g}",
-                    "rule": f"dia {diameter:g} is the tapping drill of M{thread}"}
+            return {"class": "HardInterface", "confidence": 0.6,
+                    "threaded": f"M{thread:g}x{COARSE_PITCH[thread]:g}",
+                    "rule": f"dia {diameter:g} is the tapping drill of M{thread:g}"}
         if (math.isclose(diameter, round(diameter), abs_tol=0.01) and diameter <= 50) or any(
-                math.isclose(diameter, c, abs_tol=0.05) for c in _CLEARANCE_HOLES):
+                math.isclose(diameter, c, abs_tol=0.05) for c in CLEARANCE_HOLES.values()):
             return {"class": "HardInterface", "confidence": 0.6,
                     "rule": f"dia {diameter:g} is a standard fit or clearance size"}
         length = solid.Faces[int(face.id[4:]) - 1].Area / (math.pi * diameter)

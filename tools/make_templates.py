@@ -14,8 +14,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from algorithms.drawing.primitives import SHEET_SIZES, Projection  # noqa: E402
+from algorithms.drawing.primitives import Projection  # noqa: E402
 from algorithms.output.sheet_svg import template_file_name, template_svg  # noqa: E402
+from algorithms.standards import SHEET_SIZES  # noqa: E402
 
 TEMPLATE_DIR = REPO / "resources" / "templates"
 

@@ -20,11 +20,13 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Union
 
+from ..standards import ISO_LINE_WIDTHS, SHEET_SIZES
+
 __all__ = [
     "LineKind", "ViewKind", "DimensionKind", "Projection", "Point", "Bounds",
     "Line", "Arc", "Ellipse", "Polyline", "Curve", "Text", "Dimension", "View",
-    "Sheet", "SHEET_SIZES", "TitleBlock", "Drawing", "LineWeights",
-    "CHARACTER_WIDTH_RATIO", "ISO_LINE_WIDTHS", "aligned_text_rotation", "union_bounds",
+    "Sheet", "TitleBlock", "Drawing", "LineWeights",
+    "CHARACTER_WIDTH_RATIO", "aligned_text_rotation", "union_bounds",
 ]
 
 Point = tuple[float, float]
@@ -420,14 +422,6 @@ class View:
         return (x0, y0, x1, y1)
 
 
-#: ISO 5457 A-series, landscape, (width, height) in mm, smallest first.
-SHEET_SIZES: dict[str, tuple[float, float]] = {
-    "A4": (297.0, 210.0),
-    "A3": (420.0, 297.0),
-    "A2": (594.0, 420.0),
-    "A1": (841.0, 594.0),
-    "A0": (1189.0, 841.0),
-}
 FILING_MARGIN = 20.0
 MARGIN = 10.0
 TITLE_BLOCK_WIDTH = 180.0
@@ -437,7 +431,8 @@ TITLE_BLOCK_HEIGHT = 36.0
 
 @dataclass(frozen=True)
 class Sheet:
-    """An ISO 5457 landscape sheet with its frame and the ISO 7200 title block position."""
+    """An ISO 5457 landscape sheet (:data:`~algorithms.standards.SHEET_SIZES`) with its
+    frame and the ISO 7200 title block position."""
 
     size: str
 
@@ -509,13 +504,10 @@ class Drawing:
         raise KeyError(name)
 
 
-#: ISO 128-20 line width series, mm.
-ISO_LINE_WIDTHS: tuple[float, ...] = (0.13, 0.18, 0.25, 0.35, 0.5, 0.7, 1.0)
-
-
 @dataclass(frozen=True)
 class LineWeights:
-    """Line widths in mm: an ISO 128-20 line group, thick about 2 x thin.
+    """Line widths in mm: an ISO 128-20 line group, thick about 2 x thin, both of the
+    series :data:`~algorithms.standards.ISO_LINE_WIDTHS`.
 
     The thesis (8.3.2, after BS 308) wants visible outlines two to three times as thick as
     the other lines; ISO 128-20 fixes 2:1 and groups the widths two steps apart in its

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from enum import Enum
@@ -30,7 +29,6 @@ from enum import Enum
 import numpy as np
 
 from ..drawing.primitives import (
-    SHEET_SIZES,
     Arc,
     Curve,
     Ellipse,
@@ -42,23 +40,20 @@ from ..drawing.primitives import (
 from ..drawing.views import ViewSpec
 from ..geometry import box_pairs, expand_ranges, point_segment_distance
 from ..model.brep import BRepModel, CurveKind, Face, SurfaceKind
+from ..standards import SHEET_SIZES, ThreadSpec, parse_thread
 from .core import edge_classes
 
 __all__ = [
-    "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "ThreadSpec", "WeightChoice",
+    "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "WeightChoice",
     "ThreadDrawing", "clarify", "superposition_tolerance", "merge_superposed", "remove_covered",
-    "edge_continuity", "choose_line_weights", "parse_thread", "thread_curves",
-    "SHEET_TOLERANCE_MM", "ROOT_ARC_START_DEG", "ROOT_ARC_END_DEG", "THREAD_DEPTH_FACTOR",
-    "COARSE_PITCH", "MIN_THREAD_GAP_MM",
+    "edge_continuity", "choose_line_weights", "thread_curves",
+    "SHEET_TOLERANCE_MM", "ROOT_ARC_START_DEG", "ROOT_ARC_END_DEG", "MIN_THREAD_GAP_MM",
 ]
 
 #: Curves closer than this on the sheet are one line to the eye: 0.1 mm is a fifth of a
 #: 0.5 mm visible line and below the 0.13 mm thinnest ISO 128 line (thesis 8.3.1: the
 #: plotter's resolution).
 SHEET_TOLERANCE_MM = 0.1
-#: ISO 68-1 basic profile, H = (sqrt(3) / 2) P deep: the minor diameter is d - 2 x 5H/8,
-#: that is d - (5 sqrt(3) / 8) P = d - 1.0825 P.
-THREAD_DEPTH_FACTOR = 5.0 * math.sqrt(3.0) / 8.0
 #: ISO 6410-1: the root in the end view is about three quarters of a circle, preferably
 #: open in the upper right quadrant (view coordinates, counter-clockwise from +x). The ends
 #: run 10 degrees past the centre lines into that quadrant, so that neither ends on a
@@ -95,21 +90,6 @@ class Continuity(Enum):
     SHARP = "sharp"      # a real crease: drawn
     TANGENT = "tangent"  # C1 between different surfaces (fillet to plane): by option
     SEAM = "seam"        # one surface on both sides (seam, split cylinder): never drawn
-
-
-@dataclass(frozen=True)
-class ThreadSpec:
-    """An ISO metric thread: nominal (major) diameter d and pitch P, both mm (ISO 261)."""
-
-    designation: str
-    nominal: float
-    pitch: float
-    coarse: bool
-
-    @property
-    def minor(self) -> float:
-        """Basic minor diameter d1 = d - 1.0825 P (ISO 724)."""
-        return self.nominal - THREAD_DEPTH_FACTOR * self.pitch
 
 
 @dataclass(frozen=True)
@@ -823,45 +803,6 @@ def choose_line_weights(sheet_size: str, scale: float) -> WeightChoice:
 
 # ---------------------------------------------------------------------------------------
 # Screw threads (8.3.4, ISO 6410-1)
-
-#: ISO 261 coarse pitches, nominal diameter -> pitch (mm).
-COARSE_PITCH: dict[float, float] = {
-    1.0: 0.25, 1.2: 0.25, 1.4: 0.3, 1.6: 0.35, 1.8: 0.35, 2.0: 0.4, 2.5: 0.45, 3.0: 0.5,
-    3.5: 0.6, 4.0: 0.7, 5.0: 0.8, 6.0: 1.0, 7.0: 1.0, 8.0: 1.25, 10.0: 1.5, 12.0: 1.75,
-    14.0: 2.0, 16.0: 2.0, 18.0: 2.5, 20.0: 2.5, 22.0: 2.5, 24.0: 3.0, 27.0: 3.0, 30.0: 3.5,
-    33.0: 3.5, 36.0: 4.0, 39.0: 4.0, 42.0: 4.5, 45.0: 4.5, 48.0: 5.0, 52.0: 5.0, 56.0: 5.5,
-    60.0: 5.5, 64.0: 6.0, 68.0: 6.0,
-}
-_DESIGNATION = re.compile(r"^\s*M\s*(\d+(?:\.\d+)?)\s*(?:[xX\u00d7]\s*(\d+(?:\.\d+)?))?"
-                          r"\s*(?:-\s*[0-9]+[A-Ha-h]+.*)?$")
-
-
-def parse_thread(designation: str) -> ThreadSpec:
-    """An ISO metric designation: "M10" (coarse), "M10x1.25" (fine), "M10x1.5-6g".
-
-    >>> parse_thread("M6").minor
-    4.917468245269451
-    """
-    match = _DESIGNATION.match(designation)
-    if not match:
-        raise ValueError(f"thread designation {designation!r} is not ISO metric "
-                         "(M<d> or M<d>x<P>, e.g. M6x1)")
-    nominal = float(match.group(1))
-    coarse_pitch = COARSE_PITCH.get(nominal)
-    if match.group(2) is None:
-        if coarse_pitch is None:
-            known = ", ".join(f"M{d:g}" for d in COARSE_PITCH)
-            raise ValueError(f"M{nominal:g} has no ISO 261 coarse pitch ({known}); "
-                             f"give the pitch, e.g. M{nominal:g}x1.5")
-        pitch = coarse_pitch
-    else:
-        pitch = float(match.group(2))
-    if not 0.0 < pitch < nominal / 2:
-        raise ValueError(f"thread {designation!r}: pitch {pitch:g} mm does not suit "
-                         f"M{nominal:g}")
-    coarse = coarse_pitch is not None and math.isclose(pitch, coarse_pitch)
-    return ThreadSpec(designation.strip(), nominal, pitch, coarse)
-
 
 @dataclass(frozen=True)
 class ThreadDrawing:

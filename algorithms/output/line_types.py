@@ -10,14 +10,15 @@ from __future__ import annotations
 import math
 
 from ..drawing.primitives import LineKind, LineWeights
+from ..standards import LINE_TYPE_ELEMENTS
 
 __all__ = ["dash_pattern", "fitted_dash_array"]
 
-# ISO 128-20 element lengths in multiples of d, the width of the line: (dash, gap, ...).
-_PATTERNS: dict[LineKind, tuple[float, ...]] = {
-    LineKind.HIDDEN: (12.0, 3.0),                      # type 02, dashed
-    LineKind.CENTRE: (24.0, 3.0, 0.5, 3.0),            # type 04, long-dash dotted
-    LineKind.CUTTING_PLANE: (24.0, 3.0, 0.5, 3.0),     # type 04, thick ends added
+# The ISO 128-20 line type of each dashed kind; the others are continuous (type 01).
+_LINE_TYPES: dict[LineKind, str] = {
+    LineKind.HIDDEN: "02",                             # dashed
+    LineKind.CENTRE: "04",                             # long-dash dotted
+    LineKind.CUTTING_PLANE: "04",                      # long-dash dotted, thick ends added
 }
 #: A dot is drawn as a dash this long (plus its round caps): renderers drop zero dashes.
 _DOT_DRAWN_LENGTH = 0.01
@@ -30,7 +31,7 @@ def dash_pattern(kind: LineKind, weights: LineWeights) -> tuple[float, ...]:
     3 mm dashes and 0.75 mm gaps.
     """
     d = weights.width(kind)
-    return tuple(v * d for v in _PATTERNS.get(kind, ()))
+    return tuple(v * d for v in LINE_TYPE_ELEMENTS.get(_LINE_TYPES.get(kind, ""), ()))
 
 
 def fitted_dash_array(kind: LineKind, weights: LineWeights, length: float,

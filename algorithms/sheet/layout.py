@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..drawing.primitives import SHEET_SIZES, Bounds, Sheet
-from ..standards import STANDARD_SCALES
+from ..drawing.primitives import Bounds, Sheet
+from ..standards import SHEET_SIZES, STANDARD_SCALES
 
 __all__ = ["ViewBox", "Layout", "LayoutError", "plan_layout", "VIEW_GAP_MM"]
 

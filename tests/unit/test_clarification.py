@@ -26,7 +26,6 @@ from algorithms.hidden_lines.clarification import (
     clarify,
     edge_continuity,
     merge_superposed,
-    parse_thread,
     superposition_tolerance,
 )
 from algorithms.model.brep import (
@@ -272,14 +271,7 @@ def test_line_weights_reject_unknown_sheets():
 
 # --- 8.3.4 threads ----------------------------------------------------------------------
 
-def test_thread_designations_parse_with_iso_coarse_pitches():
-    assert parse_thread("M10").pitch == 1.5 and parse_thread("M10").coarse
-    assert parse_thread("M6x1").minor == pytest.approx(6 - 1.0825 * 1.0, abs=1e-4)
-    fine = parse_thread("M10x1.25-6g")
-    assert (fine.nominal, fine.pitch, fine.coarse) == (10.0, 1.25, False)
-    for bad in ("G1/2", "M11", "M6x4"):
-        with pytest.raises(ValueError):
-            parse_thread(bad)
+def test_thread_designations_are_checked_with_the_options():
     with pytest.raises(ValueError, match="Face1"):
         ClarifyOptions(threads={"Face1": "UNC 1/4"})
 

@@ -9,7 +9,6 @@ from pathlib import Path
 import pytest
 
 from algorithms.drawing.primitives import (
-    SHEET_SIZES,
     Arc,
     Dimension,
     DimensionKind,
@@ -28,6 +27,7 @@ from algorithms.drawing.primitives import (
     aligned_text_rotation,
 )
 from algorithms.output.line_types import dash_pattern, fitted_dash_array
+from algorithms.standards import SHEET_SIZES
 
 ALGORITHMS = Path(__file__).resolve().parents[2] / "algorithms"
 V = LineKind.VISIBLE

@@ -11,7 +11,6 @@ from pathlib import Path
 import pytest
 
 from algorithms.drawing.primitives import (
-    SHEET_SIZES,
     Arc,
     Dimension,
     DimensionKind,
@@ -37,6 +36,7 @@ from algorithms.output.sheet_svg import (
     template_svg,
 )
 from algorithms.output.svg_writer import ARROW_LENGTH, write_svg
+from algorithms.standards import SHEET_SIZES
 
 REPO = Path(__file__).resolve().parents[2]
 SVG = "{http://www.w3.org/2000/svg}"

@@ -41,7 +41,9 @@ def centre_lines(model: BRepModel, spec: ViewSpec, scale: float,
     if spec.cell is None:
         return []
     overshoot = OVERSHOOT_MM / scale
-    tolerance = max(model.tolerance * 10, 1e-4)
+    # Centres and axes are keyed on a grid no finer than 1e-4 mm (a drawing's resolution
+    # many times over), coarser when the model's own tolerance is.
+    tolerance = max(model.tolerances.linear, 1e-4)
     direction = np.asarray(spec.direction)
     circles: dict[tuple, list] = {}
     for edge in (cut or model).edges:

@@ -31,7 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing.views import ViewSpec
-from ..model.brep import BRepModel, SurfaceKind
+from ..geometry import Tolerances, perpendicular, same_surface
+from ..model.brep import BRepModel, Face, SurfaceKind
 from .sectioning import Bore, bores, twins_shown
 
 __all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
@@ -178,20 +179,13 @@ def faces_extent(model: BRepModel, spec: ViewSpec, faces) -> tuple[float, float,
             float(seen[:, 0].max()), float(seen[:, 1].max()))
 
 
-def _same_surface(a, b) -> bool:
-    """Two faces (of the model and of its cut) on one surface: same kind, same plane or
-    axis line, same radius."""
-    if a.kind is not b.kind:
-        return False
-    if a.kind is SurfaceKind.PLANE:
-        return bool(np.allclose(a.normal, b.normal, atol=1e-6)
-                    and abs(float(np.dot(np.subtract(a.normal_point, b.normal_point),
-                                         a.normal))) < 1e-6)
-    axis_a, axis_b = np.asarray(a.surface.axis), np.asarray(b.surface.axis)
-    offset = np.subtract(b.surface.origin, a.surface.origin)
-    return bool(abs(abs(float(np.dot(axis_a, axis_b))) - 1.0) < 1e-6
-                and np.linalg.norm(np.cross(offset, axis_a)) < 1e-4
-                and abs(a.surface.radius - b.surface.radius) < 1e-6)
+def _on_hard_surface(face: Face, hard: list[Face], tolerances: Tolerances) -> bool:
+    """Whether a face of the cut lies on the surface of a Hard Interface face of the model
+    (``geometry.same_surface``), a plane with its material on the same side: the face a
+    cut leaves of a mating plane faces where the plane did."""
+    return any(same_surface(h.surface, face.surface, tolerances)
+               and (face.kind is not SurfaceKind.PLANE or float(np.dot(h.normal, face.normal)) > 0)
+               for h in hard)
 
 
 def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
@@ -209,10 +203,11 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
     d = np.asarray(spec.direction, dtype=float)
     hard = [model.face(f) for f, c in (face_classes or {}).items() if c == "HardInterface"]
     twins = twins_shown(bores(model), revealed)
-    side_on = [b for b in bores(cut) if abs(float(np.dot(b.axis, d))) < 1e-6
+    tolerances = cut.tolerances
+    side_on = [b for b in bores(cut) if perpendicular(b.axis, d, tolerances.angular)
                and b.shape not in twins
                and (not b.plain if not face_classes else
-                    any(_same_surface(h, cut.face(b.faces[0])) for h in hard))]
+                    _on_hard_surface(cut.face(b.faces[0]), hard, tolerances))]
     span = float(np.ptp(np.concatenate([e.points for e in cut.edges]) @ d))
     # A feature's plane: a bore group's through the axis of its largest bore; a normal
     # plane's just in front of it (7.3.5), as cutting on a face leaves no cut face.
@@ -223,7 +218,7 @@ def interfaces(model: BRepModel, cut: BRepModel, cut_core, spec: ViewSpec,
         features += [([f.id], float(np.dot(f.normal_point, d)) + 1e-3 * span)
                      for f in cut.faces if f.kind is SurfaceKind.PLANE
                      and float(np.dot(f.normal, d)) > 1 - 1e-9
-                     and any(_same_surface(h, f) for h in hard)]
+                     and _on_hard_surface(f, hard, tolerances)]
     found = []
     for faces, depth in features:
         points = cut.nodes_and_centres(faces)
@@ -257,10 +252,11 @@ def _cut_away(model: BRepModel, spec: ViewSpec, plane_depth: float, shown: set) 
     interfaces: one group of meeting bores per shape not in ``shown``."""
     d = np.asarray(spec.direction, dtype=float)
     span = float(np.ptp(np.concatenate([e.points for e in model.edges]) @ d))
+    tolerances = model.tolerances
     # A bore the plane passes through, off its axis, is cut open: not wholly in front.
-    ahead = [b for b in bores(model) if abs(float(np.dot(b.axis, d))) < 1e-6 and not b.plain
-             and float(np.dot(b.point, d)) > plane_depth + _largest_radius(model, b)
-             + 1e-6 * max(span, 1.0) and b.shape not in shown]
+    ahead = [b for b in bores(model) if perpendicular(b.axis, d, tolerances.angular)
+             and not b.plain and float(np.dot(b.point, d)) > plane_depth
+             + _largest_radius(model, b) + tolerances.at_scale(span) and b.shape not in shown]
     found = []
     for group in _one_per_shape(_meeting_groups(model, ahead)):
         faces = [f for b in group for f in b.faces]

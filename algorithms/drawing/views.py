@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry import unit
 from .primitives import Projection, ViewKind
 
 __all__ = ["ViewSpec", "view_frame", "view_spec", "standard_views", "ISOMETRIC_DIRECTION"]
@@ -52,14 +53,6 @@ class ViewSpec:
         return np.asarray(points, dtype=float) @ np.asarray(self.direction, dtype=float)
 
 
-def _unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    norm = np.linalg.norm(v)
-    if norm < 1e-12:
-        raise ValueError("a view direction must not be the zero vector")
-    return v / norm
-
-
 def view_frame(direction, up_hint=(0.0, 0.0, 1.0)) -> tuple[Vector3, Vector3, Vector3]:
     """Unit (direction, right, up) for looking along ``-direction`` with ``up_hint`` up.
 
@@ -67,11 +60,13 @@ def view_frame(direction, up_hint=(0.0, 0.0, 1.0)) -> tuple[Vector3, Vector3, Ve
     parallel (a plan view with Z up), +Y of the model is taken as up instead, the
     usual convention for plans.
     """
-    d = _unit(direction)
+    d = unit(direction)
+    if not d.any():
+        raise ValueError("a view direction must not be the zero vector")
     hint = np.asarray(up_hint, dtype=float)
     if np.linalg.norm(np.cross(d, hint)) < 1e-9:
         hint = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.9 else np.array([0.0, 0.0, 1.0])
-    up = _unit(hint - np.dot(hint, d) * d)
+    up = unit(hint - np.dot(hint, d) * d)
     right = np.cross(up, d)
     return tuple(map(float, d)), tuple(map(float, right)), tuple(map(float, up))
 

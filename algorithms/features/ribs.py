@@ -38,6 +38,7 @@ import numpy as np
 
 from ..drawing.primitives import Arc, Line, LineKind
 from ..drawing.views import ViewSpec
+from ..geometry import perpendicular, unit
 from ..model.brep import BRepModel, Face, SurfaceKind
 
 __all__ = ["RIB_FACTOR", "RibCandidate", "RibFinding", "find_ribs", "face_outline"]
@@ -45,8 +46,6 @@ __all__ = ["RIB_FACTOR", "RibCandidate", "RibFinding", "find_ribs", "face_outlin
 #: R of 8.3.3: the largest relative distance behind the section plane of a rib's far face
 #: (see the module docstring for the choice).
 RIB_FACTOR = 0.2
-#: A plane whose normal is this close to square with the view is seen edge-on.
-_EDGE_ON = 1e-6
 #: The points tested along outlines, per extent of the part in the view.
 _SAMPLES_PER_EXTENT = 200
 
@@ -106,8 +105,9 @@ def find_ribs(model: BRepModel, spec: ViewSpec, plane_depth: float, cut_loops: l
     Every face that shows as an area in the view, the cut faces excepted, is a putative
     rib and takes the three tests; those passing all of them are the ribs. ``tolerance``
     (view mm) is how near a point may lie to a boundary to count as on it; by default the
-    kernel's tolerance or the edges' sampling, whichever is coarser."""
-    d = _unit(spec.direction)
+    kernel's tolerance or the edges' sampling, whichever is coarser. A plane whose normal
+    is square to the view within the model's angular tolerance is seen edge-on."""
+    d = unit(spec.direction)
     points = np.concatenate([e.points for e in model.edges])
     extent = float(np.ptp(spec.project(points), axis=0).max())
     tol = tolerance if tolerance is not None else _tolerance(model, extent)
@@ -121,7 +121,7 @@ def find_ribs(model: BRepModel, spec: ViewSpec, plane_depth: float, cut_loops: l
         outline = face_outline(model, face.id, spec)
         outline_segments = _segments([list(loop) for loop in outline], chord_error=tol)
         tests = {
-            "a": _flat_with_open_side_away(face, d),
+            "a": _flat_with_open_side_away(face, d, model.tolerances.angular),
             "b": _within_cut_area(outline_segments, cut_segments, step, tol),
             "c": _relative_distance(_face_points(model, face), d, plane_depth, cut_depth,
                                     rib_factor),
@@ -147,15 +147,11 @@ def face_outline(model: BRepModel, face_id: str, spec: ViewSpec) -> tuple[tuple[
     return tuple(loops)
 
 
-def _unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
-
-
 def _tolerance(model: BRepModel, extent: float) -> float:
-    """How near a boundary counts as on it: the kernel's vertex tolerance, the chords the
-    curved edges are sampled by, or a millionth of the section, whichever is coarsest."""
-    return max(10 * model.tolerance, 2 * model.mesh_deflection, 1e-6 * extent)
+    """How near a boundary counts as on it: the model's linear tolerance (ten kernel
+    tolerances), the chords the curved edges are sampled by, or a millionth of the
+    section, whichever is coarsest."""
+    return max(model.tolerances.at_scale(extent), 2 * model.mesh_deflection)
 
 
 def _putative_ribs(model: BRepModel, d: np.ndarray, plane_depth: float, tol: float):
@@ -164,7 +160,7 @@ def _putative_ribs(model: BRepModel, d: np.ndarray, plane_depth: float, tol: flo
     for face in model.faces:
         if face.kind is SurfaceKind.PLANE:
             along = float(np.dot(face.normal, d))
-            if abs(along) < _EDGE_ON:
+            if perpendicular(face.normal, d, model.tolerances.angular):
                 continue
             if along > 0 and abs(float(np.dot(face.normal_point, d)) - plane_depth) <= tol:
                 continue
@@ -175,12 +171,12 @@ def _face_points(model: BRepModel, face: Face) -> np.ndarray:
     return np.concatenate([model.edge(e).points for e in face.edge_ids()])
 
 
-def _flat_with_open_side_away(face: Face, d: np.ndarray) -> dict:
+def _flat_with_open_side_away(face: Face, d: np.ndarray, edge_on: float) -> dict:
     """Test (a) of 8.3.3: a plane whose outward normal (its open side, 8.2) points away
-    from the viewer."""
+    from the viewer, not seen edge-on (square to the view within ``edge_on`` radians)."""
     along = float(np.dot(face.normal, d))
     return {"surface": face.kind.value, "normal_along_view": round(along, 6),
-            "passed": face.kind is SurfaceKind.PLANE and along < -_EDGE_ON}
+            "passed": face.kind is SurfaceKind.PLANE and along < -math.sin(edge_on)}
 
 
 def _within_cut_area(outline: np.ndarray, cut: np.ndarray, step: float, tol: float) -> dict:

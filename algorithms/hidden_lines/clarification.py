@@ -38,7 +38,7 @@ from ..drawing.primitives import (
     Polyline,
 )
 from ..drawing.views import ViewSpec
-from ..geometry import box_pairs, expand_ranges, point_segment_distance
+from ..geometry import box_pairs, coaxial, expand_ranges, point_segment_distance, same_surface
 from ..model.brep import BRepModel, CurveKind, Face, SurfaceKind
 from ..standards import SHEET_SIZES, ThreadSpec, parse_thread
 from .core import edge_classes
@@ -179,28 +179,6 @@ def clarify(curves: Sequence[Curve], model: BRepModel, spec: ViewSpec, scale: fl
 # Seams and tangent edges (3.4.2)
 
 
-def _same_surface(a: Face, b: Face) -> bool:
-    """True when two faces lie on one surface (the halves of a split cylinder)."""
-    sa, sb = a.surface, b.surface
-    if sa.kind is not sb.kind or sa.kind is SurfaceKind.OTHER:
-        return False
-    axis_a, axis_b = np.asarray(sa.axis, float), np.asarray(sb.axis, float)
-    parallel = np.linalg.norm(np.cross(axis_a, axis_b)) <= 1e-6 * np.linalg.norm(axis_a) \
-        * np.linalg.norm(axis_b)
-    offset = np.asarray(sb.origin, float) - np.asarray(sa.origin, float)
-    unit = axis_a / np.linalg.norm(axis_a)
-    scale = max(1.0, abs(sa.radius))
-    if sa.kind is SurfaceKind.PLANE:
-        return parallel and abs(float(offset @ unit)) <= 1e-6 * scale
-    if not (parallel and math.isclose(sa.radius, sb.radius, rel_tol=1e-6, abs_tol=1e-6)
-            and math.isclose(sa.minor_radius, sb.minor_radius, abs_tol=1e-6)
-            and math.isclose(sa.semi_angle, sb.semi_angle, abs_tol=1e-9)):
-        return False
-    if sa.kind is SurfaceKind.CYLINDER:
-        return bool(np.linalg.norm(offset - (offset @ unit) * unit) <= 1e-6 * scale)
-    return bool(np.linalg.norm(offset) <= 1e-6 * scale)
-
-
 def edge_continuity(model: BRepModel) -> dict[str, Continuity]:
     """Classify every edge as sharp, tangent or seam (thesis 3.4.2).
 
@@ -215,7 +193,8 @@ def edge_continuity(model: BRepModel) -> dict[str, Continuity]:
             result[edge_id] = Continuity.SEAM
         elif cls == "smooth":
             faces = [model.face(f) for f in model.faces_of_edge(edge_id)]
-            same = len(faces) == 2 and _same_surface(*faces)
+            same = len(faces) == 2 and same_surface(faces[0].surface, faces[1].surface,
+                                                     model.tolerances)
             result[edge_id] = Continuity.SEAM if same else Continuity.TANGENT
         elif cls == "sharp":
             result[edge_id] = Continuity.SHARP
@@ -954,17 +933,6 @@ def _thread_side_view(curves: Sequence[Curve], model: BRepModel, spec: ViewSpec,
     return added, {face.id} if added else set()
 
 
-def _coaxial(a: Face, b: Face) -> bool:
-    """True when two faces of revolution share their axis."""
-    axis = np.asarray(a.surface.axis, float)
-    axis = axis / np.linalg.norm(axis)
-    other = np.asarray(b.surface.axis, float)
-    offset = np.asarray(b.surface.origin, float) - np.asarray(a.surface.origin, float)
-    return bool(np.linalg.norm(np.cross(axis, other)) <= 1e-6 * np.linalg.norm(other)
-                and np.linalg.norm(offset - (offset @ axis) * axis) <= 1e-6 * max(
-                    1.0, a.surface.radius))
-
-
 def _chamfer_circles(model: BRepModel, face: Face, circles: set[str], low: float,
                      high: float) -> set[str]:
     """Circles of coaxial cones (chamfers, countersinks) beside the thread, radius in
@@ -973,7 +941,9 @@ def _chamfer_circles(model: BRepModel, face: Face, circles: set[str], low: float
     for edge_id in circles:
         for other_id in model.faces_of_edge(edge_id):
             other = model.face(other_id)
-            if other.kind is not SurfaceKind.CONE or not _coaxial(face, other):
+            if other.kind is not SurfaceKind.CONE or not coaxial(
+                    face.surface.origin, face.surface.axis, other.surface.origin,
+                    other.surface.axis, model.tolerances):
                 continue
             for candidate in other.edge_ids():
                 edge = model.edge(candidate)

@@ -14,8 +14,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
+from functools import cached_property
 
 import numpy as np
+
+from ..geometry import Tolerances
 
 __all__ = [
     "SurfaceKind",
@@ -170,8 +173,8 @@ class BRepModel:
 
     ``shells`` is the number of closed shells (more than one when the solid has voids);
     ``tolerance`` is the kernel's largest vertex tolerance: how far apart two ends that
-    are meant to meet may lie; ``mesh_deflection`` how far the faces' meshes (if any)
-    may stray from their surfaces.
+    are meant to meet may lie (:attr:`tolerances` derives from it what counts as equal);
+    ``mesh_deflection`` how far the faces' meshes (if any) may stray from their surfaces.
     """
 
     faces: tuple[Face, ...]
@@ -195,6 +198,13 @@ class BRepModel:
         object.__setattr__(
             self, "_edge_faces", {k: tuple(v) for k, v in edge_faces.items()}
         )
+
+    @cached_property
+    def tolerances(self) -> Tolerances:
+        """The lengths and angles below which this model's geometry is equal, from its
+        kernel tolerance and its size (:meth:`~algorithms.geometry.Tolerances.for_model`)."""
+        low, high = self.bounding_box() if self.edges else ((0.0,) * 3, (0.0,) * 3)
+        return Tolerances.for_model(self.tolerance, float(np.linalg.norm(np.subtract(high, low))))
 
     def face(self, face_id: str) -> Face:
         return self._face_index[face_id]

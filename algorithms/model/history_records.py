@@ -16,6 +16,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry import (
+    Tolerances,
+    coaxial,
+    distance_to_line,
+    parallel,
+    perpendicular,
+    same_surface,
+    unit,
+)
 from .brep import Face, Surface, SurfaceKind
 
 __all__ = [
@@ -60,7 +69,6 @@ PRIMITIVE_DIMENSIONS: dict[str, dict[str, str]] = {
 WHOLE_CURVE, START, END, CENTRE = 0, 1, 2, 3
 H_AXIS, V_AXIS, NO_GEOMETRY = -1, -2, -2000
 _POSITION_NAMES = {START: ".start", END: ".end", CENTRE: ".centre"}
-_SQUARE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -233,52 +241,17 @@ def _meets(curve: SketchCurve, point: Point2, tolerance: float) -> bool:
 
 
 def _square(curve: SketchCurve, direction: Point2) -> bool:
-    along = np.subtract(curve.end, curve.start)
-    norms = float(np.linalg.norm(along) * np.linalg.norm(direction))
-    return curve.kind == "line" and norms > 0 and abs(float(np.dot(along, direction))) \
-        <= _SQUARE * norms
-
-
-def _unit(vector) -> np.ndarray:
-    vector = np.asarray(vector, dtype=float)
-    return vector / max(float(np.linalg.norm(vector)), 1e-300)
-
-
-def _parallel(a, b) -> bool:
-    return abs(float(np.dot(_unit(a), _unit(b)))) >= 1 - 1e-9
-
-
-def _off_axis(point, origin, axis) -> float:
-    offset = np.subtract(point, origin)
-    axis = _unit(axis)
-    return float(np.linalg.norm(offset - np.dot(offset, axis) * axis))
+    return curve.kind == "line" and perpendicular(np.subtract(curve.end, curve.start), direction)
 
 
 def surfaces_coincide(a: Surface, b: Surface, tolerance: float) -> bool:
-    """Whether two faces lie on one surface: the test that a face of the final solid was
-    made by a feature (or primitive) whose face lies there. Other surfaces (B-splines)
-    coincide when their types agree, leaving the decision to a point test."""
-    if a.kind is not b.kind:
-        return False
-    kind = a.kind
-    if kind is SurfaceKind.OTHER:
+    """Whether two faces lie on one surface (``geometry.same_surface``, lengths within
+    ``tolerance``): the test that a face of the final solid was made by a feature (or
+    primitive) whose face lies there. Other surfaces (B-splines) coincide when their
+    types agree, leaving the decision to a point test."""
+    if a.kind is SurfaceKind.OTHER and b.kind is SurfaceKind.OTHER:
         return a.type_name == b.type_name
-    if kind is SurfaceKind.SPHERE:
-        return float(np.linalg.norm(np.subtract(a.origin, b.origin))) <= tolerance \
-            and abs(a.radius - b.radius) <= tolerance
-    if not _parallel(a.axis, b.axis):
-        return False
-    if kind is SurfaceKind.PLANE:
-        return abs(float(np.dot(np.subtract(b.origin, a.origin), _unit(a.axis)))) <= tolerance
-    if kind is SurfaceKind.CYLINDER:
-        return abs(a.radius - b.radius) <= tolerance \
-            and _off_axis(b.origin, a.origin, a.axis) <= tolerance
-    if kind is SurfaceKind.CONE:
-        return float(np.linalg.norm(np.subtract(a.origin, b.origin))) <= tolerance \
-            and abs(abs(a.semi_angle) - abs(b.semi_angle)) <= 1e-9
-    return float(np.linalg.norm(np.subtract(a.origin, b.origin))) <= tolerance \
-        and abs(a.radius - b.radius) <= tolerance \
-        and abs(a.minor_radius - b.minor_radius) <= tolerance
+    return same_surface(a, b, Tolerances(linear=tolerance))
 
 
 _AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE, SurfaceKind.TORUS)
@@ -287,14 +260,15 @@ _AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE, SurfaceKind.TORUS)
 def share_an_axis(first: list[Surface], second: list[Surface], tolerance: float) -> bool:
     """Whether a surface of revolution of ``first`` is coaxial with one of ``second``:
     the concentricity two turned operands imply (10.1)."""
-    return any(a.kind in _AXIAL and b.kind in _AXIAL and _parallel(a.axis, b.axis)
-               and _off_axis(b.origin, a.origin, a.axis) <= tolerance
+    tolerances = Tolerances(linear=tolerance)
+    return any(a.kind in _AXIAL and b.kind in _AXIAL
+               and coaxial(a.origin, a.axis, b.origin, b.axis, tolerances)
                for a in first for b in second)
 
 
 def _rotation(point: Vector3, axis: Vector3, angle: float) -> np.ndarray:
     """4 x 4 rotation by ``angle`` (radians) about the line through ``point`` (Rodrigues)."""
-    k = _unit(axis)
+    k = unit(axis)
     cross = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
     rotation = np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * cross @ cross
     matrix = np.eye(4)
@@ -320,7 +294,7 @@ def linear_pattern_matrices(direction: Vector3, length: float, occurrences: int,
     """The placements of a linear pattern's occurrences spread over ``length``."""
     if occurrences < 2:
         return [np.eye(4)]
-    step = _unit(direction) * length / (occurrences - 1) * (-1.0 if reversed_ else 1.0)
+    step = unit(direction) * length / (occurrences - 1) * (-1.0 if reversed_ else 1.0)
     matrices = []
     for i in range(occurrences):
         matrix = np.eye(4)
@@ -331,7 +305,7 @@ def linear_pattern_matrices(direction: Vector3, length: float, occurrences: int,
 
 def mirror_matrices(point: Vector3, normal: Vector3) -> list[np.ndarray]:
     """The original and its mirror image in the plane through ``point`` square to ``normal``."""
-    n = _unit(normal)
+    n = unit(normal)
     mirror = np.eye(4)
     mirror[:3, :3] = np.eye(3) - 2 * np.outer(n, n)
     mirror[:3, 3] = 2 * np.dot(point, n) * n
@@ -352,14 +326,14 @@ def compose_transformations(steps: list[list[np.ndarray]]) -> list[np.ndarray]:
 def planes_square_to(faces: Sequence[Face], direction: Vector3) -> list[int]:
     """The planar faces whose normal runs along ``direction``."""
     return [i for i, f in enumerate(faces)
-            if f.kind is SurfaceKind.PLANE and _parallel(f.surface.axis, direction)]
+            if f.kind is SurfaceKind.PLANE and parallel(f.surface.axis, direction)]
 
 
 def planes_in(faces: Sequence[Face], origin: Vector3, normal: Vector3,
               tolerance: float) -> list[int]:
     """The planar faces lying in the plane through ``origin`` square to ``normal``."""
     return [i for i in planes_square_to(faces, normal)
-            if abs(float(np.dot(np.subtract(faces[i].normal_point, origin), _unit(normal))))
+            if abs(float(np.dot(np.subtract(faces[i].normal_point, origin), unit(normal))))
             <= tolerance]
 
 
@@ -367,7 +341,7 @@ def planes_through(faces: Sequence[Face], point: Vector3, direction: Vector3,
                    tolerance: float) -> list[int]:
     """The planar faces containing the line through ``point`` along ``direction``."""
     return [i for i, f in enumerate(faces) if f.kind is SurfaceKind.PLANE
-            and abs(float(np.dot(f.surface.axis, _unit(direction)))) < 1e-9
+            and perpendicular(f.surface.axis, direction)
             and abs(float(np.dot(np.subtract(point, f.normal_point), f.surface.axis)))
             <= tolerance]
 
@@ -378,8 +352,8 @@ def coaxial_faces(faces: Sequence[Face], point: Vector3, direction: Vector3,
     the faces a sketched centre places (a boss, a hole drilled there)."""
     return [i for i, f in enumerate(faces)
             if f.kind in (SurfaceKind.CYLINDER, SurfaceKind.CONE)
-            and _parallel(f.surface.axis, direction)
-            and _off_axis(point, f.surface.origin, f.surface.axis) <= tolerance]
+            and parallel(f.surface.axis, direction)
+            and distance_to_line(point, f.surface.origin, f.surface.axis) <= tolerance]
 
 
 def primitive_faces(faces: Sequence[Face], governs: str, origin: Vector3,
@@ -397,7 +371,7 @@ def end_faces(faces: Sequence[Face], origin: Vector3, normal: Vector3, distance:
               tolerance: float) -> list[int]:
     """An extrusion's end faces: planes square to the sketch ``normal`` off the sketch plane;
     those ``distance`` from it when any lie there (a Pad or Pocket length), else all."""
-    offsets = {i: abs(float(np.dot(np.subtract(faces[i].normal_point, origin), _unit(normal))))
+    offsets = {i: abs(float(np.dot(np.subtract(faces[i].normal_point, origin), unit(normal))))
                for i in planes_square_to(faces, normal)}
     ends = [i for i, offset in offsets.items() if offset > tolerance]
     if distance is None:

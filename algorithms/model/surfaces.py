@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..geometry import expand_ranges
+from ..geometry import expand_ranges, unit
 from .brep import BRepModel, Face, SurfaceKind
 
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
@@ -26,17 +26,12 @@ _TURN = 2.0 * np.pi
 SILHOUETTE_SAMPLES = 240
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    norm = np.linalg.norm(v, axis=-1, keepdims=True)
-    return v / np.where(norm > 0, norm, 1.0)
-
-
 def surface_frame(face: Face) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(origin, e1, e2, axis): an orthonormal frame of the surface, axis last."""
     origin = np.asarray(face.surface.origin, dtype=float)
-    axis = _unit(np.asarray(face.surface.axis, dtype=float))
+    axis = unit(np.asarray(face.surface.axis, dtype=float))
     helper = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
-    e1 = _unit(np.cross(axis, helper))
+    e1 = unit(np.cross(axis, helper))
     e2 = np.cross(axis, e1)
     return origin, e1, e2, axis
 
@@ -57,17 +52,17 @@ def outward_normals(face: Face, points: np.ndarray) -> np.ndarray:
     origin, _, _, axis = surface_frame(face)
     offset = points - origin
     if kind is SurfaceKind.CYLINDER:
-        return sign * _unit(offset - np.outer(offset @ axis, axis))
+        return sign * unit(offset - np.outer(offset @ axis, axis))
     if kind is SurfaceKind.CONE:
         towards, slope = _cone_opening(face, origin, axis)
-        radial = _unit(offset - np.outer(offset @ towards, towards))
-        return sign * _unit(radial - slope * towards)
+        radial = unit(offset - np.outer(offset @ towards, towards))
+        return sign * unit(radial - slope * towards)
     if kind is SurfaceKind.SPHERE:
-        return sign * _unit(offset)
+        return sign * unit(offset)
     if kind is SurfaceKind.TORUS:
-        in_plane = _unit(offset - np.outer(offset @ axis, axis))
+        in_plane = unit(offset - np.outer(offset @ axis, axis))
         tube_centre = origin + face.surface.radius * in_plane
-        return sign * _unit(points - tube_centre)
+        return sign * unit(points - tube_centre)
     return _mesh_normals(face, points)
 
 
@@ -77,7 +72,7 @@ def _mesh_normals(face: Face, points: np.ndarray) -> np.ndarray:
         return np.tile(np.asarray(face.normal, dtype=float), (len(points), 1))
     vertices, triangles = face.mesh
     corners = vertices[triangles]
-    normals = _unit(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]))
+    normals = unit(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]))
     centres = corners.mean(axis=1)
     nearest_to_reference = np.argmin(np.linalg.norm(centres - np.asarray(face.normal_point),
                                                     axis=1))
@@ -314,7 +309,7 @@ def _candidate_outlines(face: Face, direction: np.ndarray,
                     curves.append(origin + np.outer(s, towards) + np.outer(s * slope, radial))
         return curves
     if kind is SurfaceKind.SPHERE:
-        u = _unit(np.cross(direction, e1 if abs(direction @ e1) < 0.9 else e2))
+        u = unit(np.cross(direction, e1 if abs(direction @ e1) < 0.9 else e2))
         w = np.cross(direction, u)
         r = face.surface.radius
         return [origin + r * (np.outer(np.cos(theta), u) + np.outer(np.sin(theta), w))]
@@ -377,7 +372,7 @@ def silhouettes(face: Face, model: BRepModel, direction,
     boundary. Mesh surfaces (kind other) use the triangulation's rim. ``domain`` is the
     face's :class:`FaceDomain` when the caller keeps one.
     """
-    direction = _unit(np.asarray(direction, dtype=float))
+    direction = unit(np.asarray(direction, dtype=float))
     if face.kind is SurfaceKind.PLANE:
         return []
     if face.kind is SurfaceKind.OTHER:

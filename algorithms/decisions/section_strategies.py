@@ -13,7 +13,7 @@ The thesis never built Algorithm E, and leaves two things open, read here as fol
 (ADR 0006):
 
 - A "hard interface" is a face of class Hard Interface when the part's faces have classes;
-  when none has one, the bores seen side-on with a profile (``sectioning.bores``) stand in,
+  when none has one, the bores seen side-on with a profile (``features.bores``) stand in,
   being where fits and screw seats are.
 - One interface is one feature: the faces of a bore, and bores that meet (a cross hole
   into a bore), count once, as a draughtsman sees one passage; and a pattern of like
@@ -31,9 +31,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing.views import ViewSpec
+from ..features.bores import Bore, bores, twins_shown
 from ..geometry import Tolerances, perpendicular, same_surface
 from ..model.brep import BRepModel, Face, SurfaceKind
-from .sectioning import Bore, bores, twins_shown
 
 __all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
            "model_class", "algorithm_e", "interfaces", "offset_step", "faces_extent"]

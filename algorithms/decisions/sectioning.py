@@ -30,11 +30,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..drawing.views import ViewSpec
-from ..model.brep import BRepModel, SurfaceKind
+from ..features.bores import Bore, bores, twins_shown
+from ..features.parallel_surfaces import normal_planes, relative_distances
+from ..geometry import perpendicular
+from ..model.brep import BRepModel
 from ..model.function_classes import DEFAULT_CLASS, precedence
-from .view_selection import normal_planes, relative_distances, whole_surfaces
 
-__all__ = ["Bore", "bores", "twins_shown", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
+__all__ = ["hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
            "SectionPlane", "algorithm_d", "section_parent", "cutting_profile",
            "section_letters", "section_break_even",
            "section_planes", "choose_plane", "CLASS_WEIGHTS",
@@ -269,7 +271,7 @@ def _thesis_steps(model: BRepModel, core, spec: ViewSpec, classes: dict,
             return exterior(f"V/P = {visible}/{len(points)} > Q = 1/2", surface)
     depth = float(np.dot(model.face(surface).normal_point, d))
     every = model.nodes_and_centres([f.id for f in model.faces])
-    slack = 1e-6 * max(float(np.ptp(every @ d)), 1.0)
+    slack = model.tolerances.at_scale(float(np.ptp(every @ d)))
     nearer = every[every @ d > depth + slack]
     superposed = int(core.hidden_points(_reversed(spec), nearer).sum()) if len(nearer) else 0
     evidence.update(T=len(nearer), S=superposed)
@@ -289,91 +291,6 @@ def _thesis_steps(model: BRepModel, core, spec: ViewSpec, classes: dict,
                            chosen.holes)
 
 
-@dataclass(frozen=True)
-class Bore:
-    """A bore: the whole concave cylinders and cones about one axis line (7.1's interior
-    surfaces). ``plain`` when it is one cylinder from one outside plane face to another,
-    square to it: a plain hole, which its circle and "THRU" dimension in the view along
-    its axis; anything else has a profile (steps, cones, a bottom, a crossing) that only a
-    view across the axis can dimension."""
-
-    axis: tuple[float, float, float]
-    point: tuple[float, float, float]
-    faces: tuple[str, ...]
-    plain: bool
-    profile: str
-    #: The bore's shape whatever its place: its surfaces' kinds, radii and lengths along
-    #: the axis, in order along it. Bores of one pattern (4 x the same counterbore) share it.
-    shape: tuple = ()
-
-    def as_dict(self) -> dict:
-        return {"axis": [round(c, 6) for c in self.axis],
-                "point": [round(c, 6) for c in self.point], "faces": list(self.faces),
-                "plain": self.plain, "profile": self.profile}
-
-
-def twins_shown(found: list[Bore], shown) -> set[tuple]:
-    """The shapes of the bores whose faces are all in ``shown``: a bore of one of these
-    shapes is dimensioned through its twin (a pattern is dimensioned once, "4 x ...")."""
-    return {b.shape for b in found if set(b.faces) <= set(shown)}
-
-
-def bores(model: BRepModel) -> list[Bore]:
-    """The model's bores, grouping its whole concave surfaces of revolution by axis line."""
-    groups: dict[tuple, list] = {}
-    for axis, face_ids in whole_surfaces(model):
-        faces = [model.face(f) for f in face_ids]
-        if any(f.convex is not False for f in faces):
-            continue
-        origin = np.asarray(faces[0].surface.origin, dtype=float)
-        foot = origin - np.dot(origin, axis) * axis
-        key = next((k for k in groups if np.allclose(k[0], axis, atol=1e-6)
-                    and np.allclose(k[1], foot, atol=1e-4)), (tuple(axis), tuple(foot)))
-        groups.setdefault(key, []).extend(faces)
-    return [_bore(model, np.asarray(axis), np.asarray(foot), faces)
-            for (axis, foot), faces in groups.items()]
-
-
-def _bore(model: BRepModel, axis: np.ndarray, foot: np.ndarray, faces: list) -> Bore:
-    ids = {f.id for f in faces}
-    surfaces = {(f.kind, round(f.surface.radius, 4), round(f.surface.semi_angle, 6))
-                for f in faces}
-    neighbours = {n for f in faces for e in f.edge_ids() for n in model.faces_of_edge(e)} - ids
-    if len(surfaces) > 1:
-        profile = f"{len(surfaces)} surfaces (steps or cones)"
-    elif next(iter(surfaces))[0] is not SurfaceKind.CYLINDER:
-        profile = "a cone"
-    else:
-        profile = _plain_ends(model, axis, ids, neighbours)
-    return Bore(tuple(map(float, axis)), tuple(map(float, foot)), tuple(sorted(ids)),
-                profile == "plain", profile, _bore_shape(model, axis, faces))
-
-
-def _bore_shape(model: BRepModel, axis: np.ndarray, faces: list) -> tuple:
-    """:attr:`Bore.shape`: per surface (kind, radius, semi-angle, length along the axis),
-    in order along the axis, to 1e-3 mm."""
-    rows = []
-    for face in faces:
-        along = np.concatenate([model.edge(e).points for e in face.edge_ids()]) @ axis
-        rows.append((float(along.min()), face.kind.value, round(face.surface.radius, 3),
-                     round(face.surface.semi_angle, 4), round(float(np.ptp(along)), 3)))
-    rows.sort()
-    return tuple(row[1:] for row in rows)
-
-
-def _plain_ends(model: BRepModel, axis: np.ndarray, ids: set, neighbours: set) -> str:
-    """"plain" when every face the cylinder meets is an outside plane square to it (one
-    with edges of its own, not the disc at the bottom of a blind hole), else why not."""
-    for face_id in sorted(neighbours):
-        face = model.face(face_id)
-        if face.kind is not SurfaceKind.PLANE \
-                or abs(abs(float(np.dot(face.normal, axis))) - 1.0) > 1e-6:
-            return f"meets {face_id}, a {face.kind.value} (a crossing or a fillet)"
-        if all(set(model.faces_of_edge(e)) & ids for e in face.edge_ids()):
-            return f"blind: {face_id} is its bottom"
-    return "plain"
-
-
 def _dimensioned_surfaces(model: BRepModel, d: np.ndarray, towards: list[str],
                           shown: frozenset):
     """7.2's P2 and P5 range over the surfaces this view dimensions: the normal surfaces
@@ -381,7 +298,7 @@ def _dimensioned_surfaces(model: BRepModel, d: np.ndarray, towards: list[str],
     not already shown in section (``shown``), themselves or by a twin."""
     found = bores(model)
     twins = twins_shown(found, shown)
-    side_on = [b for b in found if abs(float(np.dot(b.axis, d))) < 1e-6
+    side_on = [b for b in found if perpendicular(b.axis, d, model.tolerances.angular)
                and not b.plain and b.shape not in twins]
     return [(f, None) for f in towards] + [(f, b) for b in side_on for f in b.faces], side_on
 
@@ -463,10 +380,10 @@ def section_planes(model: BRepModel, direction) -> list[SectionPlane]:
     part's plane of symmetry across the view, if it has one."""
     d = np.asarray(direction, dtype=float)
     every = model.nodes_and_centres([f.id for f in model.faces])
-    slack = 1e-6 * max(float(np.ptp(every @ d)), 1.0)
+    slack = model.tolerances.at_scale(float(np.ptp(every @ d)))
     planes: dict[float, list[str]] = {}
     for bore in bores(model):
-        if abs(float(np.dot(bore.axis, d))) > 1e-6:
+        if not perpendicular(bore.axis, d, model.tolerances.angular):
             continue
         depth = float(np.dot(bore.point, d))
         key = next((k for k in planes if abs(k - depth) <= slack), depth)

@@ -23,16 +23,26 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import geometry
 from ..drawing.primitives import Projection, ViewKind
 from ..drawing.views import ViewSpec, standard_views, view_frame, view_spec
+from ..features.parallel_surfaces import (
+    ANGLE_TOLERANCE_DEG,
+    normal_planes,
+    relative_distances,
+    whole_surfaces,
+)
+from ..features.parallel_surfaces import plane_faces as _plane_faces
+from ..geometry import any_perpendicular as _any_perpendicular
+from ..geometry import canonical_direction as _canonical
+from ..geometry import unit as _unit
 from ..model.brep import BRepModel, CurveKind, SurfaceKind
 from .odds import clear_surface_odds
 
 __all__ = [
     "ARROWS", "arrow_name", "select_views", "SelectedView", "ViewSelection", "ParallelSet",
     "DirectionChoice", "AlgorithmA", "AuxiliaryVerdict",
-    "parallel_sets", "whole_surfaces", "normal_components", "normal_planes",
-    "relative_distances",
+    "parallel_sets", "normal_components",
     "view_selection_matrix",
     "visibility_matrix", "algorithm_a", "choose_direction", "algorithm_c",
     "ODDS_THRESHOLD", "ELLIPSE_QUOTIENT",
@@ -48,8 +58,6 @@ ARROWS: dict[str, tuple[float, float, float]] = {
 ODDS_THRESHOLD = 3.0
 #: Rule 6.6.5: a view in which more than this share of arcs project as ellipses is rejected.
 ELLIPSE_QUOTIENT = 0.25
-#: Directions within this angle are one direction; faces within it are normal or parallel.
-ANGLE_TOLERANCE_DEG = 0.5
 #: Where nothing else decides between opposite arrows: the sides CAD systems show in their
 #: standard front (-y), right (+x) and top (+z) views.
 CONVENTIONAL_SIDES = np.array([1.0, -1.0, 1.0])
@@ -61,23 +69,9 @@ MODELLED_UP_SHARE = 0.5
 #: A surface is clear when at least this share of its Nodes is visible (6.4).
 CLEAR_SHARE = 0.5
 
-_COS_TOL = math.cos(math.radians(ANGLE_TOLERANCE_DEG))
-_SIN_TOL = math.sin(math.radians(ANGLE_TOLERANCE_DEG))
-_AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE)
-#: Angle bins by which a surface of revolution is found to go all the way round.
-_TURN_BINS = 36
-
-
-def _unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
-
-
-def _canonical(v: np.ndarray) -> np.ndarray:
-    """One of ±v for a line of directions: its largest component positive (x before y
-    before z on ties), so a set's direction reads as X, Y or Z rather than X', Y', Z'."""
-    k = int(np.argmax(np.abs(v) + np.array([3e-9, 2e-9, 1e-9])))
-    return v if v[k] > 0 else -v
+_ANGLE_TOL = math.radians(ANGLE_TOLERANCE_DEG)
+_COS_TOL = math.cos(_ANGLE_TOL)
+_SIN_TOL = math.sin(_ANGLE_TOL)
 
 
 def arrow_name(direction) -> str:
@@ -114,34 +108,6 @@ class ParallelSet:
                 "faces": list(self.faces)}
 
 
-def whole_surfaces(model: BRepModel) -> list[tuple[np.ndarray, tuple[str, ...]]]:
-    """Cylinders and cones that go all the way round their axis, as (axis, faces): a
-    kernel may split one hole into two half faces. A part-turn face (a fillet, a slot's
-    rounded end) is left out: a view along its axis shows no circle in true shape."""
-    surfaces: dict[tuple, list] = {}
-    for face in model.faces:
-        if face.kind not in _AXIAL:
-            continue
-        axis = _canonical(_unit(face.surface.axis))
-        origin = np.asarray(face.surface.origin, dtype=float)
-        foot = origin - np.dot(origin, axis) * axis      # the axis line, by its nearest point
-        key = (face.kind, tuple(np.round(axis, 6)), tuple(np.round(foot, 4)),
-               round(face.surface.radius, 4), round(face.surface.semi_angle, 6))
-        surfaces.setdefault(key, []).append(face)
-    whole = []
-    for (_, axis, _, _, _), faces in surfaces.items():
-        axis = np.asarray(axis)
-        e1 = _any_perpendicular(axis)
-        e2 = np.cross(axis, e1)
-        points = np.concatenate([model.edge(e).points for f in faces for e in f.edge_ids()])
-        offsets = points - np.asarray(faces[0].surface.origin, dtype=float)
-        angles = np.arctan2(offsets @ e2, offsets @ e1)
-        turned = np.unique(np.floor((angles + math.pi) / (2 * math.pi) * _TURN_BINS)).size
-        if turned >= _TURN_BINS - 2:
-            whole.append((axis, tuple(f.id for f in faces)))
-    return whole
-
-
 def parallel_sets(model: BRepModel) -> list[ParallelSet]:
     """Step 6.4.1 and Table 6.4: the sets of parallel surfaces, most surfaces first; ties
     go to the larger area of plane faces, then to the model axes (y, z, x)."""
@@ -176,10 +142,6 @@ def _conventional_rank(direction) -> int:
     return 3
 
 
-def _plane_faces(model: BRepModel):
-    return [f for f in model.faces if f.kind is SurfaceKind.PLANE]
-
-
 def normal_components(model: BRepModel, direction) -> dict:
     """Table 6.5: each plane face's normal resolved along the arrow (unit areas: "it is
     simply the number of surfaces orientated towards the viewing position that matters"),
@@ -197,30 +159,6 @@ def normal_components(model: BRepModel, direction) -> dict:
     bias = (towards / total, away / total) if total > 0 else (0.5, 0.5)
     return {"faces": rows, "towards_total": towards, "away_total": away,
             "exposure_bias": bias}
-
-
-def relative_distances(model: BRepModel, direction) -> dict[str, float]:
-    """6.4: each plane face's relative distance r = (x - x_min)/(x_max - x_min) from the
-    viewer along the arrow: 0 for the nearest (wholly visible when turned to the viewer),
-    1 for the farthest."""
-    d = _unit(direction)
-    depths = np.concatenate([e.points @ d for e in model.edges])
-    near, far = float(depths.max()), float(depths.min())
-    span = max(near - far, 1e-12)
-    return {f.id: (near - float(np.dot(f.normal_point, d))) / span for f in _plane_faces(model)}
-
-
-def normal_planes(model: BRepModel, direction) -> tuple[list[str], list[str]]:
-    """The plane faces normal to the arrow: (turned towards its viewer, turned away)."""
-    d = _unit(direction)
-    towards, away = [], []
-    for face in _plane_faces(model):
-        c = float(np.dot(face.normal, d))
-        if c > _COS_TOL:
-            towards.append(face.id)
-        elif c < -_COS_TOL:
-            away.append(face.id)
-    return towards, away
 
 
 # ---------------------------------------------------------------------------------------
@@ -537,11 +475,11 @@ class ViewSelection:
 
 
 def _perpendicular(a, b) -> bool:
-    return abs(float(np.dot(_unit(a), _unit(b)))) < _SIN_TOL
+    return geometry.perpendicular(a, b, _ANGLE_TOL)
 
 
 def _parallel(a, b) -> bool:
-    return abs(float(np.dot(_unit(a), _unit(b)))) > _COS_TOL
+    return geometry.parallel(a, b, _ANGLE_TOL)
 
 
 def _extent(model: BRepModel, axis) -> tuple[float, float]:
@@ -552,7 +490,7 @@ def _extent(model: BRepModel, axis) -> tuple[float, float]:
 def _base_area(model: BRepModel, down) -> float:
     """Plane area at the part's extreme along ``down`` turned that way: what it stands on."""
     low, high = _extent(model, down)
-    slack = 1e-6 * max(high - low, 1.0)
+    slack = model.tolerances.at_scale(high - low)
     return sum(f.area for f in _plane_faces(model)
                if float(np.dot(f.normal, down)) > _COS_TOL
                and float(np.dot(f.normal_point, _unit(down))) > high - slack)
@@ -802,12 +740,6 @@ def _auxiliary_views(model, sets, views, accepted, judged, face_classes, rejecte
                         f"{verdict.rule}."}, parent=parent.spec.name, letter=letter))
         accepted.append(parallel)
     return chosen
-
-
-def _any_perpendicular(direction) -> np.ndarray:
-    d = _unit(direction)
-    axis = np.eye(3)[int(np.argmin(np.abs(d)))]
-    return _unit(axis - np.dot(axis, d) * d)
 
 
 def _standard_fallback(projection, pictorial: bool, evidence: dict) -> ViewSelection:

@@ -1,1 +1,3 @@
-"""Features recognised on the neutral model, read by view selection, sections and dimensioning."""
+"""Features recognised on the neutral model, once, for view selection, sections and
+dimensioning: sets of parallel surfaces (``parallel_surfaces``), bores (``bores``) and
+ribs (``ribs``)."""

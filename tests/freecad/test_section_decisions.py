@@ -4,7 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from algorithms.decisions.sectioning import algorithm_d, bores, section_break_even
+from algorithms.decisions.sectioning import algorithm_d, section_break_even
+from algorithms.features.bores import bores
 
 from .test_sectioning import view_along
 from .test_view_selection import example

@@ -8,9 +8,9 @@ from algorithms.decisions.view_selection import (
     algorithm_c,
     normal_components,
     parallel_sets,
-    relative_distances,
     view_selection_matrix,
 )
+from algorithms.features.parallel_surfaces import relative_distances
 
 from .polyhedra import polyhedron
 

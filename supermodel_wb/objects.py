@@ -20,9 +20,8 @@ import traceback
 
 import FreeCAD
 
-from algorithms.drawing.primitives import SHEET_SIZES
 from algorithms.options import DrawingOptions
-from algorithms.standards import STANDARD_SCALES, format_scale
+from algorithms.standards import SHEET_SIZES, STANDARD_SCALES, format_scale
 
 from .drawing_hook import build_drawing
 from .errors import SuperModelError

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from enum import Enum
@@ -30,7 +29,6 @@ from enum import Enum
 import numpy as np
 
 from ..drawing.primitives import (
-    SHEET_SIZES,
     Arc,
     Curve,
     Ellipse,
@@ -40,25 +38,22 @@ from ..drawing.primitives import (
     Polyline,
 )
 from ..drawing.views import ViewSpec
-from ..geometry import box_pairs, expand_ranges, point_segment_distance
+from ..geometry import box_pairs, coaxial, expand_ranges, point_segment_distance, same_surface
 from ..model.brep import BRepModel, CurveKind, Face, SurfaceKind
+from ..standards import SHEET_SIZES, ThreadSpec, parse_thread
 from .core import edge_classes
 
 __all__ = [
-    "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "ThreadSpec", "WeightChoice",
+    "Decision", "ClarifyOptions", "ClarifiedView", "Continuity", "WeightChoice",
     "ThreadDrawing", "clarify", "superposition_tolerance", "merge_superposed", "remove_covered",
-    "edge_continuity", "choose_line_weights", "parse_thread", "thread_curves",
-    "SHEET_TOLERANCE_MM", "ROOT_ARC_START_DEG", "ROOT_ARC_END_DEG", "THREAD_DEPTH_FACTOR",
-    "COARSE_PITCH", "MIN_THREAD_GAP_MM",
+    "edge_continuity", "choose_line_weights", "thread_curves",
+    "SHEET_TOLERANCE_MM", "ROOT_ARC_START_DEG", "ROOT_ARC_END_DEG", "MIN_THREAD_GAP_MM",
 ]
 
 #: Curves closer than this on the sheet are one line to the eye: 0.1 mm is a fifth of a
 #: 0.5 mm visible line and below the 0.13 mm thinnest ISO 128 line (thesis 8.3.1: the
 #: plotter's resolution).
 SHEET_TOLERANCE_MM = 0.1
-#: ISO 68-1 basic profile, H = (sqrt(3) / 2) P deep: the minor diameter is d - 2 x 5H/8,
-#: that is d - (5 sqrt(3) / 8) P = d - 1.0825 P.
-THREAD_DEPTH_FACTOR = 5.0 * math.sqrt(3.0) / 8.0
 #: ISO 6410-1: the root in the end view is about three quarters of a circle, preferably
 #: open in the upper right quadrant (view coordinates, counter-clockwise from +x). The ends
 #: run 10 degrees past the centre lines into that quadrant, so that neither ends on a
@@ -95,21 +90,6 @@ class Continuity(Enum):
     SHARP = "sharp"      # a real crease: drawn
     TANGENT = "tangent"  # C1 between different surfaces (fillet to plane): by option
     SEAM = "seam"        # one surface on both sides (seam, split cylinder): never drawn
-
-
-@dataclass(frozen=True)
-class ThreadSpec:
-    """An ISO metric thread: nominal (major) diameter d and pitch P, both mm (ISO 261)."""
-
-    designation: str
-    nominal: float
-    pitch: float
-    coarse: bool
-
-    @property
-    def minor(self) -> float:
-        """Basic minor diameter d1 = d - 1.0825 P (ISO 724)."""
-        return self.nominal - THREAD_DEPTH_FACTOR * self.pitch
 
 
 @dataclass(frozen=True)
@@ -199,28 +179,6 @@ def clarify(curves: Sequence[Curve], model: BRepModel, spec: ViewSpec, scale: fl
 # Seams and tangent edges (3.4.2)
 
 
-def _same_surface(a: Face, b: Face) -> bool:
-    """True when two faces lie on one surface (the halves of a split cylinder)."""
-    sa, sb = a.surface, b.surface
-    if sa.kind is not sb.kind or sa.kind is SurfaceKind.OTHER:
-        return False
-    axis_a, axis_b = np.asarray(sa.axis, float), np.asarray(sb.axis, float)
-    parallel = np.linalg.norm(np.cross(axis_a, axis_b)) <= 1e-6 * np.linalg.norm(axis_a) \
-        * np.linalg.norm(axis_b)
-    offset = np.asarray(sb.origin, float) - np.asarray(sa.origin, float)
-    unit = axis_a / np.linalg.norm(axis_a)
-    scale = max(1.0, abs(sa.radius))
-    if sa.kind is SurfaceKind.PLANE:
-        return parallel and abs(float(offset @ unit)) <= 1e-6 * scale
-    if not (parallel and math.isclose(sa.radius, sb.radius, rel_tol=1e-6, abs_tol=1e-6)
-            and math.isclose(sa.minor_radius, sb.minor_radius, abs_tol=1e-6)
-            and math.isclose(sa.semi_angle, sb.semi_angle, abs_tol=1e-9)):
-        return False
-    if sa.kind is SurfaceKind.CYLINDER:
-        return bool(np.linalg.norm(offset - (offset @ unit) * unit) <= 1e-6 * scale)
-    return bool(np.linalg.norm(offset) <= 1e-6 * scale)
-
-
 def edge_continuity(model: BRepModel) -> dict[str, Continuity]:
     """Classify every edge as sharp, tangent or seam (thesis 3.4.2).
 
@@ -235,7 +193,8 @@ def edge_continuity(model: BRepModel) -> dict[str, Continuity]:
             result[edge_id] = Continuity.SEAM
         elif cls == "smooth":
             faces = [model.face(f) for f in model.faces_of_edge(edge_id)]
-            same = len(faces) == 2 and _same_surface(*faces)
+            same = len(faces) == 2 and same_surface(faces[0].surface, faces[1].surface,
+                                                     model.tolerances)
             result[edge_id] = Continuity.SEAM if same else Continuity.TANGENT
         elif cls == "sharp":
             result[edge_id] = Continuity.SHARP
@@ -824,45 +783,6 @@ def choose_line_weights(sheet_size: str, scale: float) -> WeightChoice:
 # ---------------------------------------------------------------------------------------
 # Screw threads (8.3.4, ISO 6410-1)
 
-#: ISO 261 coarse pitches, nominal diameter -> pitch (mm).
-COARSE_PITCH: dict[float, float] = {
-    1.0: 0.25, 1.2: 0.25, 1.4: 0.3, 1.6: 0.35, 1.8: 0.35, 2.0: 0.4, 2.5: 0.45, 3.0: 0.5,
-    3.5: 0.6, 4.0: 0.7, 5.0: 0.8, 6.0: 1.0, 7.0: 1.0, 8.0: 1.25, 10.0: 1.5, 12.0: 1.75,
-    14.0: 2.0, 16.0: 2.0, 18.0: 2.5, 20.0: 2.5, 22.0: 2.5, 24.0: 3.0, 27.0: 3.0, 30.0: 3.5,
-    33.0: 3.5, 36.0: 4.0, 39.0: 4.0, 42.0: 4.5, 45.0: 4.5, 48.0: 5.0, 52.0: 5.0, 56.0: 5.5,
-    60.0: 5.5, 64.0: 6.0, 68.0: 6.0,
-}
-_DESIGNATION = re.compile(r"^\s*M\s*(\d+(?:\.\d+)?)\s*(?:[xX\u00d7]\s*(\d+(?:\.\d+)?))?"
-                          r"\s*(?:-\s*[0-9]+[A-Ha-h]+.*)?$")
-
-
-def parse_thread(designation: str) -> ThreadSpec:
-    """An ISO metric designation: "M10" (coarse), "M10x1.25" (fine), "M10x1.5-6g".
-
-    >>> parse_thread("M6").minor
-    4.917468245269451
-    """
-    match = _DESIGNATION.match(designation)
-    if not match:
-        raise ValueError(f"thread designation {designation!r} is not ISO metric "
-                         "(M<d> or M<d>x<P>, e.g. M6x1)")
-    nominal = float(match.group(1))
-    coarse_pitch = COARSE_PITCH.get(nominal)
-    if match.group(2) is None:
-        if coarse_pitch is None:
-            known = ", ".join(f"M{d:g}" for d in COARSE_PITCH)
-            raise ValueError(f"M{nominal:g} has no ISO 261 coarse pitch ({known}); "
-                             f"give the pitch, e.g. M{nominal:g}x1.5")
-        pitch = coarse_pitch
-    else:
-        pitch = float(match.group(2))
-    if not 0.0 < pitch < nominal / 2:
-        raise ValueError(f"thread {designation!r}: pitch {pitch:g} mm does not suit "
-                         f"M{nominal:g}")
-    coarse = coarse_pitch is not None and math.isclose(pitch, coarse_pitch)
-    return ThreadSpec(designation.strip(), nominal, pitch, coarse)
-
-
 @dataclass(frozen=True)
 class ThreadDrawing:
     """A thread's conventional curves for one view and the sources of the curves they
@@ -1013,17 +933,6 @@ def _thread_side_view(curves: Sequence[Curve], model: BRepModel, spec: ViewSpec,
     return added, {face.id} if added else set()
 
 
-def _coaxial(a: Face, b: Face) -> bool:
-    """True when two faces of revolution share their axis."""
-    axis = np.asarray(a.surface.axis, float)
-    axis = axis / np.linalg.norm(axis)
-    other = np.asarray(b.surface.axis, float)
-    offset = np.asarray(b.surface.origin, float) - np.asarray(a.surface.origin, float)
-    return bool(np.linalg.norm(np.cross(axis, other)) <= 1e-6 * np.linalg.norm(other)
-                and np.linalg.norm(offset - (offset @ axis) * axis) <= 1e-6 * max(
-                    1.0, a.surface.radius))
-
-
 def _chamfer_circles(model: BRepModel, face: Face, circles: set[str], low: float,
                      high: float) -> set[str]:
     """Circles of coaxial cones (chamfers, countersinks) beside the thread, radius in
@@ -1032,7 +941,9 @@ def _chamfer_circles(model: BRepModel, face: Face, circles: set[str], low: float
     for edge_id in circles:
         for other_id in model.faces_of_edge(edge_id):
             other = model.face(other_id)
-            if other.kind is not SurfaceKind.CONE or not _coaxial(face, other):
+            if other.kind is not SurfaceKind.CONE or not coaxial(
+                    face.surface.origin, face.surface.axis, other.surface.origin,
+                    other.surface.axis, model.tolerances):
                 continue
             for candidate in other.edge_ids():
                 edge = model.edge(candidate)

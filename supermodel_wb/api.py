@@ -21,6 +21,7 @@ from algorithms.annotation.viewing_arrows import (
     room_for_arrow,
     viewing_arrow,
 )
+from algorithms.decisions.records import E, ViewDecisionRecord
 from algorithms.decisions.view_selection import SelectedView, select_views
 from algorithms.drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
 from algorithms.hidden_lines.core import HiddenLineCore
@@ -28,6 +29,7 @@ from algorithms.model.validation import validate
 from algorithms.options import DrawingOptions
 from algorithms.output.report import ViewDecision, drawing_report
 from algorithms.output.svg_writer import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
+from algorithms.output.wording import sentence, view_decision, worded
 from algorithms.sheet.layout import LayoutError, ViewBox, plan_layout
 from algorithms.standards import format_scale
 
@@ -82,11 +84,7 @@ def make_drawing(doc, obj, **options):
 
 
 def _view_decision(selected) -> ViewDecision:
-    decision = selected.decision
-    return ViewDecision(algorithm=decision["algorithm"], chosen=str(decision["chosen"]),
-                        sentence=decision["sentence"], evidence=decision["evidence"],
-                        criterion=decision.get("criterion", ""),
-                        runner_up=decision.get("runner_up"))
+    return view_decision(selected.decision)
 
 
 def _function_classes(obj, model, given: dict | None):
@@ -158,7 +156,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     plan = plan_sections(solid, model, core, [v.spec for v in selection.views] if opts.sections
                          else [], face_classes, [v.letter for v in selection.views if v.letter],
                          opts.section_mode == "on-line", opts.section_strategy)
-    warnings += plan.warnings
+    warnings += [sentence(w) for w in plan.warnings]
     sectioned = plan.by_view()
     chosen = {v.spec.name: v for v in selection.views}
     chosen.update({s.spec.name: SelectedView(s.spec, _section_decision(s))
@@ -226,7 +224,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
         "views": [dict({"name": s.name, "decision": decisions[s.name].as_dict()},
                        **_section_records(plan, sectioned, s.name, layout.scales[s.name]))
                   for s, _ in placed],
-        "view_selection": selection.evidence})
+        "view_selection": worded(selection.evidence)})
     labels = {v.name: v.label for v in views}
     cuts = {s.spec.name: s.cut(layout.scales[s.spec.name]) for s in plan.sections
             if s.spec.name in labels}
@@ -241,7 +239,7 @@ def build_drawing(doc, obj, **options) -> DrawingResult:
     clock.total()
     report = drawing_report(obj.Label, _solid_summary(solid, model, validation), drawing,
                             decisions, clock.timings, warnings)
-    report["view_selection"] = selection.evidence
+    report["view_selection"] = worded(selection.evidence)
     report["faces"] = faces
     report["history"] = [r.as_dict() for r in extract_history(obj)]
     report["history_note"] = history_note(obj)
@@ -269,17 +267,14 @@ def _section_records(plan, sectioned: dict, name: str, scale: float) -> dict:
         records["section"] = plan.decisions[name].as_dict()
     if name in sectioned:
         records["sectional_view"] = sectioned[name].as_dict(scale)
-    return records
+    return worded(records)
 
 
-def _section_decision(section: DrawnSection) -> dict:
+def _section_decision(section: DrawnSection) -> ViewDecisionRecord:
     """The decision record of a view Algorithm E added (S3, S5)."""
-    strategy = section.decision.view
-    return {"algorithm": "E", "chosen": section.role, "criterion": "Table 7.1, certainty",
-            "evidence": section.as_dict(),
-            "sentence": f"{section.label}: the {section.role} section Algorithm E adds to "
-                        f"the {strategy} view's, on the plane through the interface the "
-                        "first section still hides."}
+    code = E.ADDITIONAL_SECTION_VIEW if section.role == "additional" else E.REMOVED_SECTION_VIEW
+    return ViewDecisionRecord(code, {"label": section.label, "view": section.decision.view},
+                              section.as_dict(), chosen=section.role)
 
 
 def _section_lines(section: DrawnSection) -> ViewLines:

@@ -2,7 +2,8 @@
 
 It reads the ``DecisionReport`` the drawing stored on its ``SuperModel`` object, so the
 panel shows the same evidence as ``report.json`` and can be reopened from a saved document.
-Imported only when ``FreeCAD.GuiUp``.
+The decisions' words come from ``algorithms.output.wording``, from each decision's code and
+parameters, as the report's do. Imported only when ``FreeCAD.GuiUp``.
 """
 from __future__ import annotations
 
@@ -11,7 +12,16 @@ import json
 import FreeCADGui as Gui
 from PySide import QtGui
 
+from algorithms.output.wording import algorithm_name, criterion, sentence
+
 __all__ = ["DecisionPanel", "show_decision_panel"]
+
+
+def _words(entry: dict, stored: str, words_of=sentence) -> str:
+    """A decision's words (``words_of``: its sentence, criterion or algorithm) from its
+    code and parameters; a drawing saved before decisions carried codes keeps its
+    ``stored`` words."""
+    return words_of(entry) if entry.get("code") else stored
 
 
 def _evidence_items(parent: QtGui.QTreeWidgetItem, evidence) -> None:
@@ -39,14 +49,18 @@ def _section_items(item: QtGui.QTreeWidgetItem, view: dict) -> None:
     if section:
         verdict = "section" if section["section"] else "exterior view"
         d_item = QtGui.QTreeWidgetItem(item, [f"Algorithm D ({section['mode']})",
-                                              f"{verdict}: {section['steps'][-1]}"])
+                                              f"{verdict}: "
+                                              f"{_words(section, section['steps'][-1])}"])
         _evidence_items(d_item, {"steps": section["steps"], **section["evidence"]})
     drawn = view.get("sectional_view")
     if drawn and drawn.get("algorithm_e"):
-        e_item = QtGui.QTreeWidgetItem(item, ["Algorithm E", drawn["algorithm_e"]["sentence"]])
-        _evidence_items(e_item, drawn["algorithm_e"])
+        strategy = drawn["algorithm_e"]
+        e_item = QtGui.QTreeWidgetItem(item, ["Algorithm E",
+                                              _words(strategy, strategy["sentence"])])
+        _evidence_items(e_item, strategy)
     if drawn:
-        QtGui.QTreeWidgetItem(item, ["hatching", drawn["hatching"]["sentence"]])
+        hatching = drawn["hatching"]
+        QtGui.QTreeWidgetItem(item, ["hatching", _words(hatching, hatching["sentence"])])
 
 
 def _text(value) -> str:
@@ -71,11 +85,15 @@ class DecisionPanel:
         layout.addWidget(self.tree)
         for view in report.get("views", []):
             decision = view["decision"]
-            item = QtGui.QTreeWidgetItem(self.tree, [view["name"], decision["sentence"]])
-            item.setToolTip(1, decision["sentence"])
-            for key in ("algorithm", "criterion", "chosen", "runner_up"):
-                if decision.get(key):
-                    QtGui.QTreeWidgetItem(item, [key.replace("_", " "), str(decision[key])])
+            words = _words(decision, decision["sentence"])
+            item = QtGui.QTreeWidgetItem(self.tree, [view["name"], words])
+            item.setToolTip(1, words)
+            rows = {"algorithm": _words(decision, decision["algorithm"], algorithm_name),
+                    "criterion": _words(decision, decision.get("criterion"), criterion),
+                    "chosen": decision.get("chosen"), "runner_up": decision.get("runner_up")}
+            for key, text in rows.items():
+                if text:
+                    QtGui.QTreeWidgetItem(item, [key.replace("_", " "), str(text)])
             evidence = QtGui.QTreeWidgetItem(item, ["evidence", ""])
             _evidence_items(evidence, decision.get("evidence", {}))
             _section_items(item, view)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from algorithms.decisions.records import D, DecisionRecord, E, record_dict
 from algorithms.decisions.section_strategies import (
     Interface,
     SectionStrategy,
@@ -77,7 +78,8 @@ class DrawnSection:
                           self.role, any(r.get("rib") for r in self.geometry.ribs))
 
     def as_dict(self, scale: float | None = None) -> dict:
-        """The record for report.json; with the view's ``scale``, the pitch on the sheet."""
+        """The record for report.json, decisions standing where their words go (the report
+        words them); with the view's ``scale``, the pitch on the sheet."""
         sheet = {} if scale is None else {"pitch_on_sheet_mm": round(self.geometry.pitch * scale,
                                                                      4)}
         return {"view": self.spec.name, "role": self.role, "letter": self.letter,
@@ -85,7 +87,8 @@ class DrawnSection:
                 "removals": [r.as_dict() for r in self.removals],
                 "hatching": {"angle_deg": self.geometry.angle.angle_deg,
                              "view_class": self.geometry.angle.view_class,
-                             "sentence": self.geometry.angle.sentence,
+                             "sentence": self.geometry.angle,
+                             **record_dict(self.geometry.angle),
                              "pitch_mm": round(self.geometry.pitch, 4), **sheet,
                              "lines": len(self.geometry.hatching)},
                 "cut_area_mm2": round(self.geometry.cut_area, 3),
@@ -99,7 +102,7 @@ class SectionPlan:
 
     sections: list[DrawnSection] = field(default_factory=list)
     decisions: dict[str, SectionDecision] = field(default_factory=dict)
-    warnings: list[str] = field(default_factory=list)
+    warnings: list[DecisionRecord] = field(default_factory=list)
 
     def by_view(self) -> dict[str, DrawnSection]:
         return {s.spec.name: s for s in self.sections}
@@ -130,16 +133,14 @@ def plan_sections(solid, model: BRepModel, core, specs: list[ViewSpec],
         parent = section_parent(spec, allowed, sectioned=sectioned) \
             or section_parent(spec, orthographic, sectioned=sectioned)
         if parent is None:
-            plan.warnings.append(f"Algorithm D calls for a section of the {spec.name} view, "
-                                 "but no view of the drawing sees its plane edge-on to carry "
-                                 "the cutting plane: the exterior view is drawn")
+            plan.warnings.append(DecisionRecord(D.NOT_DRAWN_NO_PARENT, {"view": spec.name}))
             continue
         try:
             plan.sections += _sections_for(solid, model, spec, parent, allowed, sectioned,
                                            decision, face_classes, asked)
         except SuperModelError as error:
-            plan.warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
-                                 f"could not be made ({error}): the exterior view is drawn")
+            plan.warnings.append(DecisionRecord(D.NOT_DRAWN_FAILED, {"view": spec.name,
+                                                                     "error": str(error)}))
             continue
         parents[spec.name] = parent.name
     letters = section_letters(len(plan.sections), taken_letters)
@@ -212,8 +213,8 @@ def _sections_for(solid, model, spec, parent, orthographic, sectioned, decision,
         return _carry_out(solid, model, section, parent, second, revealed, points,
                           orthographic, sectioned)
     except SuperModelError as error:
-        failed = replace(strategy, sentence=f"{strategy.sentence}; it could not be carried "
-                                            f"out ({error}), so the section stays as it is")
+        failed = replace(strategy, failure=DecisionRecord(E.NOT_CARRIED_OUT,
+                                                          {"error": str(error)}))
         return [replace(section, strategy=failed)]
 
 
@@ -243,22 +244,20 @@ def _infeasible(model, spec, hidden: list[Interface], revealed, second, orthogra
                 sectioned):
     """Why S2, S3, S5, S6 cannot be carried out here (7.4), by strategy."""
     if not hidden:
-        return {s: "no hard interface is left hidden" for s in ("S2", "S3", "S5", "S6")}
+        return {s: DecisionRecord(E.NO_INTERFACE_HIDDEN) for s in ("S2", "S3", "S5", "S6")}
     why = {}
     if not revealed:
-        why["S2"] = "the first plane cuts no bore: there is nothing to step from"
+        why["S2"] = DecisionRecord(E.NOTHING_TO_STEP_FROM)
     else:
         step = offset_step(revealed, [second.extent])
         if step is None:
-            why["S2"] = ("the hidden interface overlaps the revealed ones in the view: "
-                         "no step of the cutting plane can separate them")
+            why["S2"] = DecisionRecord(E.INTERFACES_OVERLAP)
         else:
             along = spec.right if step[0] == 0 else spec.up
             if section_parent(spec, orthographic, along, sectioned) is None:
-                why["S2"] = "no view sees the step of the cutting plane"
+                why["S2"] = DecisionRecord(E.NO_VIEW_SEES_STEP)
     if any(_overlap(_widened(second.extent, model, spec), r) for r in revealed):
-        why["S6"] = ("a break around the hidden interface would take away the revealed ones "
-                     "in front of it")
+        why["S6"] = DecisionRecord(E.BREAK_TAKES_REVEALED)
     return why
 
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing.primitives import Arc, Line, LineKind
+from .records import Hatching
 
 __all__ = ["HatchDecision", "hatch_angle", "hatch_pitch", "hatch_extent", "hatch_lines",
            "STANDARD_PITCHES_MM", "CUSTOMARY_ANGLES"]
@@ -41,7 +42,14 @@ class HatchDecision:
     angle_deg: float
     view_class: str
     share_in_bands: float
-    sentence: str
+
+    @property
+    def code(self) -> Hatching:
+        return Hatching.M1_AT_45 if self.view_class == "M1" else Hatching.M2_FARTHEST_ANGLE
+
+    @property
+    def parameters(self) -> dict:
+        return {"share": self.share_in_bands, "angle": self.angle_deg}
 
 
 def _line_angles(lines: list[Line]) -> tuple[np.ndarray, np.ndarray]:
@@ -68,8 +76,7 @@ def hatch_angle(lines: list[Line]) -> HatchDecision:
         in_bands |= (angles >= low) & (angles <= high)
     share = float(in_bands.mean()) if len(angles) else 0.0
     if share <= 0.5:
-        return HatchDecision(45.0, "M1", share, f"{share:.0%} of the straight lines run near "
-                             "45 or 135 degrees (class M1): hatched at 45 degrees")
+        return HatchDecision(45.0, "M1", share)
 
     def clearance(candidate: float) -> float:
         # A hatch line should be neither along nor across an outline: distance to the
@@ -78,9 +85,7 @@ def hatch_angle(lines: list[Line]) -> HatchDecision:
         return float(np.average(np.minimum(gap, 15.0), weights=lengths))
 
     best = max(CUSTOMARY_ANGLES[2:], key=clearance)
-    return HatchDecision(best, "M2", share, f"{share:.0%} of the straight lines run near 45 "
-                         f"or 135 degrees (class M2): hatched at {best:g} degrees, the "
-                         "customary angle farthest from the view's lines")
+    return HatchDecision(best, "M2", share)
 
 
 def hatch_pitch(extent_mm: float, scale: float) -> float:

@@ -32,22 +32,15 @@ import numpy as np
 
 from ..drawing.views import ViewSpec
 from ..model.brep import BRepModel, SurfaceKind
+from .records import DecisionRecord, E, record_dict
 from .sectioning import Bore, bores, twins_shown
 
-__all__ = ["TABLE_7_1", "STRATEGIES", "MODEL_CLASSES", "Interface", "SectionStrategy",
+__all__ = ["TABLE_7_1", "MODEL_CLASSES", "Interface", "SectionStrategy",
            "model_class", "algorithm_e", "interfaces", "offset_step", "faces_extent"]
 
-#: 7.4's strategies.
-STRATEGIES = {
-    "S1": "do nothing: leave the sectioned model as it is",
-    "S2": "remove another part of the model: an offset section through the hidden interface",
-    "S3": "generate an additional sectional view",
-    "S4": "draw a revolved section on the view",
-    "S5": "draw a removed section beside the view",
-    "S6": "make an irregular break: a broken-out section",
-}
 MODEL_CLASSES = ("M1", "M2", "M3", "M4", "M5")
-#: Table 7.1: the utility of each strategy (rows) for each class of model (columns M1-M5).
+#: Table 7.1: the utility of each strategy of 7.4 (rows S1-S6, whose meanings are the codes
+#: ``E.S1``-``E.S6``) for each class of model (columns M1-M5).
 TABLE_7_1 = {
     "S1": (1.0, 0.5, 1.0, 0.9, 0.5),
     "S2": (0.0, 0.8, 0.1, 0.6, 0.6),
@@ -56,8 +49,7 @@ TABLE_7_1 = {
     "S5": (0.0, 0.2, 0.1, 0.2, 0.2),
     "S6": (0.0, 0.6, 0.2, 0.4, 0.7),
 }
-_NEVER_DRAWN = {"S4": "a revolved section of a plane parallel to the view would lie on the "
-                      "view's own lines (module docstring)"}
+_NEVER_DRAWN = {"S4": DecisionRecord(E.REVOLVED_ON_VIEW_LINES)}
 
 
 @dataclass(frozen=True)
@@ -87,23 +79,43 @@ class Interface:
 
 @dataclass(frozen=True)
 class SectionStrategy:
-    """Algorithm E's decision for one sectional view, with its evidence."""
+    """Algorithm E's decision for one sectional view, with its evidence: the strategies
+    passed over and why, and ``failure``, why the strategy could not be carried out on
+    the model (the section then stays as Algorithm D cut it)."""
 
     model_class: str
     strategy: str
     utility: float
     interfaces: tuple[Interface, ...]
-    passed_over: tuple[tuple[str, str], ...]
-    sentence: str
+    passed_over: tuple[tuple[str, DecisionRecord], ...]
+    asked: bool = False
+    failure: DecisionRecord | None = None
+
+    @property
+    def code(self) -> E:
+        return E.AS_ASKED if self.asked else E.HIGHEST_UTILITY
+
+    @property
+    def parameters(self) -> dict:
+        passed = [DecisionRecord(E.PASSED, {"strategy": s, "why": why})
+                  for s, why in self.passed_over]
+        return {"model_class": self.model_class, "interfaces": len(self.interfaces),
+                "unclear": [i.name for i in self.interfaces if not i.clear],
+                "strategy": self.strategy, "meaning": DecisionRecord(E[self.strategy]),
+                "utility": self.utility,
+                "passed_over": DecisionRecord(E.PASSED_OVER, {"passed": passed}) if passed
+                else None, "failure": self.failure}
 
     def as_dict(self) -> dict:
+        """The record for report.json, with records where words go, for the report to
+        word; the decision itself stands for its sentence."""
         return {"algorithm": "E", "model_class": self.model_class, "strategy": self.strategy,
-                "utility": self.utility, "meaning": STRATEGIES[self.strategy],
+                "utility": self.utility, "meaning": DecisionRecord(E[self.strategy]),
                 "column": {s: TABLE_7_1[s][MODEL_CLASSES.index(self.model_class)]
                            for s in TABLE_7_1},
                 "interfaces": [i.as_dict() for i in self.interfaces],
                 "passed_over": [{"strategy": s, "why": why} for s, why in self.passed_over],
-                "sentence": self.sentence}
+                "sentence": self, **record_dict(self)}
 
 
 def model_class(interfaces: list[Interface]) -> str:
@@ -117,7 +129,7 @@ def model_class(interfaces: list[Interface]) -> str:
     return "M4" if 2 * visible >= nodes else "M5"
 
 
-def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str],
+def algorithm_e(interfaces: list[Interface], infeasible: dict[str, DecisionRecord],
                 asked: str | None = None) -> SectionStrategy:
     """7.4: the strategy of highest utility in Table 7.1's column for the model's class
     that can be carried out; ``infeasible`` names the strategies that cannot, and why
@@ -137,15 +149,8 @@ def algorithm_e(interfaces: list[Interface], infeasible: dict[str, str],
         if why is None:
             break
         passed_over.append((strategy, why))
-    utility = TABLE_7_1[strategy][column]
-    hidden = ", ".join(i.name for i in interfaces if not i.clear) or "none"
-    how = "as asked" if strategy == asked else f"utility {utility:g}"
-    sentence = (f"Class {cls} ({len(interfaces)} hard interface(s) left to dimension, unclear: "
-                f"{hidden}): {strategy}, {STRATEGIES[strategy]} ({how})")
-    if passed_over:
-        sentence += "; passed over " + "; ".join(f"{s} ({why})" for s, why in passed_over)
-    return SectionStrategy(cls, strategy, utility, tuple(interfaces), tuple(passed_over),
-                           sentence)
+    return SectionStrategy(cls, strategy, TABLE_7_1[strategy][column], tuple(interfaces),
+                           tuple(passed_over), strategy == asked)
 
 
 def _meeting_groups(model: BRepModel, found: list[Bore]) -> list[list[Bore]]:

@@ -32,6 +32,7 @@ import numpy as np
 from ..drawing.views import ViewSpec
 from ..model.brep import BRepModel, SurfaceKind
 from ..model.function_classes import DEFAULT_CLASS, precedence
+from .records import D, DecisionRecord, record_dict
 from .view_selection import normal_planes, relative_distances, whole_surfaces
 
 __all__ = ["Bore", "bores", "twins_shown", "hidden_bores_step", "Removal", "SectionCut", "SectionDecision",
@@ -78,7 +79,8 @@ class SectionPlane:
 @dataclass(frozen=True)
 class SectionDecision:
     """Algorithm D on one view: section or not, the plane (a point on it and its normal,
-    towards the viewer), the candidate planes and the evidence, step by step."""
+    towards the viewer), the candidate planes and the evidence, step by step. The last
+    step decided: its code and parameters are the decision's."""
 
     view: str
     section: bool
@@ -86,19 +88,28 @@ class SectionDecision:
     surface: str | None
     plane_point: tuple[float, float, float] | None
     plane_normal: tuple[float, float, float] | None
-    steps: tuple[str, ...]
+    steps: tuple[DecisionRecord, ...]
     evidence: dict = field(default_factory=dict)
     candidates: tuple[SectionPlane, ...] = ()
     reveals: tuple[str, ...] = ()
 
+    @property
+    def code(self) -> D:
+        return self.steps[-1].code
+
+    @property
+    def parameters(self) -> dict:
+        return dict(self.steps[-1].parameters)
+
     def as_dict(self) -> dict:
+        """The record for report.json, its steps as records for the report to word."""
         return {"view": self.view, "section": self.section, "mode": self.mode,
                 "surface": self.surface,
                 "plane_point": None if self.plane_point is None else list(self.plane_point),
                 "plane_normal": None if self.plane_normal is None else list(self.plane_normal),
                 "steps": list(self.steps), "evidence": self.evidence,
                 "candidates": [c.as_dict() for c in self.candidates],
-                "reveals": list(self.reveals)}
+                "reveals": list(self.reveals), **record_dict(self)}
 
 
 @dataclass(frozen=True)
@@ -239,49 +250,52 @@ def _thesis_steps(model: BRepModel, core, spec: ViewSpec, classes: dict,
     """Steps 7.3.1-7.3.9 as the thesis writes them."""
     d = np.asarray(spec.direction, dtype=float)
     towards, _ = normal_planes(model, d)
-    steps: list[str] = []
-    evidence: dict = {"classes": "set" if classes else f"none set: every face a {DEFAULT_CLASS}"}
+    steps: list[DecisionRecord] = []
+    evidence: dict = {"classes": DecisionRecord(D.CLASSES_SET) if classes
+                      else DecisionRecord(D.CLASSES_NOT_SET, {"default": DEFAULT_CLASS})}
     mode = "on-line" if online else "off-line"
 
-    def exterior(reason: str, surface: str | None = None) -> SectionDecision:
-        steps.append(f"7.3.7: {reason}: an exterior view")
+    def exterior(reason: D, parameters: dict, surface: str | None = None) -> SectionDecision:
+        steps.append(DecisionRecord(reason, parameters))
         return SectionDecision(spec.name, False, mode, surface, None, None, tuple(steps),
                                evidence)
 
     if not towards:
-        return exterior("no normal surface has its open side towards the viewer")
+        return exterior(D.EXTERIOR_NO_NORMAL_SURFACE, {})
     distance = relative_distances(model, d)
     if not online:
         g = _weighted_hidden_nodes(model, core, spec, towards, classes)
         evidence["G"] = g
-        steps.append(f"7.3.8: weighted hidden Nodes G = {g} against G_max = {G_MAX}")
+        steps.append(DecisionRecord(D.WEIGHTED_HIDDEN_NODES, {"g": g, "g_max": G_MAX}))
         if g < G_MAX:
-            return exterior(f"G = {g} < {G_MAX}")
+            return exterior(D.EXTERIOR_FEW_HIDDEN_NODES, {"g": g, "g_max": G_MAX})
     surface = _choose_surface(towards, classes, distance)
     points = model.nodes_and_centres([surface])
     if online:
         visible = int((~core.hidden_points(spec, points, (surface,))).sum())
         evidence.update(surface=surface, P=len(points), V=visible)
-        steps.append(f"7.3.2-7.3.3: surface N = {surface} ({classes.get(surface, DEFAULT_CLASS)},"
-                     f" r = {distance[surface]:.3f}): V = {visible} of P = {len(points)} "
-                     "Nodes/Centres visible")
+        steps.append(DecisionRecord(D.SURFACE_N, {
+            "surface": surface, "face_class": classes.get(surface, DEFAULT_CLASS),
+            "r": distance[surface], "visible": visible, "points": len(points)}))
         if visible > VISIBLE_SHARE_Q * len(points):
-            return exterior(f"V/P = {visible}/{len(points)} > Q = 1/2", surface)
+            return exterior(D.EXTERIOR_SURFACE_CLEAR, {"visible": visible,
+                                                       "points": len(points)}, surface)
     depth = float(np.dot(model.face(surface).normal_point, d))
     every = model.nodes_and_centres([f.id for f in model.faces])
     slack = 1e-6 * max(float(np.ptp(every @ d)), 1.0)
     nearer = every[every @ d > depth + slack]
     superposed = int(core.hidden_points(_reversed(spec), nearer).sum()) if len(nearer) else 0
     evidence.update(T=len(nearer), S=superposed)
-    steps.append(f"7.3.4: of T = {len(nearer)} Nodes/Centres nearer than {surface}, S = "
-                 f"{superposed} lie over it or over surfaces beyond it")
+    steps.append(DecisionRecord(D.SUPERPOSED, {"nearer": len(nearer), "surface": surface,
+                                               "superposed": superposed}))
     if len(nearer) == 0 or superposed < SUPERPOSED_SHARE_R * len(nearer):
-        return exterior(f"S/T = {superposed}/{len(nearer)} < R = 2/3", surface)
+        return exterior(D.EXTERIOR_FEW_SUPERPOSED, {"superposed": superposed,
+                                                    "nearer": len(nearer)}, surface)
     span = float(np.ptp(every @ d))
     before = SectionPlane(depth + _BEFORE_SHARE * span, ("just before " + surface,))
     candidates = section_planes(model, d) + [before]
-    chosen, why = choose_plane(candidates, before, depth)
-    steps.append(f"7.3.5: the model is cut by a plane normal to the view {why}")
+    chosen, why = choose_plane(candidates, before, depth, surface)
+    steps.append(why)
     point = np.asarray(model.face(surface).normal_point, dtype=float) \
         + d * (chosen.depth - depth)
     return SectionDecision(spec.name, True, mode, surface, tuple(map(float, point)),
@@ -400,9 +414,7 @@ def hidden_bores_step(model: BRepModel, core, spec: ViewSpec, classes: dict,
     steps = list(exterior.steps)
     evidence = dict(exterior.evidence)
     if not side_on:
-        steps.append("7.2 (ADR 0006): no bore with more than a plain hole's profile is seen "
-                     f"side-on{' that no other view shows in section' if shown else ''}: "
-                     "the exterior view stands")
+        steps.append(DecisionRecord(D.NO_PROFILED_BORE_UNSHOWN if shown else D.NO_PROFILED_BORE))
         return _with(exterior, steps, evidence)
     rows, clear_weight, total_weight = [], 0, 0
     for face_id, bore in surfaces:
@@ -418,22 +430,20 @@ def hidden_bores_step(model: BRepModel, core, spec: ViewSpec, classes: dict,
     break_even = section_break_even(SECTION_UTILITY)
     evidence.update(dimensioned=rows, bores=[b.as_dict() for b in side_on],
                     P_M1=round(p_m1, 4), break_even=round(break_even, 4))
-    steps.append(f"7.2 (ADR 0006): of the weight {total_weight} of the surfaces this view "
-                 f"dimensions ({len(towards)} normal, {len(surfaces) - len(towards)} on "
-                 f"{len(side_on)} profiled bores seen side-on), {clear_weight} is clear: "
-                 f"P(M1) = {p_m1:.3f} against the break-even {break_even:.3f} "
-                 f"(U(X22) = {SECTION_UTILITY})")
+    odds = {"p_m1": p_m1, "break_even": break_even}
+    steps.append(DecisionRecord(D.BREAK_EVEN_EVIDENCE, {
+        "total_weight": total_weight, "normal": len(towards),
+        "on_bores": len(surfaces) - len(towards), "bores": len(side_on),
+        "clear_weight": clear_weight, "section_utility": SECTION_UTILITY, **odds}))
     if p_m1 >= break_even:
-        steps.append("7.3.7: an exterior view")
+        steps.append(DecisionRecord(D.EXTERIOR_ABOVE_BREAK_EVEN, odds))
         return _with(exterior, steps, evidence)
     hidden = {r["face"]: r["weight"] for r in rows if r["role"] == "bore" and not r["clear"]}
     candidates = section_planes(model, d)
     chosen = max(candidates, key=lambda c: (_revealed_weight(c, side_on, hidden),
                                              "symmetry plane" in c.kinds, c.depth))
-    steps.append(f"7.3.5: the model is cut by a plane normal to the view through the axes of "
-                 f"{', '.join(chosen.holes)} ({' and '.join(chosen.kinds)}), which reveals "
-                 f"the most weight of hidden bores of distinct shapes, the nearest the viewer "
-                 f"of equals")
+    steps.append(DecisionRecord(D.SECTION_BELOW_BREAK_EVEN, {
+        "holes": list(chosen.holes), "kinds": list(chosen.kinds), **odds}))
     point = tuple(map(float, d * chosen.depth))
     return SectionDecision(spec.name, True, exterior.mode, exterior.surface, point,
                            tuple(map(float, d)), tuple(steps), evidence, tuple(candidates),
@@ -451,7 +461,8 @@ def _revealed_weight(plane: SectionPlane, side_on: list[Bore], hidden: dict) -> 
     return sum(shapes.values())
 
 
-def _with(decision: SectionDecision, steps: list[str], evidence: dict) -> SectionDecision:
+def _with(decision: SectionDecision, steps: list[DecisionRecord],
+          evidence: dict) -> SectionDecision:
     return SectionDecision(decision.view, decision.section, decision.mode, decision.surface,
                            decision.plane_point, decision.plane_normal, tuple(steps),
                            evidence, decision.candidates)
@@ -495,17 +506,19 @@ def _symmetry_depth(points: np.ndarray, d: np.ndarray, slack: float) -> float | 
     return middle if hits == len(points) else None
 
 
-def choose_plane(candidates: list[SectionPlane], before: SectionPlane,
-                 surface_depth: float) -> tuple[SectionPlane, str]:
-    """The plane to cut on: a customary plane (through hole axes, or of symmetry) when one
-    lies in front of surface N, so that the section still shows N; of those the nearest
-    to N (it removes least); else the thesis's plane just before N."""
+def choose_plane(candidates: list[SectionPlane], before: SectionPlane, surface_depth: float,
+                 surface: str) -> tuple[SectionPlane, DecisionRecord]:
+    """The plane to cut on (step 7.3.5), and why: a customary plane (through hole axes, or
+    of symmetry) when one lies in front of surface N, so that the section still shows N;
+    of those the nearest to N (it removes least); else the thesis's plane just before N."""
     customary = [c for c in candidates if c is not before and c.depth > surface_depth]
     if not customary:
-        return before, f"{before.kinds[0]} (no hole axis or symmetry plane lies in front of it)"
+        return before, DecisionRecord(D.CUT_JUST_BEFORE_N, {"surface": surface})
     best = min(customary, key=lambda c: c.depth)
-    holes = f" ({', '.join(best.holes)})" if best.holes else ""
-    return best, f"{' and '.join(best.kinds)}{holes}, the nearest in front of surface N"
+    if not best.holes:
+        return best, DecisionRecord(D.CUT_ON_CUSTOMARY_PLANE, {"kinds": list(best.kinds)})
+    return best, DecisionRecord(D.CUT_THROUGH_HOLE_AXES, {"kinds": list(best.kinds),
+                                                          "holes": list(best.holes)})
 
 
 def _weighted_hidden_nodes(model, core, spec, towards, classes) -> int:

@@ -27,6 +27,7 @@ from ..drawing.primitives import Projection, ViewKind
 from ..drawing.views import ViewSpec, standard_views, view_frame, view_spec
 from ..model.brep import BRepModel, CurveKind, SurfaceKind
 from .odds import clear_surface_odds
+from .records import A, B, C, Code, DecisionRecord, ViewDecisionRecord, Views
 
 __all__ = [
     "ARROWS", "arrow_name", "select_views", "SelectedView", "ViewSelection", "ParallelSet",
@@ -281,7 +282,7 @@ class AlgorithmA:
     consequence: np.ndarray
     strategy: int
     runner_up: int | None
-    steps: tuple[str, ...]
+    steps: tuple[DecisionRecord, ...]
 
     @property
     def views(self) -> tuple[str, ...]:
@@ -297,19 +298,20 @@ def algorithm_a(model: BRepModel, core) -> AlgorithmA:
     consequence = selection @ visibility
     rows = list(range(len(selection)))
     steps = []
-    for label, key in (("most visible normal surfaces", lambda r: -consequence[r, 0]),
-                       ("fewest hidden normal surfaces", lambda r: consequence[r, 1]),
-                       ("only two views", lambda r: selection[r].sum())):
+    for code, key in ((A.MOST_VISIBLE_NORMAL, lambda r: -consequence[r, 0]),
+                      (A.FEWEST_HIDDEN_NORMAL, lambda r: consequence[r, 1]),
+                      (A.ONLY_TWO_VIEWS, lambda r: selection[r].sum())):
         best = min(key(r) for r in rows)
         kept = [r for r in rows if key(r) == best]
-        steps.append(f"{label}: strategies {', '.join(str(r + 1) for r in kept)}")
+        steps.append(DecisionRecord(code, {"strategies": [r + 1 for r in kept]}))
         rows = kept
         if len(rows) == 1:
             break
     runner_up = next((r for r in sorted(range(len(selection)), key=lambda r: (
         -consequence[r, 0], consequence[r, 1], selection[r].sum(), r)) if r != rows[0]), None)
     if len(rows) > 1:
-        steps.append(f"tie among {len(rows)}: the lowest strategy number, {rows[0] + 1}")
+        steps.append(DecisionRecord(A.LOWEST_NUMBER, {"count": len(rows),
+                                                      "strategy": rows[0] + 1}))
     return AlgorithmA(arrows, selection, visibility, consequence, rows[0], runner_up,
                       tuple(steps))
 
@@ -317,10 +319,19 @@ def algorithm_a(model: BRepModel, core) -> AlgorithmA:
 # ---------------------------------------------------------------------------------------
 # Algorithm B (6.4)
 
+#: The rule each reversal of a direction follows, as the evidence names it.
+_REVERSAL_RULES = {B.REVERSED_MORE_NORMAL: "6.4.2",
+                   B.REVERSED_EXPOSURE_BIAS: "6.4.2 (exposure bias)",
+                   B.REVERSED_CONVENTION: "6.4.2 (convention)",
+                   B.REVERSED_SAMPLE_UNCLEAR: "6.4.5 (sample unclear)",
+                   B.REVERSED_LOW_POSTERIOR: "6.4.5 (D2 < 3)"}
+
+
 @dataclass(frozen=True)
 class DirectionChoice:
     """Steps 6.4.2-6.4.5 for one set of parallel surfaces: which of its two arrows to
-    look along, with the evidence."""
+    look along, with the evidence; ``reversal`` records why the set's direction was
+    reversed, if it was."""
 
     direction: tuple[float, float, float]
     towards: int
@@ -328,8 +339,13 @@ class DirectionChoice:
     odds: dict | None
     sampled: str | None
     sample_clear: bool | None
-    reversed_by: str | None
-    steps: tuple[str, ...] = field(default_factory=tuple)
+    reversal: DecisionRecord | None
+    steps: tuple[DecisionRecord, ...] = field(default_factory=tuple)
+
+    @property
+    def reversed_by(self) -> str | None:
+        """The rule that reversed the direction (6.4.2, 6.4.5), or None."""
+        return None if self.reversal is None else _REVERSAL_RULES[self.reversal.code]
 
     def as_dict(self) -> dict:
         odds = None if self.odds is None else {k: v for k, v in self.odds.items()
@@ -351,69 +367,81 @@ def choose_direction(model: BRepModel, parallel: ParallelSet, core, spec_for,
     sample. (The prose before them suggests the reverse, sampling when the odds are low;
     Fig. 6.6, whose high odds are wrong, is the case the sample is for.)
     """
-    d = np.asarray(parallel.direction, dtype=float)
-    towards, away = normal_planes(model, d)
-    steps, reversed_by = [], None
-    if len(away) > len(towards):
-        d, towards, away = -d, away, towards
-        reversed_by = "6.4.2"
-        steps.append(f"6.4.2: N' = {len(towards)} > N = {len(away)}: reversed")
-    elif len(away) == len(towards):
-        bias = normal_components(model, d)["exposure_bias"]
-        if abs(bias[0] - bias[1]) > 1e-9:
-            flip = bias[1] > bias[0]
-            why = f"exposure bias {bias[0]:.4f} / {bias[1]:.4f} (Table 6.5)"
-            rule = "6.4.2 (exposure bias)"
-        else:
-            flip, why = float(d @ CONVENTIONAL_SIDES) < -1e-9, \
-                "exposure even: the CAD system's front, right and top side"
-            rule = "6.4.2 (convention)"
-        if flip:
-            d = -d
-            towards, away = away, towards
-            reversed_by = rule
-        steps.append(f"6.4.2: N = N' = {len(towards)}; {why}: "
-                     + ("reversed" if reversed_by else "kept"))
-    else:
-        steps.append(f"6.4.2: N = {len(towards)} >= N' = {len(away)}: kept")
+    d, towards, away, reversal, counted = _side_by_counts(model, parallel.direction)
+    steps = [counted]
     if not towards:
-        steps.append("6.4.3: no normal plane faces: no odds to compute")
+        steps.append(DecisionRecord(B.NO_ODDS))
         return DirectionChoice(tuple(map(float, d)), 0, len(away), None, None, None,
-                               reversed_by, tuple(steps))
+                               reversal, tuple(steps))
     odds = clear_surface_odds(len(towards), len(away))
-    d1 = odds["prior_odds"]
-    steps.append(f"6.4.3: C = {odds['C']}, Q = {odds['Q']}: D1 = {_odds_text(odds, 'prior')}")
+    steps.append(DecisionRecord(B.PRIOR_ODDS, {"C": odds["C"], "Q": odds["Q"],
+                                               **_odds_parameters(odds, "prior", "d1")}))
     sampled = clear = None
-    if d1 < ODDS_THRESHOLD:
-        steps.append(f"6.4.4: D1 < {ODDS_THRESHOLD:g}: no sample; drawn as it is")
+    if odds["prior_odds"] < ODDS_THRESHOLD:
+        steps.append(DecisionRecord(B.LOW_PRIOR_ODDS, {"threshold": ODDS_THRESHOLD}))
     else:
         distance = relative_distances(model, d)
         candidates = sorted(f for f in towards if distance[f] > 1e-9)
         if not candidates:
-            steps.append("6.4.4: every normal surface has r = 0: nothing to sample")
+            steps.append(DecisionRecord(B.NOTHING_TO_SAMPLE))
         else:
             sampled = str(rng.choice(candidates))
             seen, nodes = core.visible_nodes(spec_for(d), sampled)
             clear = nodes > 0 and seen >= CLEAR_SHARE * nodes
-            steps.append(f"6.4.4: sampled {sampled} (r = {distance[sampled]:.3f}): "
-                         f"{seen} of {nodes} Nodes visible, " + ("clear" if clear else "unclear"))
+            steps.append(DecisionRecord(B.SAMPLE_CLEAR if clear else B.SAMPLE_UNCLEAR, {
+                "face": sampled, "r": distance[sampled], "seen": seen, "nodes": nodes}))
+            posterior = _odds_parameters(odds, "posterior", "d2")
             if not clear:
                 d, towards, away = -d, away, towards
-                reversed_by = "6.4.5 (sample unclear)"
-                steps.append("6.4.5: the surface is unclear: reversed")
+                reversal = DecisionRecord(B.REVERSED_SAMPLE_UNCLEAR, {"sampled": sampled})
+                steps.append(DecisionRecord(B.UNCLEAR_REVERSED))
             elif odds["posterior_odds"] < ODDS_THRESHOLD:
                 d, towards, away = -d, away, towards
-                reversed_by = "6.4.5 (D2 < 3)"
-                steps.append(f"6.4.5: D2 = {_odds_text(odds, 'posterior')} < 3: reversed")
+                reversal = DecisionRecord(B.REVERSED_LOW_POSTERIOR)
+                steps.append(DecisionRecord(B.LOW_POSTERIOR_REVERSED,
+                                            {**posterior, "threshold": ODDS_THRESHOLD}))
             else:
-                steps.append(f"6.4.5: D2 = {_odds_text(odds, 'posterior')}: kept")
+                steps.append(DecisionRecord(B.POSTERIOR_KEPT, posterior))
     return DirectionChoice(tuple(map(float, d)), len(towards), len(away), odds, sampled, clear,
-                           reversed_by, tuple(steps))
+                           reversal, tuple(steps))
 
 
-def _odds_text(odds: dict, which: str) -> str:
+def _side_by_counts(model: BRepModel, direction) -> tuple[np.ndarray, list[str], list[str],
+                                                          DecisionRecord | None, DecisionRecord]:
+    """Step 6.4.2: the direction reversed when more normal faces turn away (N' > N); when
+    they are even, the exposure bias of Table 6.5 decides, else the side CAD systems show.
+    Returns the direction, the normal faces turned towards and away from it, why it was
+    reversed (None if it was not) and the step."""
+    d = np.asarray(direction, dtype=float)
+    towards, away = normal_planes(model, d)
+    if len(away) > len(towards):
+        return -d, away, towards, DecisionRecord(B.REVERSED_MORE_NORMAL), DecisionRecord(
+            B.N_PRIME_GREATER, {"n_prime": len(away), "n": len(towards)})
+    if len(away) < len(towards):
+        return d, towards, away, None, DecisionRecord(B.N_NOT_LESS, {
+            "n": len(towards), "n_prime": len(away)})
+    bias = normal_components(model, d)["exposure_bias"]
+    if abs(bias[0] - bias[1]) > 1e-9:
+        flip = bias[1] > bias[0]
+        reversed_code, kept_code, reason = (B.EVEN_BIAS_REVERSED, B.EVEN_BIAS_KEPT,
+                                            B.REVERSED_EXPOSURE_BIAS)
+        counted = {"towards": bias[0], "away": bias[1]}
+    else:
+        flip = float(d @ CONVENTIONAL_SIDES) < -1e-9
+        reversed_code, kept_code, reason = (B.EVEN_CONVENTION_REVERSED, B.EVEN_CONVENTION_KEPT,
+                                            B.REVERSED_CONVENTION)
+        counted = {}
+    step = DecisionRecord(reversed_code if flip else kept_code, {"n": len(towards), **counted})
+    if flip:
+        return -d, away, towards, DecisionRecord(reason), step
+    return d, towards, away, None, step
+
+
+def _odds_parameters(odds: dict, which: str, name: str) -> dict:
+    """The prior or posterior odds as a step words them: ``name`` (D1, D2) as a fraction
+    and its value."""
     top, bottom = odds[f"{which}_odds_fraction"]
-    return f"{top}/{bottom} = {odds[f'{which}_odds']:.3g}"
+    return {f"{name}_top": top, f"{name}_bottom": bottom, name: odds[f"{which}_odds"]}
 
 
 # ---------------------------------------------------------------------------------------
@@ -425,7 +453,7 @@ class AuxiliaryVerdict:
 
     direction: tuple[float, float, float]
     drawn: bool
-    rule: str
+    rule: DecisionRecord
     evidence: dict
 
     def as_dict(self) -> dict:
@@ -469,20 +497,21 @@ def algorithm_c(model: BRepModel, parallel: ParallelSet, accepted: list[Parallel
     faces = parallel.faces
     evidence: dict = {"normal_surfaces": len(faces), "orthographic": orthographic}
 
-    def verdict(drawn: bool, rule: str) -> AuxiliaryVerdict:
-        return AuxiliaryVerdict(parallel.direction, drawn, rule, evidence)
+    def verdict(drawn: bool, rule: C, parameters: dict | None = None) -> AuxiliaryVerdict:
+        return AuxiliaryVerdict(parallel.direction, drawn,
+                                DecisionRecord(rule, parameters or {}), evidence)
 
     if face_classes:
         classes = [face_classes.get(f, "Boundary") for f in faces]
         evidence["classes"] = sorted(set(classes))
         if "HardInterface" in classes:
-            return verdict(True, "6.6.1: normal to a hard interface")
+            return verdict(True, C.HARD_INTERFACE)
         if set(classes) == {"Boundary"}:
-            return verdict(False, "6.6.2: normal only to boundaries")
+            return verdict(False, C.ONLY_BOUNDARIES)
     else:
-        evidence["classes"] = "none set: rules 6.6.1-6.6.2 not applied"
+        evidence["classes"] = DecisionRecord(C.CLASSES_NOT_SET)
     if len(faces) < 3:
-        return verdict(False, f"6.6.3: normal to {len(faces)} surfaces, fewer than 3")
+        return verdict(False, C.FEWER_THAN_THREE, {"count": len(faces)})
     nodes = len(model.nodes_and_centres(faces))
     least_accepted = min((len(model.nodes_and_centres(s.faces)) for s in accepted), default=0)
     ellipses, arcs = _arc_projections(model, parallel.direction)
@@ -491,17 +520,18 @@ def algorithm_c(model: BRepModel, parallel: ParallelSet, accepted: list[Parallel
                     ellipses=ellipses, arcs_or_lines=arcs, Q=quotient)
     suggesting = nodes >= least_accepted
     confirming = quotient <= ELLIPSE_QUOTIENT
-    nodes_text = (f"6.6.4: {nodes} Nodes/Centres, " + ("not fewer than" if suggesting
-                  else "fewer than") + f" the accepted views' {least_accepted}")
-    q_text = f"6.6.5: Q = {ellipses}/{arcs} " + ("within" if confirming else "exceeds") \
-        + f" {ELLIPSE_QUOTIENT:g}"
+    indicators = {
+        "nodes": DecisionRecord(C.NODES_NOT_FEWER if suggesting else C.NODES_FEWER,
+                                {"nodes": nodes, "least": least_accepted}),
+        "quotient": DecisionRecord(C.QUOTIENT_WITHIN if confirming else C.QUOTIENT_EXCEEDS,
+                                   {"ellipses": ellipses, "arcs": arcs,
+                                    "limit": ELLIPSE_QUOTIENT})}
     if suggesting and confirming:
-        return verdict(True, f"{nodes_text}; {q_text}")
+        return verdict(True, C.BOTH_INDICATORS_FOR, indicators)
     if not suggesting and not confirming:
-        return verdict(False, f"{nodes_text}; {q_text}")
-    side = "drawn as the third view of the arrangement" if orthographic \
-        else "not drawn as an auxiliary view"
-    return verdict(orthographic, f"{nodes_text}; {q_text}: on mixed evidence (11.2) {side}")
+        return verdict(False, C.BOTH_INDICATORS_AGAINST, indicators)
+    mixed = C.MIXED_EVIDENCE_THIRD_VIEW if orthographic else C.MIXED_EVIDENCE_AUXILIARY
+    return verdict(orthographic, mixed, indicators)
 
 
 # ---------------------------------------------------------------------------------------
@@ -523,7 +553,7 @@ class SelectedView:
     """A view chosen to be drawn, why, and (auxiliary views) the view carrying its arrow."""
 
     spec: ViewSpec
-    decision: dict
+    decision: ViewDecisionRecord
     parent: str | None = None
     letter: str | None = None
 
@@ -595,16 +625,14 @@ def _drawing_frame(model: BRepModel, axes: list[np.ndarray],
     up_axis, up = max(level, key=lambda item: (round(float(item[1] @ (0, 0, 1)), 6),
                                                round(float(item[1] @ (0, 1, 0)), 6)))
     base = _base_area(model, -up)
-    standing = (f"stands on its largest base, {arrow_name(up)} up" if base >= largest > 0
-                else f"keeps its modelled up, {arrow_name(up)}"
-                + (", its base there being at least half the largest" if base > 0
-                   else ": it has no plane base"))
+    standing = (Views.STANDS_ON_LARGEST_BASE if base >= largest > 0
+                else Views.KEEPS_MODELLED_UP if base > 0 else Views.NO_PLANE_BASE)
     front = 3 - longest - up_axis
     return front, up, {"longest_extent_mm": round(spans[longest], 3),
                        "horizontal_axis": arrow_name(axes[longest]),
                        "turned": turning is not None,
                        "base_area_mm2": round(base, 3), "up": arrow_name(up),
-                       "standing": standing}
+                       "standing": DecisionRecord(standing, {"up": arrow_name(up)})}
 
 
 def _neighbour_side(direction, up, right) -> str | None:
@@ -614,20 +642,60 @@ def _neighbour_side(direction, up, right) -> str | None:
     return None
 
 
-def _sentence_for_direction(choice: DirectionChoice, parallel: ParallelSet | None,
-                            rank: int | None) -> str:
-    arrow = arrow_name(choice.direction)
-    where = (f"the set of {parallel.count} surfaces normal to it ranks {rank} (Table 6.4)"
-             if parallel is not None else "no surfaces are normal to it")
-    how = {None: "", "6.4.2": "; more normal faces turn towards this side",
-           "6.4.2 (exposure bias)": "; the normal faces are even, and more faces lean "
-           "towards this side (Table 6.5)",
-           "6.4.2 (convention)": "; nothing in the part favours either side, so it is seen "
-           "from the side CAD systems show first",
-           "6.4.5 (sample unclear)": f"; the opposite side was rejected because its sampled "
-           f"surface {choice.sampled} is mostly hidden",
-           "6.4.5 (D2 < 3)": "; the odds after the sample were too low for the other side"}
-    return f"Viewed along arrow {arrow}: {where}{how.get(choice.reversed_by, '')}."
+@dataclass(frozen=True)
+class _Principal:
+    """A principal direction of the drawing: the side chosen, the set of surfaces normal
+    to it (None if none is) and why the direction is drawn (``role``, e.g. 6.4.1's)."""
+
+    choice: DirectionChoice
+    parallel: ParallelSet | None
+    role: Code
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What the steps of the selection share: the model, the hidden-line core, the sets of
+    parallel surfaces ranked (Table 6.4) and the seeded generator of the samples (6.4.4)."""
+
+    model: BRepModel
+    core: object
+    sets: list[ParallelSet]
+    rng: np.random.Generator
+
+    def choose(self, parallel: ParallelSet) -> DirectionChoice:
+        return choose_direction(self.model, parallel, self.core, _sample_spec, self.rng)
+
+    def set_along(self, direction) -> ParallelSet | None:
+        return next((s for s in self.sets if _parallel(s.direction, direction)), None)
+
+    def rank_of(self, parallel: ParallelSet | None) -> int | None:
+        return None if parallel is None else self.sets.index(parallel) + 1
+
+
+@dataclass(frozen=True)
+class _Arrangement:
+    """The front view's frame and the projection method, which place the other
+    orthographic views around it (ISO 5456-2)."""
+
+    front: np.ndarray
+    up: np.ndarray
+    right: np.ndarray
+    first_angle: bool
+
+    def view(self, direction, decision: ViewDecisionRecord) -> SelectedView:
+        """The orthographic view along ``direction``, named and placed by its side."""
+        side = _neighbour_side(np.asarray(direction), self.up, self.right)
+        name, first_cell, third_cell = _NEIGHBOURS[side]
+        hint = {"up": -self.front, "down": self.front}.get(side, self.up)
+        return SelectedView(view_spec(name, ViewKind.EXTERIOR, direction,
+                                      first_cell if self.first_angle else third_cell, hint),
+                            decision)
+
+
+def _sample_spec(direction) -> ViewSpec:
+    """The view a surface is sampled in (6.4.4)."""
+    return view_spec("sample", ViewKind.EXTERIOR, direction,
+                     up_hint=_any_perpendicular(direction))
 
 
 def select_views(model: BRepModel, core, projection, mode: str = "B",
@@ -638,168 +706,198 @@ def select_views(model: BRepModel, core, projection, mode: str = "B",
     front view's frame and the ISO 5456-2 arrangement for ``projection``."""
     if mode not in ("A", "B"):
         raise ValueError(f"view selection mode {mode!r} is unknown: use 'B' (default) or 'A'")
-    sets = parallel_sets(model)
-    total = sum(s.count for s in sets)
-    rng = np.random.default_rng(seed)
-
-    def spec_for(direction):
-        return view_spec("sample", ViewKind.EXTERIOR, direction, up_hint=_any_perpendicular(direction))
-
-    def set_along(direction):
-        return next((s for s in sets if _parallel(s.direction, direction)), None)
-
-    def rank_of(parallel):
-        return None if parallel is None else sets.index(parallel) + 1
-
+    context = _Context(model, core, parallel_sets(model), np.random.default_rng(seed))
+    total = sum(s.count for s in context.sets)
     evidence = {"mode": mode, "seed": seed,
-                "parallel_sets": [s.as_dict(total) for s in sets]}
-    principal: list[tuple[DirectionChoice, ParallelSet | None, dict]] = []
+                "parallel_sets": [s.as_dict(total) for s in context.sets]}
     if mode == "A":
-        result = algorithm_a(model, core)
-        evidence["algorithm_a"] = {
-            "selection": result.selection.tolist(), "visibility": result.visibility.tolist(),
-            "consequence": result.consequence.tolist(), "strategy": result.strategy + 1,
-            "runner_up": None if result.runner_up is None else result.runner_up + 1,
-            "steps": list(result.steps)}
-        arrows = sorted(result.views, key=lambda a: -result.visibility[list(ARROWS).index(a), 0])
-        for arrow in arrows:
-            d = ARROWS[arrow]
-            choice = DirectionChoice(d, *map(len, normal_planes(model, d)), None, None, None,
-                                     None, (f"Algorithm A strategy {result.strategy + 1}",))
-            principal.append((choice, set_along(d), {"criterion": "Algorithm A steps 4-6"}))
+        principal, evidence["algorithm_a"] = _principal_by_algorithm_a(context)
+    elif context.sets:
+        principal = _principal_by_algorithm_b(context)
     else:
-        first = sets[0] if sets else None
-        if first is None:
-            return _standard_fallback(projection, pictorial, evidence)
-        choice = choose_direction(model, first, core, spec_for, rng)
-        principal.append((choice, first, {"criterion": "most normal surfaces (6.4.1)"}))
-        second = next((s for s in sets[1:] if _perpendicular(s.direction, first.direction)), None)
-        if second is not None:
-            principal.append((choose_direction(model, second, core, spec_for, rng), second,
-                              {"criterion": "most normal surfaces square to the first (6.4.6)"}))
-        else:  # axiom a of 6.2: at least two views, even with no surfaces to favour one
-            d = _any_perpendicular(choice.direction)
-            d = tuple(-d if float(d @ CONVENTIONAL_SIDES) < 0 else d)
-            principal.append((DirectionChoice(d, 0, 0, None, None, None, None, (
-                "no set of surfaces square to the first: a model axis square to it",)), None,
-                {"criterion": "axiom a of 6.2 (at least two views)"}))
-    axes = [_unit(principal[0][0].direction), _unit(principal[1][0].direction)]
+        return _standard_fallback(projection, pictorial, evidence)
+    axes = [_unit(principal[0].choice.direction), _unit(principal[1].choice.direction)]
     axes.append(np.cross(axes[0], axes[1]))
-    # A principal direction along the up axis is drawn as the plan, one along the longest
-    # extent as an end view; when both are, the front view is the axis square to them.
-    front_index, up, frame_evidence = _drawing_frame(model, axes, _turning_axis(model, sets))
-    evidence["front_frame"] = frame_evidence
-    along = [i for i, (c, _, _) in enumerate(principal) if _parallel(c.direction,
-                                                                     axes[front_index])]
-    if along:
-        principal.insert(0, principal.pop(along[0]))
-    else:
-        front_set = set_along(axes[2])
-        choice = (choose_direction(model, front_set, core, spec_for, rng) if front_set
-                  else DirectionChoice(tuple(axes[2] * (1 if axes[2] @ CONVENTIONAL_SIDES >= 0
-                                                       else -1)), 0, 0, None, None, None,
-                                       None, ("no surfaces normal to it",)))
-        principal.insert(0, (choice, front_set, {
-            "criterion": "the arrangement's front view: square to the longest extent and "
-                         "to the up direction, which the two principal views look along"}))
-    front_choice = principal[0][0]
-    front = _unit(front_choice.direction)
-    right = np.cross(up, front)
-
-    first_angle = projection is Projection.FIRST_ANGLE
-    views = [SelectedView(view_spec("Front", ViewKind.EXTERIOR, front, (0, 0), up), {
-        "algorithm": f"Algorithm {mode} (6.{4 if mode == 'B' else 2})",
-        **principal[0][2], "evidence": front_choice.as_dict(),
-        "chosen": arrow_name(front), "runner_up": arrow_name(-front),
-        "sentence": _sentence_for_direction(front_choice, principal[0][1], rank_of(principal[0][1]))
-        + (" It is the front view: the turned part's axis runs horizontally"
-           if frame_evidence["turned"] else
-           f" It is the front view: the longest extent ({frame_evidence['longest_extent_mm']}"
-           " mm) runs horizontally")
-        + f" and the part {frame_evidence['standing']}."})]
-    accepted = [p for _, p, _ in principal[:1] if p is not None]
-
-    def orthographic(choice, parallel, decision):
-        side = _neighbour_side(np.asarray(choice.direction), up, right)
-        name, first_cell, third_cell = _NEIGHBOURS[side]
-        hint = {"up": -front, "down": front}.get(side, up)
-        return SelectedView(view_spec(name, ViewKind.EXTERIOR, choice.direction,
-                                      first_cell if first_angle else third_cell, hint), decision)
-
-    for choice, parallel, extra in principal[1:]:
-        views.append(orthographic(choice, parallel, {
-            "algorithm": f"Algorithm {mode}", **extra, "evidence": choice.as_dict(),
-            "chosen": arrow_name(choice.direction), "runner_up": arrow_name(
-                -np.asarray(choice.direction)),
-            "sentence": _sentence_for_direction(choice, parallel, rank_of(parallel))}))
-        if parallel is not None:
-            accepted.append(parallel)
+    principal, up, evidence["front_frame"] = _front_first(context, principal, axes)
+    front = _unit(principal[0].choice.direction)
+    arrangement = _Arrangement(front, up, np.cross(up, front),
+                               projection is Projection.FIRST_ANGLE)
+    views = [_front_view(context, principal[0], mode, arrangement, evidence["front_frame"])]
+    accepted = [p.parallel for p in principal[:1] if p.parallel is not None]
+    for p in principal[1:]:
+        views.append(arrangement.view(p.choice.direction, _principal_decision(context, p, mode)))
+        if p.parallel is not None:
+            accepted.append(p.parallel)
     rejected = []
-    third_axis = next((a for a in axes if not any(_parallel(a, c.direction)
-                                                  for c, _, _ in principal)), None)
-    third_set = None if third_axis is None else set_along(third_axis)
+    third_axis = next((a for a in axes if not any(_parallel(a, p.choice.direction)
+                                                  for p in principal)), None)
+    third_set = None if third_axis is None else context.set_along(third_axis)
     if mode == "B" and third_set is not None:
-        verdict = algorithm_c(model, third_set, accepted, face_classes, orthographic=True)
-        if verdict.drawn:
-            choice = choose_direction(model, third_set, core, spec_for, rng)
-            views.append(orthographic(choice, third_set, {
-                "algorithm": "Algorithm C (6.6)", "criterion": verdict.rule,
-                "evidence": {"rules": verdict.as_dict(), "direction": choice.as_dict()},
-                "chosen": arrow_name(choice.direction), "runner_up": None,
-                "sentence": f"A third view along arrow {arrow_name(choice.direction)} is "
-                            f"drawn: {verdict.rule}."}))
+        third = _third_view(context, third_set, accepted, face_classes, arrangement, rejected)
+        if third is not None:
+            views.append(third)
             accepted.append(third_set)
-        else:
-            rejected.append(verdict.as_dict())
     if auxiliary and mode == "B":
-        views += _auxiliary_views(model, sets, views, accepted, accepted + [third_set],
-                                  face_classes, rejected, rank_of)
+        views += _auxiliary_views(context, views, accepted, accepted + [third_set],
+                                  face_classes, rejected)
     evidence["rejected"] = rejected
     if pictorial:
-        iso = right + front + up
-        views.append(SelectedView(view_spec("Isometric", ViewKind.PICTORIAL, iso, up_hint=up), {
-            "algorithm": "pictorial view (6.1)", "criterion": "option", "evidence": {},
-            "chosen": "isometric", "runner_up": None,
-            "sentence": "An isometric view from the front, right and above helps reading."}))
+        views.append(_pictorial_view(arrangement))
     return ViewSelection(tuple(views), evidence)
 
 
-def _auxiliary_views(model, sets, views, accepted, judged, face_classes, rejected, rank_of):
+def _principal_by_algorithm_a(context: _Context) -> tuple[list[_Principal], dict]:
+    """6.2: the directions of Algorithm A's strategy, most visible normal surfaces first,
+    and its matrices and steps as evidence."""
+    result = algorithm_a(context.model, context.core)
+    evidence = {
+        "selection": result.selection.tolist(), "visibility": result.visibility.tolist(),
+        "consequence": result.consequence.tolist(), "strategy": result.strategy + 1,
+        "runner_up": None if result.runner_up is None else result.runner_up + 1,
+        "steps": list(result.steps)}
+    arrows = sorted(result.views, key=lambda a: -result.visibility[list(ARROWS).index(a), 0])
+    step = DecisionRecord(A.DIRECTION_OF_STRATEGY, {"strategy": result.strategy + 1})
+    principal = []
+    for arrow in arrows:
+        d = ARROWS[arrow]
+        choice = DirectionChoice(d, *map(len, normal_planes(context.model, d)), None, None, None,
+                                 None, (step,))
+        principal.append(_Principal(choice, context.set_along(d), A.STRATEGY_VIEW))
+    return principal, evidence
+
+
+def _principal_by_algorithm_b(context: _Context) -> list[_Principal]:
+    """6.4.1 and 6.4.6: the set with most normal surfaces and the next one square to it,
+    each looked along from the side steps 6.4.2-6.4.5 choose; with no set square to the
+    first, a model axis square to it (axiom a of 6.2: at least two views)."""
+    first = context.sets[0]
+    choice = context.choose(first)
+    principal = [_Principal(choice, first, B.FIRST_SET)]
+    second = next((s for s in context.sets[1:] if _perpendicular(s.direction, first.direction)),
+                  None)
+    if second is not None:
+        principal.append(_Principal(context.choose(second), second, B.SQUARE_SET))
+    else:
+        d = _any_perpendicular(choice.direction)
+        d = tuple(-d if float(d @ CONVENTIONAL_SIDES) < 0 else d)
+        principal.append(_Principal(DirectionChoice(d, 0, 0, None, None, None, None, (
+            DecisionRecord(B.NO_SQUARE_SET),)), None, Views.AT_LEAST_TWO_VIEWS))
+    return principal
+
+
+def _front_first(context: _Context, principal: list[_Principal], axes: list[np.ndarray]
+                 ) -> tuple[list[_Principal], np.ndarray, dict]:
+    """The principal directions with the front view's first, its up direction and the
+    frame's evidence (:func:`_drawing_frame`). A principal direction along the up axis is
+    drawn as the plan, one along the longest extent as an end view; when both are, the
+    front view is the axis square to them, looked along as 6.4.2-6.4.5 choose."""
+    front_index, up, frame_evidence = _drawing_frame(context.model, axes,
+                                                     _turning_axis(context.model, context.sets))
+    principal = list(principal)
+    along = [i for i, p in enumerate(principal) if _parallel(p.choice.direction,
+                                                             axes[front_index])]
+    if along:
+        principal.insert(0, principal.pop(along[0]))
+        return principal, up, frame_evidence
+    front_set = context.set_along(axes[2])
+    choice = (context.choose(front_set) if front_set
+              else DirectionChoice(tuple(axes[2] * (1 if axes[2] @ CONVENTIONAL_SIDES >= 0
+                                                   else -1)), 0, 0, None, None, None,
+                                   None, (DecisionRecord(B.NO_SURFACES_NORMAL),)))
+    principal.insert(0, _Principal(choice, front_set, Views.ARRANGEMENT_FRONT))
+    return principal, up, frame_evidence
+
+
+def _line_of_sight(context: _Context, principal: _Principal, mode: str) -> dict:
+    """What the words of a principal view's decision use: its arrow, the set normal to it
+    and its rank, why it looks from its side, why it is drawn."""
+    parallel = principal.parallel
+    normal_set = DecisionRecord(B.NO_NORMAL_SET) if parallel is None else DecisionRecord(
+        B.NORMAL_SET_RANK, {"count": parallel.count, "rank": context.rank_of(parallel)})
+    return {"mode": mode, "arrow": arrow_name(principal.choice.direction),
+            "normal_set": normal_set, "side": principal.choice.reversal,
+            "role": DecisionRecord(principal.role)}
+
+
+def _front_view(context: _Context, front: _Principal, mode: str, arrangement: _Arrangement,
+                frame_evidence: dict) -> SelectedView:
+    """The front view, and why it is the front: its frame (:func:`_drawing_frame`)."""
+    code = Views.FRONT_TURNED_AXIS if frame_evidence["turned"] else Views.FRONT_LONGEST_EXTENT
+    parameters = _line_of_sight(context, front, mode) | {
+        "thesis_section": "6.4" if mode == "B" else "6.2",
+        "longest_extent_mm": frame_evidence["longest_extent_mm"],
+        "standing": frame_evidence["standing"]}
+    decision = ViewDecisionRecord(code, parameters, front.choice.as_dict(),
+                                  chosen=arrow_name(arrangement.front),
+                                  runner_up=arrow_name(-arrangement.front))
+    return SelectedView(view_spec("Front", ViewKind.EXTERIOR, arrangement.front, (0, 0),
+                                  arrangement.up), decision)
+
+
+def _principal_decision(context: _Context, principal: _Principal,
+                        mode: str) -> ViewDecisionRecord:
+    """Why a principal view beside the front view is drawn."""
+    direction = np.asarray(principal.choice.direction)
+    return ViewDecisionRecord(Views.PRINCIPAL, _line_of_sight(context, principal, mode),
+                              principal.choice.as_dict(), chosen=arrow_name(direction),
+                              runner_up=arrow_name(-direction))
+
+
+def _third_view(context: _Context, third_set: ParallelSet, accepted: list[ParallelSet],
+                face_classes, arrangement: _Arrangement, rejected: list) -> SelectedView | None:
+    """Algorithm C (6.6) on the set along the axis square to both principal directions:
+    the third view of the arrangement, or None with its rejection added to ``rejected``."""
+    verdict = algorithm_c(context.model, third_set, accepted, face_classes, orthographic=True)
+    if not verdict.drawn:
+        rejected.append(verdict.as_dict())
+        return None
+    choice = context.choose(third_set)
+    arrow = arrow_name(choice.direction)
+    return arrangement.view(choice.direction, ViewDecisionRecord(
+        C.THIRD_VIEW, {"arrow": arrow, "rule": verdict.rule},
+        {"rules": verdict.as_dict(), "direction": choice.as_dict()}, chosen=arrow))
+
+
+def _pictorial_view(arrangement: _Arrangement) -> SelectedView:
+    """6.1: the isometric view from the front, right and above."""
+    iso = arrangement.right + arrangement.front + arrangement.up
+    return SelectedView(view_spec("Isometric", ViewKind.PICTORIAL, iso, up_hint=arrangement.up),
+                        ViewDecisionRecord(Views.ISOMETRIC, chosen="isometric"))
+
+
+def _auxiliary_views(context: _Context, views, accepted, judged, face_classes, rejected):
     """Algorithm C on the sets not yet ``judged``, given those ``accepted``: a direction
     square to one drawn view's direction (so that it can be projected from it, the view
     carrying its arrow) and not along any."""
     drawn = list(views)
     accepted = list(accepted)
     chosen = []
-    for parallel in sets:
+    for parallel in context.sets:
         if parallel in judged or len(chosen) >= _MAX_AUXILIARY:
             continue
         if any(_parallel(parallel.direction, v.spec.direction) for v in drawn):
             continue
         parent = next((v for v in drawn if _perpendicular(parallel.direction, v.spec.direction)),
                       None)
-        verdict = algorithm_c(model, parallel, accepted, face_classes)
+        verdict = algorithm_c(context.model, parallel, accepted, face_classes)
         if parent is None or not verdict.drawn:
             entry = verdict.as_dict()
             if parent is None:
-                entry["rule"] = "square to no drawn view: no auxiliary view can be projected"
+                entry["rule"] = DecisionRecord(C.NO_PARENT_VIEW)
                 entry["drawn"] = False
             rejected.append(entry)
             continue
         letter = "ABCDEFGH"[len(chosen)]
-        towards, away = normal_planes(model, parallel.direction)
+        towards, away = normal_planes(context.model, parallel.direction)
         direction = np.asarray(parallel.direction) * (1 if len(towards) >= len(away) else -1)
         # Its up is the parent's line of sight, so that the view unfolds from the parent.
         spec = view_spec(f"View {letter}", ViewKind.EXTERIOR, direction,
                          up_hint=parent.spec.direction)
-        chosen.append(SelectedView(spec, {
-            "algorithm": "Algorithm C (6.6)", "criterion": verdict.rule,
-            "evidence": verdict.as_dict() | {"rank": rank_of(parallel)},
-            "chosen": arrow_name(direction), "runner_up": None,
-            "sentence": f"An auxiliary view {letter}, seen along {arrow_name(direction)} and "
-                        f"projected from the {parent.spec.name} view, shows the "
-                        f"{parallel.count} surfaces normal to it in true shape: "
-                        f"{verdict.rule}."}, parent=parent.spec.name, letter=letter))
+        decision = ViewDecisionRecord(C.AUXILIARY_VIEW, {
+            "letter": letter, "arrow": arrow_name(direction), "parent": parent.spec.name,
+            "count": parallel.count, "rule": verdict.rule},
+            verdict.as_dict() | {"rank": context.rank_of(parallel)}, chosen=arrow_name(direction))
+        chosen.append(SelectedView(spec, decision, parent=parent.spec.name, letter=letter))
         accepted.append(parallel)
     return chosen
 
@@ -811,10 +909,7 @@ def _any_perpendicular(direction) -> np.ndarray:
 
 
 def _standard_fallback(projection, pictorial: bool, evidence: dict) -> ViewSelection:
-    views = tuple(SelectedView(spec, {
-        "algorithm": "standard arrangement (ISO 5456-2)", "criterion": "no normal surfaces",
-        "evidence": {}, "chosen": spec.name, "runner_up": None,
-        "sentence": "No plane face or axis gives a viewing direction: the standard views "
-                    "along the model axes are drawn."})
-        for spec in standard_views(projection, pictorial))
+    views = tuple(SelectedView(spec, ViewDecisionRecord(Views.STANDARD_ARRANGEMENT,
+                                                        chosen=spec.name))
+                  for spec in standard_views(projection, pictorial))
     return ViewSelection(views, evidence)

@@ -16,7 +16,9 @@ __all__ = ["ViewDecision", "drawing_report", "report_markdown"]
 
 @dataclass(frozen=True)
 class ViewDecision:
-    """Why a view is on the sheet: the algorithm, its evidence, the choice, the rivals."""
+    """Why a view is on the sheet, in words (``wording.view_decision`` words a view's
+    record): the algorithm, its evidence, the choice, the rivals, and the record's code
+    and parameters to word it again."""
 
     algorithm: str
     chosen: str
@@ -25,6 +27,8 @@ class ViewDecision:
     alternatives: tuple[str, ...] = ()
     criterion: str = ""
     runner_up: str | None = None
+    code: str | None = None
+    parameters: dict = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         return {
@@ -35,6 +39,8 @@ class ViewDecision:
             "runner_up": self.runner_up,
             "alternatives": list(self.alternatives),
             "sentence": self.sentence,
+            "code": self.code,
+            "parameters": self.parameters,
         }
 
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from algorithms.decisions.records import D
 from algorithms.decisions.sectioning import algorithm_d, bores, section_break_even
+from algorithms.output.wording import sentence
 
 from .test_sectioning import view_along
 from .test_view_selection import example
@@ -27,7 +29,8 @@ def test_the_mounting_plate_is_sectioned_through_its_counterbored_bore_only_side
     assert not plan.section
     # Once a view shows the bore in section, the side view needs none for it.
     side = algorithm_d(model, core, view_along((1, 0, 0)), shown=frozenset(front.reveals))
-    assert not side.section and "no other view shows in section" in side.steps[-1]
+    assert not side.section and side.code is D.NO_PROFILED_BORE_UNSHOWN
+    assert "no other view shows in section" in sentence(side)
 
 
 def test_fig_7_3_is_sectioned_on_a_plane_of_its_bores_and_the_plain_examples_are_not():

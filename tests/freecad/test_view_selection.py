@@ -12,6 +12,7 @@ import FreeCAD  # noqa: F401  (conftest puts FreeCAD on the path)
 import numpy as np
 import pytest
 
+from algorithms.decisions.records import B, C
 from algorithms.decisions.view_selection import (
     ARROWS,
     algorithm_a,
@@ -22,6 +23,7 @@ from algorithms.decisions.view_selection import (
 )
 from algorithms.drawing.primitives import Projection
 from algorithms.hidden_lines.core import HiddenLineCore
+from algorithms.output.wording import sentence
 from supermodel_wb.adapter import model_for_hidden_lines
 
 from .conftest import REPO
@@ -70,7 +72,8 @@ def test_fig_6_2_is_viewed_along_x_rather_than_x_prime():
     choice = choose_direction(model, x_set, core, None, np.random.default_rng(0))
     assert (choice.towards, choice.away) == (1, 1)
     assert choice.direction == pytest.approx((1.0, 0.0, 0.0))
-    assert "exposure bias" in choice.steps[0]
+    assert choice.steps[0].code in (B.EVEN_BIAS_KEPT, B.EVEN_BIAS_REVERSED)
+    assert "exposure bias" in sentence(choice.steps[0])
 
 
 def test_table_6_4_sets_of_the_bracket():
@@ -84,10 +87,13 @@ def test_fig_6_6_ends_along_x_prime_once_a_surface_is_sampled():
     selection = select_views(model, core, Projection.FIRST_ANGLE, pictorial=False)
     x_view = next(v for v in selection.views
                   if abs(v.spec.direction[0]) > 0.999)
-    evidence = x_view.decision["evidence"]
+    evidence = x_view.decision.evidence
     assert (evidence["N"], evidence["N_prime"]) == (2, 6)   # after the reversal
     assert evidence["odds"]["prior_odds"] >= 3
     assert evidence["sampled_face"] and evidence["sample_clear"] is False
+    side = x_view.decision.parameters["side"]
+    assert side.code is B.REVERSED_SAMPLE_UNCLEAR
+    assert side.parameters == {"sampled": evidence["sampled_face"]}
     assert x_view.spec.direction[0] == pytest.approx(-1.0)
 
 
@@ -96,10 +102,11 @@ def test_fig_6_7_gets_x_and_y_prime_and_algorithm_c_decides_the_third_view():
     selection = select_views(model, core, Projection.THIRD_ANGLE, pictorial=False)
     directions = [tuple(np.round(v.spec.direction, 6)) for v in selection.views]
     assert directions[:2] in ([(1, 0, 0), (0, -1, 0)], [(0, -1, 0), (1, 0, 0)])
-    decided = [v.decision for v in selection.views[2:]] + selection.evidence["rejected"]
-    rules = [d.get("criterion") or d.get("rule") for d in decided]
+    rules = [v.decision.parameters["rule"] for v in selection.views[2:]] \
+        + [r["rule"] for r in selection.evidence["rejected"]]
     # Both candidates for the third view, Z and the auxiliary A, were judged by the rules.
-    assert len(rules) >= 2 and all(r.startswith("6.6") or "square to no" in r for r in rules)
+    assert len(rules) >= 2 and all(r.code.algorithm == "C" for r in rules)
+    assert all(sentence(r).startswith("6.6") or r.code is C.NO_PARENT_VIEW for r in rules)
 
 
 def open_example_object(doc_file: str):
@@ -116,7 +123,9 @@ def test_an_auxiliary_view_is_on_the_page_with_its_letter_and_arrow():
     # drawn views' 16); surface 9, an end the bracket is bolted by, is a hard interface.
     model, core = example("fig6_2_bracket.FCStd")
     plain = select_views(model, core, Projection.FIRST_ANGLE)
-    assert "6.6.4" in next(r["rule"] for r in plain.evidence["rejected"] if r["arrow"] == "Y")
+    rule = next(r["rule"] for r in plain.evidence["rejected"] if r["arrow"] == "Y")
+    assert rule.code in (C.BOTH_INDICATORS_AGAINST, C.MIXED_EVIDENCE_AUXILIARY)
+    assert "6.6.4" in sentence(rule)
     document, bracket = open_example_object("fig6_2_bracket.FCStd")
     try:
         face_9 = next(f"Face{i + 1}" for i, f in enumerate(bracket.Shape.Faces)

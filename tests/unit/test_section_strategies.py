@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pytest
 
+from algorithms.decisions.records import DecisionRecord, E
 from algorithms.decisions.section_strategies import (
     MODEL_CLASSES,
     TABLE_7_1,
@@ -39,11 +40,12 @@ def test_the_best_strategy_of_each_column(found, cls, strategy):
 
 
 def test_a_strategy_that_cannot_be_carried_out_passes_to_the_next():
-    decision = algorithm_e([interface("bore", 6, 0)], {"S2": "the features overlap"})
+    overlap = DecisionRecord(E.INTERFACES_OVERLAP)
+    decision = algorithm_e([interface("bore", 6, 0)], {"S2": overlap})
     assert decision.strategy == "S3" and decision.utility == 0.7
-    assert decision.passed_over == (("S2", "the features overlap"),)
+    assert decision.passed_over == (("S2", overlap),)
     # Doing nothing is always possible, so it ends the search at the latest.
-    everything = {"S2": "x", "S3": "x", "S6": "x", "S5": "x"}
+    everything = dict.fromkeys(("S2", "S3", "S6", "S5"), DecisionRecord(E.NO_INTERFACE_HIDDEN))
     assert algorithm_e([interface("bore", 6, 0)], everything).strategy == "S1"
 
 
@@ -60,5 +62,6 @@ def test_a_strategy_asked_for_is_taken_when_it_can_be_carried_out():
     # S4 is never drawn (module docstring): asked for, it is passed over with its reason.
     decision = algorithm_e(found, {}, asked="S4")
     assert decision.strategy == "S2" and decision.passed_over[0][0] == "S4"
+    assert decision.passed_over[0][1].code is E.REVOLVED_ON_VIEW_LINES
     with pytest.raises(ValueError, match="unknown"):
         algorithm_e(found, {}, asked="S9")

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from algorithms.decisions.records import C
 from algorithms.decisions.view_selection import (
     algorithm_c,
     normal_components,
@@ -82,7 +83,7 @@ def test_algorithm_c_rejects_a_direction_normal_to_fewer_than_three_surfaces():
     sets = parallel_sets(model)
     x_set = next(s for s in sets if abs(s.direction[0]) > 0.9)
     verdict = algorithm_c(model, x_set, [s for s in sets if s is not x_set])
-    assert not verdict.drawn and verdict.rule.startswith("6.6.3")
+    assert not verdict.drawn and verdict.rule.code is C.FEWER_THAN_THREE
 
 
 def test_algorithm_c_follows_function_classes_first():
@@ -90,10 +91,11 @@ def test_algorithm_c_follows_function_classes_first():
     sets = parallel_sets(model)
     x_set = next(s for s in sets if abs(s.direction[0]) > 0.9)
     hard = {x_set.faces[0]: "HardInterface"}
-    assert algorithm_c(model, x_set, [], hard).drawn
+    verdict = algorithm_c(model, x_set, [], hard)
+    assert verdict.drawn and verdict.rule.code is C.HARD_INTERFACE
     boundaries = {f: "Boundary" for f in x_set.faces}
     verdict = algorithm_c(model, x_set, [], boundaries)
-    assert not verdict.drawn and verdict.rule.startswith("6.6.2")
+    assert not verdict.drawn and verdict.rule.code is C.ONLY_BOUNDARIES
 
 
 def test_viewing_arrow_stands_outside_the_parent_on_the_viewers_side():

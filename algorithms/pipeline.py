@@ -30,7 +30,10 @@ from .kernel import Kernel
 from .model.brep import BRepModel
 from .model.validation import ValidationReport, validate
 from .options import DrawingOptions
+from .decisions.records import E, ViewDecisionRecord
 from .output.report import ViewDecision
+from .output.wording import sentence, worded
+from .output.wording import view_decision as worded_view_decision
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import LABEL_ROOM_MM, Layout, ViewBox, plan_layout
 from .standards import format_scale
@@ -308,19 +311,16 @@ def draw(part: PartToDraw, options: DrawingOptions,
     sheet = compose_sheet(model, views, lines, layout, annotations, placed,
                           title_block(layout))
     clock.lap("layout")
-    warnings = model.warnings + views.sections.warnings + lines.warnings + tuple(
+    warnings = model.warnings + tuple(sentence(w) for w in views.sections.warnings) \
+        + lines.warnings + tuple(
         f"no room for the {name} view on {layout.sheet.size}; it is left out"
         for name in layout.omitted)
     return DrawingPlan(model, views, lines, layout, annotations, sheet, clock.timings, warnings)
 
 
 def view_decision(selected: SelectedView) -> ViewDecision:
-    """The report's record of why a view is drawn."""
-    decision = selected.decision
-    return ViewDecision(algorithm=decision["algorithm"], chosen=str(decision["chosen"]),
-                        sentence=decision["sentence"], evidence=decision["evidence"],
-                        criterion=decision.get("criterion", ""),
-                        runner_up=decision.get("runner_up"))
+    """The report's record of why a view is drawn, in words."""
+    return worded_view_decision(selected.decision)
 
 
 def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:
@@ -332,7 +332,7 @@ def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:
         records["section"] = sections.decisions[name].as_dict()
     if name in plan.views.sectioned:
         records["sectional_view"] = plan.views.sectioned[name].as_dict(scale)
-    return records
+    return worded(records)
 
 
 def _view_label(selected, section: DrawnSection | None, scale: float,
@@ -345,14 +345,11 @@ def _view_label(selected, section: DrawnSection | None, scale: float,
     return f"{name} ({format_scale(scale)})"
 
 
-def _section_decision(section: DrawnSection) -> dict:
+def _section_decision(section: DrawnSection) -> ViewDecisionRecord:
     """The decision record of a view Algorithm E added (S3, S5)."""
-    strategy = section.decision.view
-    return {"algorithm": "E", "chosen": section.role, "criterion": "Table 7.1, certainty",
-            "evidence": section.as_dict(),
-            "sentence": f"{section.label}: the {section.role} section Algorithm E adds to "
-                        f"the {strategy} view's, on the plane through the interface the "
-                        "first section still hides."}
+    code = E.ADDITIONAL_SECTION_VIEW if section.role == "additional" else E.REMOVED_SECTION_VIEW
+    return ViewDecisionRecord(code, {"label": section.label, "view": section.decision.view},
+                              section.as_dict(), chosen=section.role)
 
 
 def _section_lines(section: DrawnSection) -> ViewLines:

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from algorithms.drawing.primitives import Drawing, TitleBlock
 from algorithms.options import DrawingOptions
 from algorithms.output.report import drawing_report
+from algorithms.output.wording import worded
 from algorithms.pipeline import (DrawingPlan, PartToDraw, draw, section_records,
                                  view_decision)
 from algorithms.sheet.layout import LayoutError
@@ -126,7 +127,7 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     report = drawing_report(obj.Label, _solid_summary(solid, model, plan.model.validation),
                             plan.drawing, _decisions(plan), timings,
                             warnings + list(plan.warnings))
-    report["view_selection"] = plan.views.selection.evidence
+    report["view_selection"] = worded(plan.views.selection.evidence)
     report["faces"] = faces
     report["history"] = [r.as_dict() for r in extract_history(obj)]
     report["history_note"] = history_note(obj)
@@ -173,4 +174,4 @@ def _panel_report(plan: DrawingPlan) -> str:
         "views": [dict({"name": s.name, "decision": decisions[s.name].as_dict()},
                        **section_records(plan, s.name, plan.layout.scales[s.name]))
                   for s, _ in plan.sheet.placed],
-        "view_selection": plan.views.selection.evidence})
+        "view_selection": worded(plan.views.selection.evidence)})

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..decisions.records import D, DecisionRecord, E, record_dict
 from ..decisions.section_strategies import (Interface, SectionStrategy, algorithm_e,
                                             faces_extent, interfaces, offset_step)
 from ..decisions.sectioning import (SectionCut, SectionDecision, algorithm_d, cutting_profile,
@@ -63,7 +64,8 @@ class DrawnSection:
                           self.role, any(r.get("rib") for r in self.geometry.ribs))
 
     def as_dict(self, scale: float | None = None) -> dict:
-        """The record for report.json; with the view's ``scale``, the pitch on the sheet."""
+        """The record for report.json, decisions standing where their words go (the report
+        words them); with the view's ``scale``, the pitch on the sheet."""
         sheet = {} if scale is None else {"pitch_on_sheet_mm": round(self.geometry.pitch * scale,
                                                                      4)}
         return {"view": self.spec.name, "role": self.role, "letter": self.letter,
@@ -71,7 +73,8 @@ class DrawnSection:
                 "removals": [r.as_dict() for r in self.removals],
                 "hatching": {"angle_deg": self.geometry.angle.angle_deg,
                              "view_class": self.geometry.angle.view_class,
-                             "sentence": self.geometry.angle.sentence,
+                             "sentence": self.geometry.angle,
+                             **record_dict(self.geometry.angle),
                              "pitch_mm": round(self.geometry.pitch, 4), **sheet,
                              "lines": len(self.geometry.hatching)},
                 "cut_area_mm2": round(self.geometry.cut_area, 3),
@@ -86,7 +89,7 @@ class SectionPlan:
 
     sections: tuple[DrawnSection, ...] = ()
     decisions: dict[str, SectionDecision] = field(default_factory=dict)
-    warnings: tuple[str, ...] = ()
+    warnings: tuple[DecisionRecord, ...] = ()
 
     def by_view(self) -> dict[str, DrawnSection]:
         return {s.spec.name: s for s in self.sections}
@@ -106,7 +109,7 @@ def plan_sections(kernel: Kernel, model: BRepModel, core, specs: list[ViewSpec],
     decisions = _fewest_sections(model, core, orthographic, face_classes, online)
     sectioned = frozenset(n for n, d in decisions.items() if d.section)
     sections: list[DrawnSection] = []
-    warnings: list[str] = []
+    warnings: list[DecisionRecord] = []
     parents: dict[str, str] = {}
     for spec in orthographic:
         if spec.name not in sectioned:
@@ -118,16 +121,14 @@ def plan_sections(kernel: Kernel, model: BRepModel, core, specs: list[ViewSpec],
         parent = section_parent(spec, allowed, sectioned=sectioned) \
             or section_parent(spec, orthographic, sectioned=sectioned)
         if parent is None:
-            warnings.append(f"Algorithm D calls for a section of the {spec.name} view, "
-                            "but no view of the drawing sees its plane edge-on to carry "
-                            "the cutting plane: the exterior view is drawn")
+            warnings.append(DecisionRecord(D.NOT_DRAWN_NO_PARENT, {"view": spec.name}))
             continue
         try:
             sections += _sections_for(kernel, model, spec, parent, allowed, sectioned,
                                       decision, face_classes, asked)
         except KernelError as error:
-            warnings.append(f"the section of the {spec.name} view Algorithm D calls for "
-                            f"could not be made ({error}): the exterior view is drawn")
+            warnings.append(DecisionRecord(D.NOT_DRAWN_FAILED, {"view": spec.name,
+                                                                "error": str(error)}))
             continue
         parents[spec.name] = parent.name
     letters = section_letters(len(sections), taken_letters)
@@ -200,8 +201,8 @@ def _sections_for(kernel, model, spec, parent, orthographic, sectioned, decision
         return _carry_out(kernel, model, section, parent, second, revealed, points,
                           orthographic, sectioned)
     except KernelError as error:
-        failed = replace(strategy, sentence=f"{strategy.sentence}; it could not be carried "
-                                            f"out ({error}), so the section stays as it is")
+        failed = replace(strategy, failure=DecisionRecord(E.NOT_CARRIED_OUT,
+                                                          {"error": str(error)}))
         return [replace(section, strategy=failed)]
 
 
@@ -231,22 +232,20 @@ def _infeasible(model, spec, hidden: list[Interface], revealed, second, orthogra
                 sectioned):
     """Why S2, S3, S5, S6 cannot be carried out here (7.4), by strategy."""
     if not hidden:
-        return {s: "no hard interface is left hidden" for s in ("S2", "S3", "S5", "S6")}
+        return {s: DecisionRecord(E.NO_INTERFACE_HIDDEN) for s in ("S2", "S3", "S5", "S6")}
     why = {}
     if not revealed:
-        why["S2"] = "the first plane cuts no bore: there is nothing to step from"
+        why["S2"] = DecisionRecord(E.NOTHING_TO_STEP_FROM)
     else:
         step = offset_step(revealed, [second.extent])
         if step is None:
-            why["S2"] = ("the hidden interface overlaps the revealed ones in the view: "
-                         "no step of the cutting plane can separate them")
+            why["S2"] = DecisionRecord(E.INTERFACES_OVERLAP)
         else:
             along = spec.right if step[0] == 0 else spec.up
             if section_parent(spec, orthographic, along, sectioned) is None:
-                why["S2"] = "no view sees the step of the cutting plane"
+                why["S2"] = DecisionRecord(E.NO_VIEW_SEES_STEP)
     if any(_overlap(_widened(second.extent, model, spec), r) for r in revealed):
-        why["S6"] = ("a break around the hidden interface would take away the revealed ones "
-                     "in front of it")
+        why["S6"] = DecisionRecord(E.BREAK_TAKES_REVEALED)
     return why
 
 

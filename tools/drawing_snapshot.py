@@ -8,8 +8,9 @@ A refactoring must leave the drawings as they were. Run it before and after:
 ``draw`` writes NAME.svg, NAME.report.json and NAME.report.md for each input into a folder
 named after the input's path (the corpus is found as the tests find it:
 ``$SUPERMODEL_CORPUS`` or ``../shared/corpus``), one FreeCAD process per input, ``--jobs``
-at a time; an input whose folder is already there is skipped, so a cut-off run resumes. ``compare`` prints every file whose
-content differs, timings and absolute paths aside, and exits 1 if any does.
+at a time; an input whose folder is already there is skipped, so a cut-off run resumes.
+``compare`` prints every file whose content differs, timings, absolute paths and keys
+added to report.json aside (it lists those), and exits 1 if any does.
 """
 from __future__ import annotations
 
@@ -93,14 +94,33 @@ def _without_times(value):
     return value
 
 
-def normalised(path: str) -> list[str]:
+def _as_before(after, before, added: set[str], path: str = ""):
+    """``after`` without the keys ``before`` lacks (report.json only ever gains keys: an
+    added key is not a change); their paths go to ``added``."""
+    if isinstance(after, dict) and isinstance(before, dict):
+        added.update(f"{path}.{k}" for k in after if k not in before)
+        return {k: _as_before(v, before[k], added, f"{path}.{k}")
+                for k, v in after.items() if k in before}
+    if isinstance(after, list) and isinstance(before, list) and len(after) == len(before):
+        return [_as_before(a, b, added, f"{path}[]") for a, b in zip(after, before)]
+    return after
+
+
+def _read(path: str) -> str:
     with open(path, encoding="utf-8") as handle:
-        text = handle.read()
-    if path.endswith(".report.json"):
-        text = json.dumps(_without_times(json.loads(text)), indent=1, sort_keys=True)
-    elif path.endswith(".report.md"):
-        text = CHECKOUT_PATH.sub(r"\1", SECONDS.sub("<time> s", text))
-    return text.splitlines()
+        return handle.read()
+
+
+def normalised_pair(before: str, after: str, added: set[str]) -> tuple[list[str], list[str]]:
+    """The two files as compared: reports without times, paths and added keys."""
+    old, new = _read(before), _read(after)
+    if before.endswith(".report.json"):
+        old_report = _without_times(json.loads(old))
+        new_report = _as_before(_without_times(json.loads(new)), old_report, added)
+        old, new = (json.dumps(r, indent=1, sort_keys=True) for r in (old_report, new_report))
+    elif before.endswith(".report.md"):
+        old, new = (CHECKOUT_PATH.sub(r"\1", SECONDS.sub("<time> s", t)) for t in (old, new))
+    return old.splitlines(), new.splitlines()
 
 
 def compare(before: str, after: str) -> int:
@@ -112,16 +132,19 @@ def compare(before: str, after: str) -> int:
 
     left, right = names(before), names(after)
     differing = 0
+    added: set[str] = set()
     for name in sorted(left ^ right):
         print(f"only in {'before' if name in left else 'after'}: {name}")
         differing += 1
     for name in sorted(left & right):
-        old, new = normalised(os.path.join(before, name)), normalised(os.path.join(after, name))
+        old, new = normalised_pair(os.path.join(before, name), os.path.join(after, name), added)
         if old != new:
             differing += 1
             diff = list(difflib.unified_diff(old, new, "before", "after", lineterm="", n=0))
             print(f"differs: {name} ({len(diff)} diff lines)")
             print("\n".join(diff[:12]))
+    if added:
+        print("keys added to report.json:", ", ".join(sorted({p.replace("[]", "") for p in added})))
     print(f"{len(left & right)} files compared, {differing} differ")
     return 1 if differing else 0
 

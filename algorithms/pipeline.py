@@ -30,7 +30,7 @@ from .kernel import Kernel
 from .model.brep import BRepModel
 from .model.validation import ValidationReport, validate
 from .options import DrawingOptions
-from .decisions.records import E, ViewDecisionRecord
+from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
 from .output.report import ViewDecision
 from .output.wording import sentence, worded
 from .output.wording import view_decision as worded_view_decision
@@ -83,10 +83,11 @@ class ViewsStage:
 
 @dataclass(frozen=True)
 class LinesStage:
-    """Each view's lines, by view name, and the warnings projecting them gave."""
+    """Each view's lines, by view name, and the warnings projecting them gave (the
+    kernel's own words, and records of why the kernel's lines are drawn)."""
 
     lines: dict[str, ViewLines]
-    warnings: tuple[str, ...]
+    warnings: tuple
 
 
 @dataclass(frozen=True)
@@ -182,13 +183,27 @@ def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions)
              own_or_techdraw(stage.part.kernel, stage.core, s,
                              options.hidden_lines and s.cell is not None, budget)
              for s in views.specs}
-    warnings = []
+    warnings: list = []
     skipped = [name for name, v in lines.items() if "skipped" in v.record]
     if skipped:
-        warnings.append(f"our hidden-line core ran out of its {budget.seconds:.0f} s budget; "
-                        f"TechDraw's projection is drawn for {', '.join(skipped)}")
-    warnings += [w for v in lines.values() for w in v.warnings]
+        warnings.append(DecisionRecord(Lines.CORE_OUT_OF_BUDGET, {
+            "seconds": budget.seconds, "views": ", ".join(skipped)}))
+    for name, view in lines.items():
+        warnings += view.warnings
+        warnings += [r for r in (_kernel_drawn_because(name, view.record),) if r]
     return LinesStage(lines, tuple(warnings))
+
+
+def _kernel_drawn_because(view: str, record: dict) -> DecisionRecord | None:
+    """Why the kernel's lines are drawn for ``view`` (our core failed, or agrees too
+    little), or None (ours are drawn, or the budget was spent: said once for all)."""
+    if "error" in record:
+        return DecisionRecord(Lines.CORE_FAILED, {"view": view, "error": record["error"]})
+    if record.get("drawn") != "techdraw" or "skipped" in record:
+        return None
+    shares = [v for kind in ("visible", "hidden") if kind in record
+              for v in record[kind].values() if v is not None]
+    return DecisionRecord(Lines.CORE_DISAGREES, {"view": view, "percent": 100 * min(shares)})
 
 
 def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
@@ -311,10 +326,10 @@ def draw(part: PartToDraw, options: DrawingOptions,
     sheet = compose_sheet(model, views, lines, layout, annotations, placed,
                           title_block(layout))
     clock.lap("layout")
-    warnings = model.warnings + tuple(sentence(w) for w in views.sections.warnings) \
-        + lines.warnings + tuple(
-        f"no room for the {name} view on {layout.sheet.size}; it is left out"
-        for name in layout.omitted)
+    warnings = model.warnings + tuple(
+        w if isinstance(w, str) else sentence(w) for w in views.sections.warnings
+        + lines.warnings + tuple(DecisionRecord(SpacePlanning.VIEW_LEFT_OUT, {
+            "view": name, "sheet": layout.sheet.size}) for name in layout.omitted))
     return DrawingPlan(model, views, lines, layout, annotations, sheet, clock.timings, warnings)
 
 

@@ -7,8 +7,9 @@ from a table of templates keyed by code, one table per language, so that the rep
 decision panel and a translated GUI say the same thing.
 
 The codes are grouped by algorithm, one Enum each: A, B and C of chapter 6 (6.2, 6.4,
-6.6), the arrangement of the views (6.1, ISO 5456-2), D and E of chapter 7 (7.3, 7.4)
-and the hatching of 8.5. A code's :attr:`Code.key`, such as ``"B.FIRST_SET"``, is what
+6.6), the arrangement of the views (6.1, ISO 5456-2), D and E of chapter 7 (7.3, 7.4),
+the hatching of 8.5, whose lines a view is drawn with (8.2) and the space planning (10.2).
+A code's :attr:`Code.key`, such as ``"B.FIRST_SET"``, is what
 report.json stores and what the templates are keyed by.
 
 Some records are clauses of others (the side a view looks from is a clause of the view's
@@ -21,7 +22,8 @@ from dataclasses import dataclass, field
 from enum import Enum, auto
 from typing import Protocol
 
-__all__ = ["Code", "A", "B", "C", "Views", "D", "E", "Hatching", "Decided", "DecisionRecord",
+__all__ = ["Code", "A", "B", "C", "Views", "D", "E", "Hatching", "Lines", "SpacePlanning", "Decided",
+           "DecisionRecord",
            "ViewDecisionRecord", "is_record", "record_dict"]
 
 
@@ -172,6 +174,20 @@ class Hatching(Code):
 
     M1_AT_45 = auto()               # {share} of the lines near 45/135 degrees: class M1
     M2_FARTHEST_ANGLE = auto()      # class M2: the customary {angle} farthest from them
+
+
+class Lines(Code):
+    """Whose lines a view is drawn with (8.2): our core's, checked against the kernel's."""
+
+    CORE_FAILED = auto()            # our core raised on {view}: {error}; the kernel's drawn
+    CORE_DISAGREES = auto()         # agreement {percent} % on {view}, below the bar
+    CORE_OUT_OF_BUDGET = auto()     # the core's {seconds} s spent; the kernel's for {views}
+
+
+class SpacePlanning(Code):
+    """The space planning (10.2)."""
+
+    VIEW_LEFT_OUT = auto()          # no room for {view} on {sheet}
 
 
 class Decided(Protocol):

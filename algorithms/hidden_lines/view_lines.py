@@ -5,8 +5,8 @@ by the kernel (TechDraw's ``projectEx`` in FreeCAD: :meth:`algorithms.kernel.Ker
 and the lines a drawing would show compared length for length
 (within 0.05 mm at 1:1): both sets first go through the merge of superposed lines (8.3.1),
 because the two projections differ most in which hidden duplicates they keep under visible
-outlines, and no drawing shows those. Our lines are drawn when they agree to 99.5% both ways for visible and for hidden
-lines; otherwise TechDraw's are, and a warning names the view and the figures. Either way
+outlines, and no drawing shows those. Our lines are drawn when they agree to 99.5% both
+ways for visible and for hidden lines; otherwise TechDraw's are, and the record says why. Either way
 the agreement and both times go into the report. Algorithm F (8.3) runs on our lines once
 the scale is known (:func:`clarified`).
 """
@@ -49,7 +49,9 @@ class TimeBudget:
 
 @dataclass(frozen=True)
 class ViewLines:
-    """The curves chosen for a view, where they came from, and the record for the report."""
+    """The curves chosen for a view, where they came from, and the record for the report
+    (why the kernel's lines were drawn is read from it: ``error``, ``skipped``, the shares);
+    ``warnings`` are the kernel's own."""
 
     curves: tuple
     source: str
@@ -104,8 +106,6 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
     record = {"time_ours_s": round(time_ours, 4), "time_projectex_s": round(time_theirs, 4),
               "tolerance_mm": TOLERANCE_MM}
     if ours is None:
-        warnings.append(f"our hidden-line core failed on the {spec.name} view ({error}); "
-                        "TechDraw's projection is drawn")
         record.update(drawn="techdraw", error=error)
         return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
     kinds = [("visible", LineKind.VISIBLE)] + ([("hidden", LineKind.HIDDEN)] if hidden else [])
@@ -116,9 +116,6 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
     agreed = all(v >= AGREEMENT_NEEDED for v in shares)
     record["drawn"] = "ours" if agreed else "techdraw"
     if not agreed:
-        worst = min(shares)
-        warnings.append(f"our hidden-line core agrees with TechDraw on only {100 * worst:.1f}% "
-                        f"of the {spec.name} view's lines; TechDraw's projection is drawn")
         return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
     return ViewLines(tuple(ours), "ours", record, tuple(warnings), tuple(tangent))
 

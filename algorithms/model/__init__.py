@@ -1,1 +1,2 @@
-"""The neutral model: the B-rep, its checks, surfaces, face signatures, function classes and draughting history."""
+"""The neutral model: the B-rep, its checks, surfaces, face signatures, function classes
+and draughting history."""

@@ -29,6 +29,8 @@ from ..decisions.records import (
     Decided,
     E,
     Hatching,
+    SpacePlanning,
+    Lines,
     ViewDecisionRecord,
     Views,
     is_record,
@@ -201,6 +203,14 @@ ENGLISH_SENTENCES: dict[Code, str] = {
     Hatching.M2_FARTHEST_ANGLE: "{share:.0%} of the straight lines run near 45 or 135 degrees "
                                 "(class M2): hatched at {angle:g} degrees, the customary angle "
                                 "farthest from the view's lines",
+
+    Lines.CORE_FAILED: "our hidden-line core failed on the {view} view ({error}); TechDraw's "
+                       "projection is drawn",
+    Lines.CORE_DISAGREES: "our hidden-line core agrees with TechDraw on only {percent:.1f}% of "
+                          "the {view} view's lines; TechDraw's projection is drawn",
+    Lines.CORE_OUT_OF_BUDGET: "our hidden-line core ran out of its {seconds:.0f} s budget; "
+                              "TechDraw's projection is drawn for {views}",
+    SpacePlanning.VIEW_LEFT_OUT: "no room for the {view} view on {sheet}; it is left out",
 }
 _ENGLISH_FRONT_VIEW = {"criterion": "{role}", "algorithm": "Algorithm {mode} ({thesis_section})"}
 _ENGLISH_SECTION_VIEW = {"criterion": "Table 7.1, certainty", "algorithm": "E"}

@@ -8,8 +8,8 @@ Algorithm E looks at the cut model and picks a strategy from Table 7.1: S1 leave
 section as it is; S2 steps the cutting plane back through the interface still hidden (an
 offset section); S3 draws a second section on that interface's plane; S5 draws that
 plane's cut faces alone, beside the view (a removed section); S6 breaks the material away
-in front of the interface inside its extent (a broken-out section). Every section of the part is hatched alike
-(ISO 128-50): at the angle and pitch decided for the first.
+in front of the interface inside its extent (a broken-out section). Every section of the
+part is hatched alike (ISO 128-50): at the angle and pitch decided for the first.
 """
 from __future__ import annotations
 

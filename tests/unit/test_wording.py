@@ -17,6 +17,8 @@ from algorithms.decisions.records import (
     DecisionRecord,
     E,
     Hatching,
+    Lines,
+    SpacePlanning,
     ViewDecisionRecord,
     Views,
     record_dict,
@@ -51,7 +53,8 @@ def record(code: Code, **parameters) -> DecisionRecord:
 
 def test_every_code_has_its_words_in_english():
     english = LANGUAGES["en"]
-    codes = [c for family in (A, B, C, Views, D, E, Hatching) for c in family]
+    codes = [c for family in Code.__subclasses__() for c in family]
+    assert {A, B, C, Views, D, E, Hatching, Lines, SpacePlanning} <= set(Code.__subclasses__())
     assert sorted(c.key for c in codes) == sorted(english.sentences)
     assert sorted(c.key for c in VIEW_CODES) == sorted(english.views)
     assert all(set(english.views[c.key]) == {"criterion", "algorithm"} for c in VIEW_CODES)
@@ -268,3 +271,18 @@ def test_a_second_language_is_one_more_set_of_tables(monkeypatch):
     assert criterion(third, "xx") == "<<6.6.3: normal to 2 surfaces, fewer than 3>>"
     assert algorithm_e([], {}).parameters["unclear"] == []
     assert "unclear: <none>" in sentence(algorithm_e([], {}), "xx")
+
+
+def test_the_fallbacks_to_the_kernels_lines_are_worded_as_before():
+    """Whose lines a view is drawn with, and a view left out: the sentences the reports
+    printed before these were records (pin.STEP's drawing, its core out of time)."""
+    assert sentence(DecisionRecord(Lines.CORE_DISAGREES, {"view": "Top", "percent": 10.2415})) \
+        == ("our hidden-line core agrees with TechDraw on only 10.2% of the Top view's lines; "
+            "TechDraw's projection is drawn")
+    assert sentence(DecisionRecord(Lines.CORE_OUT_OF_BUDGET,
+                                   {"seconds": 8.0, "views": "Top, Isometric"})) \
+        == ("our hidden-line core ran out of its 8 s budget; TechDraw's projection is drawn "
+            "for Top, Isometric")
+    assert sentence(DecisionRecord(SpacePlanning.VIEW_LEFT_OUT,
+                                   {"view": "Isometric", "sheet": "A4"})) \
+        == "no room for the Isometric view on A4; it is left out"

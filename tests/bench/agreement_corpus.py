@@ -31,19 +31,19 @@ from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
 from supermodel_wb.view_lines import TimeBudget, own_or_techdraw  # noqa: E402
+from tests.corpus import corpus_folder_or_exit, step_files  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.normpath(os.path.join(HERE, "..", "..", "resources", "examples"))
 THRESHOLDS = (0.995, 0.99, 0.95, 0.9)
 
 
-def part_files(corpus: str) -> list[str]:
-    found = set()
-    for pattern in ("*.step", "*.stp", "*.STEP", "*.STP"):
-        found |= set(glob.glob(os.path.join(corpus, "**", pattern), recursive=True))
+def part_files(corpus: str | None) -> list[str]:
+    """The corpus's STEP files (``corpus``, else found as the tests find it), then the
+    bundled examples."""
     examples = glob.glob(os.path.join(EXAMPLES, "*.FCStd")) + \
         glob.glob(os.path.join(EXAMPLES, "*.scad"))
-    return sorted(found) + sorted(examples)
+    return step_files(corpus_folder_or_exit(corpus)) + sorted(examples)
 
 
 def view_rows(path: str, all_views: bool) -> list[dict]:
@@ -75,8 +75,8 @@ def _cell(value) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--corpus", default=os.environ.get("SUPERMODEL_CORPUS", os.path.normpath(
-        os.path.join(HERE, "..", "..", "..", "shared", "corpus"))))
+    parser.add_argument("--corpus", help="the corpus folder (default: $SUPERMODEL_CORPUS, "
+                                         "else ../shared/corpus beside the repository)")
     parser.add_argument("--views", choices=("drawing", "all"), default="drawing")
     parser.add_argument("--only", nargs="*", default=(),
                         help="parts whose file name contains one of these")

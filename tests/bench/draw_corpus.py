@@ -1,12 +1,12 @@
 """Time ``draw`` on every part of the shared corpus and print a table.
 
-Run: ``./supermodel run tests/bench/draw_corpus.py [CORPUS_DIR]``. Each part is drawn in
-this one process (load, model, projection, TechDraw page, SVG/PDF/PNG/DXF, save); the
-columns are seconds from the report's timings.
+Run: ``./supermodel run tests/bench/draw_corpus.py [CORPUS_DIR]`` (default: the corpus
+found as the tests find it, ``$SUPERMODEL_CORPUS`` or ``../shared/corpus``). Each part is
+drawn in this one process (load, model, projection, TechDraw page, SVG/PDF/PNG/DXF, save);
+the columns are seconds from the report's timings.
 """
 from __future__ import annotations
 
-import glob
 import os
 import sys
 import tempfile
@@ -14,24 +14,17 @@ import time
 
 from supermodel_wb.cli import draw_file
 from supermodel_wb.errors import SuperModelError
+from tests.corpus import corpus_folder_or_exit, step_files
 
 COLUMNS = ("load", "model", "project", "techdraw_page", "dxf", "total")
 
 
-def corpus_files(folder: str) -> list[str]:
-    patterns = ("*.step", "*.stp", "*.STEP", "*.STP")
-    return sorted({f for p in patterns for f in glob.glob(os.path.join(folder, "**", p),
-                                                           recursive=True)})
-
-
 def main() -> int:
-    here = os.path.dirname(os.path.abspath(__file__))
-    default = os.path.normpath(os.path.join(here, "..", "..", "..", "shared", "corpus"))
-    folder = sys.argv[1] if len(sys.argv) > 1 else os.environ.get("SUPERMODEL_CORPUS", default)
+    folder = corpus_folder_or_exit(sys.argv[1] if len(sys.argv) > 1 else None)
     print(f"| part | faces | sheet | {' | '.join(COLUMNS)} |")
     print("|---|---:|---|" + "---:|" * len(COLUMNS))
     with tempfile.TemporaryDirectory() as out:
-        for path in corpus_files(folder):
+        for path in step_files(folder):
             name = os.path.basename(path)
             started = time.perf_counter()
             try:

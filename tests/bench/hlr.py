@@ -22,7 +22,6 @@ column is blank, or with ``--stand-in`` projectEx stands in and the column says 
 from __future__ import annotations
 
 import argparse
-import glob
 import math
 import os
 import statistics
@@ -48,11 +47,11 @@ from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
 from supermodel_wb.projection import project_view  # noqa: E402
+from tests.corpus import corpus_folder_or_exit, is_assembly, step_files  # noqa: E402
 
 HOLE_COUNTS = (50, 100, 200, 400, 800)
 QUICK_HOLE_COUNTS = (50, 100, 200)
 GROWTH_RANGE = (100, 800)
-ASSEMBLIES = ("Rachet_Pawl_Mechanism.STEP", "Belt_Tensioner__Belt_Tensioner_Parts.STEP")
 METHODS = ("ours", "projectex", "dvp_exact", "dvp_coarse")
 HOLE_RADIUS, FILLET_RADIUS, PITCH, THICKNESS = 3.0, 1.0, 10.0, 8.0
 
@@ -74,11 +73,9 @@ def holed_plate(holes: int) -> Part.Shape:
     return drilled.makeFillet(FILLET_RADIUS, rims).Solids[0]
 
 
-def corpus_files(folder: str) -> list[str]:
-    patterns = ("*.step", "*.stp", "*.STEP", "*.STP")
-    found = {f for p in patterns for f in glob.glob(os.path.join(folder, "**", p),
-                                                     recursive=True)}
-    return sorted(f for f in found if os.path.basename(f) not in ASSEMBLIES)
+def corpus_files(folder: str | None) -> list[str]:
+    """The corpus's single parts (``folder``, else the corpus found as the tests find it)."""
+    return [f for f in step_files(corpus_folder_or_exit(folder)) if not is_assembly(f)]
 
 
 def _timed(action, *args):
@@ -177,10 +174,9 @@ def summary(rows: list[dict], hole_rows: dict[int, list[dict]]) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(prog="hlr.py", description=__doc__.split("\n")[0])
-    parser.add_argument("--corpus", default=os.environ.get("SUPERMODEL_CORPUS", os.path.normpath(
-        os.path.join(here, "..", "..", "..", "shared", "corpus"))))
+    parser.add_argument("--corpus", help="the corpus folder (default: $SUPERMODEL_CORPUS, "
+                                         "else ../shared/corpus beside the repository)")
     parser.add_argument("--quick", action="store_true",
                         help=f"holes {', '.join(map(str, QUICK_HOLE_COUNTS))} only, no corpus")
     parser.add_argument("--max-holes", type=int, default=max(HOLE_COUNTS))
@@ -195,8 +191,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agreement", action="store_true",
                         help="add the smallest projectEx/DrawViewPart share per view")
     args = parser.parse_args(argv)
-    if not os.path.isdir(args.corpus):
-        args.corpus = "/work/shared/corpus"
 
     ours_factory, label = default_ours()
     if ours_factory is None and args.stand_in:

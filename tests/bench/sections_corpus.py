@@ -1,6 +1,7 @@
 """Which corpus views Algorithms D and E draw in section, how, and at what cost.
 
-Run: ``./supermodel run tests/bench/sections_corpus.py [CORPUS_DIR] [OUT_DIR]``. Each part
+Run: ``./supermodel run tests/bench/sections_corpus.py [CORPUS_DIR] [OUT_DIR]`` (default
+corpus: found as the tests find it, ``$SUPERMODEL_CORPUS`` or ``../shared/corpus``). Each part
 is drawn (all outputs, into OUT_DIR, default a temporary folder); the table gives per part
 the views, the sections (title, role, Algorithm E's strategy and class of model), the
 hatching (angle / pitch on the sheet), the ribs left unhatched, and the seconds spent in
@@ -14,9 +15,7 @@ import tempfile
 
 from supermodel_wb.cli import draw_file
 from supermodel_wb.errors import SuperModelError
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from draw_corpus import corpus_files  # noqa: E402  (the neighbour script's file list)
+from tests.corpus import corpus_folder_or_exit, step_files
 
 
 def _row(name: str, report: dict) -> str:
@@ -38,15 +37,13 @@ def _row(name: str, report: dict) -> str:
 
 
 def main() -> int:
-    here = os.path.dirname(os.path.abspath(__file__))
-    default = os.path.normpath(os.path.join(here, "..", "..", "..", "shared", "corpus"))
-    folder = sys.argv[1] if len(sys.argv) > 1 else os.environ.get("SUPERMODEL_CORPUS", default)
+    folder = corpus_folder_or_exit(sys.argv[1] if len(sys.argv) > 1 else None)
     print("| part | views | sections (title, role, strategy, class) | hatch | ribs | "
           "sectioning s | total s |")
     print("|---|---|---|---|---:|---:|---:|")
     with tempfile.TemporaryDirectory() as scratch:
         out = sys.argv[2] if len(sys.argv) > 2 else scratch
-        for path in corpus_files(folder):
+        for path in step_files(folder):
             name = os.path.basename(path)
             try:
                 report = draw_file(path, out)

@@ -2,6 +2,7 @@
 the TechDraw page, on the bundled examples (issue 6's acceptance cases)."""
 from __future__ import annotations
 
+import json
 import os
 
 import FreeCAD
@@ -56,7 +57,6 @@ def test_the_mounting_plate_is_drawn_in_section_through_its_counterbored_bore(dr
     assert section["hatching"]["pitch_mm"] in (4.0, 5.0, 6.0, 8.0)
     # No hatch line crosses the bore: the section through its axis leaves it open.
     solid = part.Shape
-    right, up = np.array(front.direction), None
     spec_right = np.cross(np.array(front.up), -np.array(front.direction))
     for line in hatching:
         u, v = np.mean([line.start, line.end], axis=0)
@@ -73,7 +73,11 @@ def test_the_mounting_plate_is_drawn_in_section_through_its_counterbored_bore(dr
     assert native.BaseView is page_views["Top"]
     assert native.SectionSymbol == "A" and native.CutSurfaceDisplay == "PatHatch"
     assert native.HatchScale * 4.0 == pytest.approx(section["hatching"]["pitch_mm"])
-    assert "SECTION A-A" in result.supermodel.DecisionReport or True
+    # The SuperModel object keeps the decisions for the decision panel (JSON): the front
+    # view's section there is the one the report gives.
+    stored = {v["name"]: v for v in json.loads(result.supermodel.DecisionReport)["views"]}
+    assert stored["Front"]["sectional_view"]["label"] == "SECTION A-A"
+    assert stored["Front"]["sectional_view"] == json.loads(json.dumps(section))
     assert "Algorithm D" not in " ".join(result.report["warnings"])
 
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install what SuperModel needs, idempotently: Debian packages, then a venv (.venv) that sees
-# Debian's Python packages and FreeCAD, plus pyvista/vtk from PyPI.
+# Debian's Python packages and FreeCAD, plus pyvista/vtk and pytest-xdist (parallel tests)
+# from PyPI.
 # Quiet when everything is already there; one line per step otherwise.
 set -euo pipefail
 
@@ -10,7 +11,7 @@ VENV_PY="$VENV/bin/python"
 FREECAD_LIB=/usr/lib/freecad-python3/lib
 DEBIAN_PACKAGES=(freecad openscad xvfb xauth poppler-utils python3-venv python3-pytest
                  libegl1 libegl-mesa0 libgl1-mesa-dri librsvg2-bin)
-PIP_PACKAGES=(pyvista vtk)
+PIP_PACKAGES=(pyvista vtk pytest-xdist)
 
 # The stamp names this script's content and the repo's place (written into the .pth).
 SCRIPT_HASH="$( (cat "${BASH_SOURCE[0]}"; echo "$REPO_DIR") | sha256sum | cut -c1-16)"

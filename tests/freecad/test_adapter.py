@@ -13,11 +13,26 @@ from algorithms.model.validation import validate
 from supermodel_wb.adapter import model_from_solid
 from supermodel_wb.objects import largest_solid
 
-from .conftest import corpus_parts, example_files, plate_with_hole
+from .conftest import corpus_ids, corpus_parts, example_files, plate_with_hole
 
 SURFACE_TYPES = {"Plane": SurfaceKind.PLANE, "Cylinder": SurfaceKind.CYLINDER,
                  "Cone": SurfaceKind.CONE, "Sphere": SurfaceKind.SPHERE,
                  "Toroid": SurfaceKind.TORUS}
+
+
+def edge_names_by_face(solid) -> list[set[str]]:
+    """For each face of ``solid``, the FreeCAD names ("Edge7") of the solid's edges that
+    bound it: those ``isSame`` as one of the face's edges.
+
+    ``hashCode`` (from the edge's shape and location, as ``isSame`` compares them) only
+    narrows the candidates; comparing every face's edges with every edge took seconds on
+    the larger corpus parts."""
+    by_hash: dict[int, list] = {}
+    for index, edge in enumerate(solid.Edges):
+        by_hash.setdefault(edge.hashCode(), []).append((index, edge))
+    return [{f"Edge{index + 1}" for bound in face.Edges
+             for index, edge in by_hash.get(bound.hashCode(), ()) if edge.isSame(bound)}
+            for face in solid.Faces]
 
 
 def assert_matches_part(solid, model):
@@ -25,6 +40,7 @@ def assert_matches_part(solid, model):
     assert len(model.edges) == len(solid.Edges)
     assert len(model.vertices) == len(solid.Vertexes)
     assert math.isclose(model.volume, solid.Volume, rel_tol=1e-9)
+    face_edge_names = edge_names_by_face(solid)
     for index, face in enumerate(solid.Faces):
         ours = model.face(f"Face{index + 1}")
         assert math.isclose(ours.area, face.Area, rel_tol=1e-9, abs_tol=1e-9)
@@ -33,10 +49,7 @@ def assert_matches_part(solid, model):
         # The outward normal sits on the face and points out of the material.
         point = FreeCAD.Vector(*ours.normal_point)
         assert face.isInside(point, 1e-4, True) or face.distToShape(Part.Vertex(point))[0] < 1e-4
-        assert set(ours.edge_ids()) == {
-            f"Edge{i + 1}" for i, e in enumerate(solid.Edges)
-            if any(e.isSame(f) for f in face.Edges)
-        }
+        assert set(ours.edge_ids()) == face_edge_names[index]
     for index, edge in enumerate(solid.Edges):
         ours = model.edge(f"Edge{index + 1}")
         assert ours.degenerate == edge.Degenerated
@@ -84,7 +97,8 @@ def test_examples_match_part(path):
         FreeCAD.closeDocument(doc.Name)
 
 
-@pytest.mark.parametrize("path", corpus_parts(), ids=lambda p: os.path.basename(str(p)))
+@pytest.mark.usefixtures("corpus")  # without the corpus: a failure saying how to get it
+@pytest.mark.parametrize("path", corpus_parts(), ids=corpus_ids)
 def test_corpus_parts_match_part_and_validate(path):
     shape = Part.Shape()
     shape.read(path)

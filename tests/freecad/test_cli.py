@@ -131,25 +131,30 @@ def bad_inputs(tmp_path):
     return [str(tmp_path / "missing.step"), str(text), str(broken), str(bad_scad), str(wire)]
 
 
+def assert_refused(path, out) -> str:
+    """Run ``draw`` on bad input ``path``: exit 2, one ``error:`` line naming the file, no
+    output in ``out``. Returns the error output."""
+    run = run_cli("draw", path, "--out", str(out))
+    assert run.returncode == 2, (path, run.stdout, run.stderr)
+    lines = [line for line in run.stderr.splitlines() if line.startswith("error:")]
+    assert len(lines) == 1, (path, run.stderr)
+    assert os.path.basename(path) in lines[0]
+    assert not out.exists() or not os.listdir(out), path
+    return run.stderr
+
+
 def test_bad_input_exits_2_with_one_error_line_and_no_output(tmp_path):
-    out = tmp_path / "out"
-    for path in bad_inputs(tmp_path) + corpus_assemblies():
-        run = run_cli("draw", path, "--out", str(out))
-        assert run.returncode == 2, (path, run.stdout, run.stderr)
-        lines = [line for line in run.stderr.splitlines() if line.startswith("error:")]
-        assert len(lines) == 1, (path, run.stderr)
-        assert os.path.basename(path) in lines[0]
-        assert not out.exists() or not os.listdir(out), path
+    for path in bad_inputs(tmp_path):
+        assert_refused(path, tmp_path / "out")
 
 
-def test_assemblies_get_a_message_that_says_what_to_do():
-    if not corpus_assemblies():
-        pytest.skip("the shared corpus is not on this machine (set SUPERMODEL_CORPUS)")
-    assert len(corpus_assemblies()) == 2
-    for path in corpus_assemblies():
-        run = run_cli("draw", path, "--out", "/tmp/never-written")
-        assert run.returncode == 2
-        assert "assembly" in run.stderr and "export the part" in run.stderr
+@pytest.mark.usefixtures("corpus")  # without the corpus: a failure saying how to get it
+def test_assemblies_are_refused_with_a_message_that_says_what_to_do(tmp_path):
+    assemblies = corpus_assemblies()
+    assert len(assemblies) == 2, assemblies
+    for path in assemblies:
+        stderr = assert_refused(path, tmp_path / "out")
+        assert "assembly" in stderr and "export the part" in stderr
 
 
 def test_bad_option_exits_2(step_file, tmp_path):

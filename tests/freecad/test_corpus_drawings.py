@@ -1,4 +1,8 @@
-"""Every single-solid corpus part is drawn end to end, with every output."""
+"""Every single-solid corpus part is drawn end to end, with every output.
+
+Marked ``slow``: these drawings are most of the FreeCAD suite's time (the largest parts
+take over a minute each); ``./supermodel test -m "not slow"`` leaves them out.
+"""
 from __future__ import annotations
 
 import os
@@ -7,11 +11,14 @@ import pytest
 
 from supermodel_wb.cli import draw_file
 
-from .conftest import corpus_parts
+from .conftest import corpus_ids, corpus_parts
 from .test_cli import assert_all_outputs, assert_report_schema
 
+#: ``corpus``: without the corpus, the test fails saying how to get it.
+pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("corpus")]
 
-@pytest.mark.parametrize("path", corpus_parts(), ids=lambda p: os.path.basename(str(p)))
+
+@pytest.mark.parametrize("path", corpus_parts(), ids=corpus_ids)
 def test_corpus_part_is_drawn(path, tmp_path):
     report = draw_file(path, str(tmp_path))
     names = [n for n in os.listdir(tmp_path) if n.endswith(".report.json")]

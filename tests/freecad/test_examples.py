@@ -36,6 +36,10 @@ BY_NAME = {os.path.splitext(ex["file"])[0]: ex for ex in MANIFEST["examples"]}
 AXES = {"X": Vector(1, 0, 0), "Y": Vector(0, 1, 0), "Z": Vector(0, 0, 1)}
 TOL = 1e-6
 
+#: Many tests here share the module fixture ``solids``: with parallel workers (pytest-xdist,
+#: --dist loadgroup) they all go to one worker, so the examples are opened once.
+pytestmark = pytest.mark.xdist_group("examples_solids")
+
 
 # --------------------------------------------------------------------------- helpers
 def open_example(file_name, folder=EXAMPLES_DIR):

@@ -243,22 +243,19 @@ def test_a_cut_that_parts_the_material_behind_the_plane_keeps_every_piece():
     assert min(xs) < 30 and max(xs) > 70           # on both prongs, either side of the slot
 
 
-def test_a_part_the_exact_boolean_leaves_whole_is_cut_fuzzily():
+@pytest.mark.slow  # the fuzzy boolean on a large housing: about 20 s
+def test_a_part_the_exact_boolean_leaves_whole_is_cut_fuzzily(corpus):
     """nist_ctc_02 (a STEP housing): OCCT's exact boolean with the removal prism on its
     bearing bores' plane keeps the whole part; the fuzzy one cuts it."""
     import os
+
+    import FreeCAD
 
     from supermodel_wb.loaders import load_part
     from supermodel_wb.objects import largest_solid
     from supermodel_wb.sections import section_view
 
-    from .conftest import CORPUS
-
-    path = os.path.join(CORPUS, "nist", "nist_ctc_02_asme1_ap242-e2.stp")
-    if not os.path.isfile(path):
-        pytest.skip("the shared corpus is not here")
-    import FreeCAD
-
+    path = os.path.join(corpus, "nist", "nist_ctc_02_asme1_ap242-e2.stp")
     loaded = load_part(path)
     try:
         solid = largest_solid(loaded.obj.Shape)[0].copy()

@@ -57,6 +57,11 @@ def _has_complex_section() -> bool:
 
 HAS_COMPLEX_SECTION = _has_complex_section()
 
+#: The tests here share the module fixtures ``section_page`` and ``offset_page``: with
+#: parallel workers (pytest-xdist, --dist loadgroup) they all go to one worker, so each
+#: page is built once.
+pytestmark = pytest.mark.xdist_group("techdraw_section_pages")
+
 
 def counterbored_plate() -> Part.Shape:
     box = Part.makeBox(100, 60, 20)

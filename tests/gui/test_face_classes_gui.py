@@ -7,10 +7,16 @@ can look at them.
 """
 from __future__ import annotations
 
+import pytest
+
 from .gui_runner import gui_run_fixture, screenshot_of, step_of
 
 gui_run = gui_run_fixture("face_class_macro.py", "SUPERMODEL_FACE_CLASSES_SCREENSHOT",
                           "face_classes.png", "face_classes.json")
+
+#: Every test here reads the one FreeCAD run of ``gui_run``: with parallel workers
+#: (pytest-xdist, --dist loadgroup) they all go to one worker, so FreeCAD runs once.
+pytestmark = pytest.mark.xdist_group("gui_face_classes")
 
 
 def test_command_is_in_the_toolbar_and_menu_and_active_on_a_solid(gui_run):

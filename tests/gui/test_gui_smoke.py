@@ -8,10 +8,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from .gui_runner import gui_run_fixture, screenshot_of, step_of
 
 gui_run = gui_run_fixture("gui_smoke_macro.py", "SUPERMODEL_GUI_SCREENSHOT",
                           "screenshot.png", "result.json")
+
+#: Every test here reads the one FreeCAD run of ``gui_run``: with parallel workers
+#: (pytest-xdist, --dist loadgroup) they all go to one worker, so FreeCAD runs once.
+pytestmark = pytest.mark.xdist_group("gui_smoke")
 
 
 def test_workbench_activates_with_toolbar(gui_run):

@@ -32,6 +32,10 @@ from .gui_runner import REPO, gui_run_fixture, screenshot_of, step_of
 gui_run = gui_run_fixture("section_page_macro.py", "SUPERMODEL_SECTION_PAGE_SCREENSHOT",
                           "section_window.png", "section_page.json")
 
+#: Every test here reads the one FreeCAD run of ``gui_run``: with parallel workers
+#: (pytest-xdist, --dist loadgroup) they all go to one worker, so FreeCAD runs once.
+pytestmark = pytest.mark.xdist_group("gui_section_page")
+
 #: Per example: the view carrying the cutting plane, the PNG of the page, the fewest edges
 #: TechDraw's projection finds in the section, and how its cut surfaces are hatched:
 #: TechDraw's PAT hatch, or ours as cosmetic lines (TechDraw's hidden).

@@ -85,7 +85,8 @@ def example_files() -> list[str]:
 
 def pytest_collection_modifyitems(items):
     """The slow tests first (stable order otherwise): with parallel workers, the longest
-    tests then start early and the short ones fill in at the end."""
+    tests then start early and the short ones fill in at the end. (A module with a module
+    fixture should not mix slow and quick tests: split apart, it would build it twice.)"""
     items.sort(key=lambda item: item.get_closest_marker("slow") is None)
 
 

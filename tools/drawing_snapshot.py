@@ -24,6 +24,8 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
+from tests.corpus import corpus_folder_or_exit, step_files
+
 REPO_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEPT_SUFFIXES = (".svg", ".report.json", ".report.md")
 #: Report keys that change from run to run without the drawing changing: the input's
@@ -34,19 +36,10 @@ SECONDS = re.compile(r"\d+(\.\d+)? s\b")
 CHECKOUT_PATH = re.compile(r"\S*/(resources/examples/)")
 
 
-def corpus_folder() -> str:
-    folder = os.environ.get("SUPERMODEL_CORPUS") or os.path.join(REPO_DIR, "..", "shared",
-                                                                  "corpus")
-    if not os.path.isdir(folder):
-        sys.exit(f"error: no corpus at {folder}; set SUPERMODEL_CORPUS to its folder")
-    return os.path.normpath(folder)
-
-
 def inputs() -> dict[str, str]:
     """Every input by its id: its path below the corpus or the repo, "/" written "__"."""
-    corpus = corpus_folder()
-    parts = {f for p in ("*.step", "*.stp", "*.STEP", "*.STP")
-             for f in glob.glob(os.path.join(corpus, "**", p), recursive=True)}
+    corpus = corpus_folder_or_exit()
+    parts = step_files(corpus)
     examples = glob.glob(os.path.join(REPO_DIR, "resources", "examples", "*.FCStd"))
     examples += glob.glob(os.path.join(REPO_DIR, "resources", "examples", "*.scad"))
     found = {os.path.relpath(f, corpus): f for f in parts}

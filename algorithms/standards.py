@@ -1,5 +1,6 @@
 """The standards a drawing follows, each value written once: ISO 5455 scales, ISO 216 /
-ISO 5457 sheets, ISO 128-20 lines, ISO 261 metric threads, ISO 286 limits and fits.
+ISO 5457 sheets, ISO 128-20 lines, ISO 261 metric threads, ISO 286 limits and fits, ISO
+2768-1 general tolerances.
 
 The thesis lets the user reset the default scale (3.2); a draughtsman chooses it from the
 ISO 5455 series, largest first, so that the views fit the sheet:
@@ -7,7 +8,8 @@ ISO 5455 series, largest first, so that the views fit the sheet:
 and :func:`format_scale` writes it as the title block shows it. Lines are drawn in the
 ISO 128-20 widths and types (8.3.2's thick and thin lines), threads by their ISO 261
 designation (8.3.4), and hard interfaces get an ISO 286 fit (11.5's tolerance look-up):
-:func:`standard_tolerance` and :func:`fit_limits`.
+:func:`standard_tolerance` and :func:`fit_limits`; every other size takes the ISO 2768-1
+general tolerance of the class the title block states (:func:`general_tolerance`).
 
 Nothing here imports the rest of the package.
 """
@@ -23,6 +25,7 @@ __all__ = [
     "COARSE_PITCH", "THREAD_DEPTH_FACTOR", "TAPPING_DRILLS", "CLEARANCE_HOLES",
     "ThreadSpec", "parse_thread",
     "IT_GRADES", "FIT_LETTERS", "standard_tolerance", "fit_limits",
+    "GENERAL_TOLERANCE_CLASSES", "general_tolerance", "general_tolerance_note",
 ]
 
 #: ISO 5455 recommended scales, enlargement to reduction, as the factor sheet mm / model mm.
@@ -350,3 +353,91 @@ def _hole_limits_um(letter: str, grade: str, size: float,
         previous = IT_GRADES[IT_GRADES.index("IT" + grade) - 1]
         upper += tolerance - _tolerance_um(previous, size)
     return upper - tolerance, upper
+
+
+# ---------------------------------------------------------------------------------------
+# ISO 2768-1 general tolerances
+
+#: ISO 2768-1's tolerance classes: fine, medium, coarse, very coarse.
+GENERAL_TOLERANCE_CLASSES: tuple[str, ...] = ("f", "m", "c", "v")
+#: The permissible deviations (±) of each table by class, one per range of
+#: :data:`_GENERAL_RANGES`; None where the standard leaves the cell empty.
+_GENERAL_DEVIATIONS: dict[str, dict[str, tuple[float | None, ...]]] = {
+    # Table 1, linear dimensions except broken edges, mm.
+    "linear": {
+        "f": (0.05, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, None),
+        "m": (0.1, 0.1, 0.2, 0.3, 0.5, 0.8, 1.2, 2.0),
+        "c": (0.2, 0.3, 0.5, 0.8, 1.2, 2.0, 3.0, 4.0),
+        "v": (None, 0.5, 1.0, 1.5, 2.5, 4.0, 6.0, 8.0),
+    },
+    # Table 2, broken edges: external radii and chamfer heights, mm.
+    "radius": {
+        "f": (0.2, 0.5, 1.0), "m": (0.2, 0.5, 1.0),
+        "c": (0.4, 1.0, 2.0), "v": (0.4, 1.0, 2.0),
+    },
+    # Table 3, angular dimensions, degrees (the standard prints 1°, 0°30', 0°20', ...).
+    "angle": {
+        "f": (1.0, 0.5, 1 / 3, 1 / 6, 1 / 12), "m": (1.0, 0.5, 1 / 3, 1 / 6, 1 / 12),
+        "c": (1.5, 1.0, 0.5, 0.25, 1 / 6), "v": (3.0, 2.0, 1.0, 0.5, 1 / 3),
+    },
+}
+#: Each table's ranges as upper bounds (mm), each above the previous bound up to and
+#: including its own; the linear and radius tables start at 0.5 mm (smaller sizes get
+#: their deviations beside the size, ISO 2768-1 Tables 1 and 2, note), the angular one,
+#: ranged by the length of the angle's shorter leg, at 0.
+_GENERAL_RANGES: dict[str, tuple[float, ...]] = {
+    "linear": (3.0, 6.0, 30.0, 120.0, 400.0, 1000.0, 2000.0, 4000.0),
+    "radius": (3.0, 6.0, math.inf),
+    "angle": (10.0, 50.0, 120.0, 400.0, math.inf),
+}
+_GENERAL_SMALLEST = {"linear": 0.5, "radius": 0.5, "angle": 0.0}  # an angle's leg: > 0
+
+
+def _check_general_class(tolerance_class: str) -> None:
+    if tolerance_class not in GENERAL_TOLERANCE_CLASSES:
+        raise ValueError(f"{tolerance_class!r} is no ISO 2768-1 class: use one of "
+                         f"{', '.join(GENERAL_TOLERANCE_CLASSES)}")
+
+
+def general_tolerance(value_mm: float, tolerance_class: str = "m", kind: str = "linear",
+                      leg_mm: float | None = None) -> float:
+    """The ISO 2768-1 general tolerance ± of a dimension without an individual tolerance:
+    mm for a ``"linear"`` size (Table 1) or a ``"radius"`` / chamfer height (Table 2),
+    degrees for an ``"angle"`` (Table 3), which ranges by ``leg_mm``, the length of the
+    angle's shorter leg (``value_mm`` is then the angle itself and does not matter).
+
+    Raises ValueError for a cell the standard leaves empty (class f over 2000 mm, class v
+    up to 3 mm), below 0.5 mm, over 4000 mm and for an unknown class or kind.
+
+    >>> general_tolerance(50.0, "m"), general_tolerance(30.0, "m", "angle", leg_mm=8.0)
+    (0.3, 1.0)
+    """
+    _check_general_class(tolerance_class)
+    if kind not in _GENERAL_RANGES:
+        raise ValueError(f"ISO 2768-1 has no table for {kind!r}: use one of "
+                         f"{', '.join(_GENERAL_RANGES)}")
+    if kind == "angle":
+        if leg_mm is None:
+            raise ValueError("an angle's general tolerance depends on its shorter leg: "
+                             "give leg_mm")
+        size = leg_mm
+    else:
+        size = value_mm
+    if not (size >= _GENERAL_SMALLEST[kind] and size > 0.0):
+        raise ValueError(f"ISO 2768-1 gives no general tolerance for {size:g} mm ({kind}): "
+                         f"state the deviations beside the size")
+    for bound, deviation in zip(_GENERAL_RANGES[kind],
+                                _GENERAL_DEVIATIONS[kind][tolerance_class]):
+        if size <= bound:
+            if deviation is None:
+                raise ValueError(f"ISO 2768-1 leaves class {tolerance_class} empty for "
+                                 f"{size:g} mm ({kind}): state the deviations beside the size")
+            return deviation
+    raise ValueError(f"ISO 2768-1 gives {kind} tolerances up to "
+                     f"{_GENERAL_RANGES[kind][-1]:g} mm, not for {size:g} mm")
+
+
+def general_tolerance_note(tolerance_class: str = "m") -> str:
+    """The title block's general tolerance note, ISO 2768-1 clause 5: ``"ISO 2768-m"``."""
+    _check_general_class(tolerance_class)
+    return f"ISO 2768-{tolerance_class}"

@@ -1,5 +1,6 @@
 """The standards' tables, against values printed in the standards (ISO 286-1/-2, ISO 261,
-ISO 2306, ISO 273, ISO 128-20) and, where the standard derives them, its formulas."""
+ISO 2306, ISO 273, ISO 128-20, ISO 2768-1) and, where the standard derives them, its
+formulas."""
 from __future__ import annotations
 
 import math
@@ -13,6 +14,8 @@ from algorithms.standards import (
     LINE_TYPE_ELEMENTS,
     TAPPING_DRILLS,
     fit_limits,
+    general_tolerance,
+    general_tolerance_note,
     parse_thread,
     standard_tolerance,
 )
@@ -130,3 +133,82 @@ def test_drills_and_clearance_holes_suit_their_threads():
 def test_iso_128_line_types():
     assert LINE_TYPE_ELEMENTS["02"] == (12.0, 3.0)
     assert LINE_TYPE_ELEMENTS["04"] == (24.0, 3.0, 0.5, 3.0)
+
+
+# --- ISO 2768-1 general tolerances -----------------------------------------------------
+
+#: ISO 2768-1 Table 1 as printed, class -> ± mm for 0.5-3, 3-6, 6-30, 30-120, 120-400,
+#: 400-1000, 1000-2000, 2000-4000 mm (None: the standard's dash).
+LINEAR_TABLE = {
+    "f": (0.05, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, None),
+    "m": (0.1, 0.1, 0.2, 0.3, 0.5, 0.8, 1.2, 2),
+    "c": (0.2, 0.3, 0.5, 0.8, 1.2, 2, 3, 4),
+    "v": (None, 0.5, 1, 1.5, 2.5, 4, 6, 8),
+}
+#: A size inside each range, and each range's upper bound (which belongs to it).
+INSIDE = (1, 4, 10, 50, 200, 500, 1500, 3000)
+UPPER = (3, 6, 30, 120, 400, 1000, 2000, 4000)
+
+
+@pytest.mark.parametrize("tolerance_class", LINEAR_TABLE)
+def test_iso_2768_linear_table_as_printed(tolerance_class):
+    for inside, upper, printed in zip(INSIDE, UPPER, LINEAR_TABLE[tolerance_class]):
+        for size in (inside, upper):
+            if printed is None:
+                with pytest.raises(ValueError, match="empty"):
+                    general_tolerance(size, tolerance_class)
+            else:
+                assert general_tolerance(size, tolerance_class) == pytest.approx(printed)
+
+
+def test_iso_2768_linear_examples_and_range_ends():
+    assert general_tolerance(50.0, "m") == 0.3
+    assert general_tolerance(20.0, "m") == 0.2
+    assert general_tolerance(0.5, "m") == 0.1  # the first range starts at 0.5 mm, included
+    assert general_tolerance(30.0, "m") == 0.2 and general_tolerance(30.01, "m") == 0.3
+    assert general_tolerance(4000.0, "v") == 8
+
+
+@pytest.mark.parametrize("tolerance_class, printed", [
+    # ISO 2768-1 Table 2, external radii and chamfer heights: 0.5-3, 3-6, over 6 mm.
+    ("f", (0.2, 0.5, 1)), ("m", (0.2, 0.5, 1)), ("c", (0.4, 1, 2)), ("v", (0.4, 1, 2)),
+])
+def test_iso_2768_radius_and_chamfer_table_as_printed(tolerance_class, printed):
+    for size, value in zip((3, 6, 100), printed):
+        assert general_tolerance(size, tolerance_class, kind="radius") == pytest.approx(value)
+    assert general_tolerance(4.0, "m", kind="radius") == 0.5
+
+
+@pytest.mark.parametrize("tolerance_class, printed", [
+    # ISO 2768-1 Table 3 by the shorter leg: up to 10, 10-50, 50-120, 120-400, over 400 mm,
+    # printed in degrees and minutes.
+    ("f", ("1°", "0°30'", "0°20'", "0°10'", "0°5'")),
+    ("m", ("1°", "0°30'", "0°20'", "0°10'", "0°5'")),
+    ("c", ("1°30'", "1°", "0°30'", "0°15'", "0°10'")),
+    ("v", ("3°", "2°", "1°", "0°30'", "0°20'")),
+])
+def test_iso_2768_angular_table_as_printed(tolerance_class, printed):
+    for leg, text in zip((10, 50, 120, 400, 1000), printed):
+        degrees, _, minutes = text.partition("°")
+        expected = int(degrees) + int(minutes.rstrip("'") or 0) / 60
+        assert general_tolerance(30.0, tolerance_class, "angle", leg_mm=leg) == pytest.approx(
+            expected)
+    assert general_tolerance(90.0, "m", kind="angle", leg_mm=5.0) == 1.0
+
+
+@pytest.mark.parametrize("value, tolerance_class, kind, leg, match", [
+    (0.4, "m", "linear", None, "beside"), (4001.0, "m", "linear", None, "4000"),
+    (2500.0, "f", "linear", None, "empty"), (2.0, "v", "linear", None, "empty"),
+    (0.3, "m", "radius", None, "beside"), (10.0, "x", "linear", None, "class"),
+    (10.0, "m", "square", None, "table"), (30.0, "m", "angle", None, "leg"),
+    (30.0, "m", "angle", 0.0, "beside"),
+])
+def test_iso_2768_cells_the_standard_leaves_empty(value, tolerance_class, kind, leg, match):
+    with pytest.raises(ValueError, match=match):
+        general_tolerance(value, tolerance_class, kind, leg_mm=leg)
+
+
+def test_iso_2768_title_block_note():
+    assert general_tolerance_note("m") == "ISO 2768-m"
+    with pytest.raises(ValueError):
+        general_tolerance_note("K")

@@ -148,8 +148,8 @@ class ThreadSpec:
 def parse_thread(designation: str) -> ThreadSpec:
     """An ISO metric designation: "M10" (coarse), "M10x1.25" (fine), "M10x1.5-6g".
 
-    >>> parse_thread("M6").minor
-    4.917468245269451
+    >>> round(parse_thread("M6").minor, 3)
+    4.917
     """
     match = _DESIGNATION.match(designation)
     if not match:

@@ -1,0 +1,171 @@
+"""Hole features on real solids (issue 13 item 2): kinds, ends, threads and patterns."""
+from __future__ import annotations
+
+import math
+import os
+
+import FreeCAD
+import Part
+import pytest
+
+from algorithms.features.holes import hole_features, thread_for_diameter
+from supermodel_wb.adapter import model_from_solid
+
+from .conftest import REPO
+
+V = FreeCAD.Vector
+DEPTH = 20.0
+
+
+def _plate(*tools, size=(100.0, 80.0, DEPTH)) -> "Part.Shape":
+    shape = Part.makeBox(*size)
+    for tool in tools:
+        shape = shape.cut(tool)
+    return shape.Solids[0]
+
+
+def _drill(x, y, radius, depth=DEPTH + 2.0):
+    """A tool for a hole drilled down from the top face z = DEPTH to ``depth``."""
+    return Part.makeCylinder(radius, depth, V(x, y, DEPTH - depth))
+
+
+def _features(solid):
+    return hole_features(model_from_solid(solid))
+
+
+def _only_hole(solid):
+    found = _features(solid)
+    assert len(found.holes) == 1, found
+    return found.holes[0]
+
+
+def test_a_plain_through_hole_is_entered_from_the_top():
+    hole = _only_hole(_plate(_drill(30, 30, 5.0)))
+    assert (hole.kind, hole.code, hole.depth, hole.bottom) == ("through", "hole.through", None, None)
+    assert hole.diameter == pytest.approx(10.0) and hole.length == pytest.approx(DEPTH)
+    assert hole.axis == pytest.approx((0, 0, -1)) and hole.entry_point == pytest.approx((30, 30, DEPTH))
+    assert hole.entry_faces and hole.thread is None
+
+
+def test_a_blind_flat_bottomed_hole_has_its_depth_from_the_entry_face():
+    hole = _only_hole(_plate(_drill(30, 30, 4.0, depth=12.0)))
+    assert (hole.kind, hole.bottom, hole.code) == ("blind", "flat", "hole.blind.flat")
+    assert hole.depth == pytest.approx(12.0) and hole.length == pytest.approx(12.0)
+    assert hole.axis == pytest.approx((0, 0, -1))
+    assert len(hole.faces) == 2                                # the cylinder and its disc
+
+
+def test_a_blind_drilled_hole_has_a_118_degree_point():
+    radius, depth = 3.0, 12.0
+    point = radius / math.tan(math.radians(59.0))
+    tool = _drill(30, 30, radius, depth).fuse(
+        Part.makeCone(0.0, radius, point, V(30, 30, DEPTH - depth - point)))
+    hole = _only_hole(_plate(tool))
+    assert (hole.kind, hole.bottom) == ("blind", "drill_point")
+    assert hole.point_angle_deg == pytest.approx(118.0)
+    assert hole.depth == pytest.approx(depth) and hole.length == pytest.approx(depth + point)
+
+
+def test_a_counterbored_hole_has_its_counterbore_at_the_entry():
+    tool = _drill(40, 40, 4.5).fuse(Part.makeCylinder(7.5, 9.0 + 1.0, V(40, 40, DEPTH - 9.0)))
+    hole = _only_hole(_plate(tool))
+    assert hole.code == "hole.through.counterbore" and hole.diameter == pytest.approx(9.0)
+    assert (hole.entry.diameter, hole.entry.depth) == pytest.approx((15.0, 9.0))
+    assert hole.axis == pytest.approx((0, 0, -1)) and hole.entry_point == pytest.approx((40, 40, DEPTH))
+    assert len(hole.entry.faces) == 2 and hole.thread is None   # counterbore and its step
+
+
+def test_a_counterbore_from_below_makes_the_bottom_the_entry():
+    tool = _drill(40, 40, 4.5).fuse(Part.makeCylinder(7.5, 9.0 + 1.0, V(40, 40, -1.0)))
+    hole = _only_hole(_plate(tool))
+    assert hole.code == "hole.through.counterbore"
+    assert hole.axis == pytest.approx((0, 0, 1)) and hole.entry_point == pytest.approx((40, 40, 0))
+
+
+def test_a_countersunk_hole_has_its_diameter_at_the_surface_and_its_angle():
+    sink = 6.2                                   # radius at the surface, a 90 degree cone
+    tool = _drill(40, 40, 3.3).fuse(
+        Part.makeCone(3.3, sink + 1.0, sink + 1.0 - 3.3, V(40, 40, DEPTH - (sink - 3.3))))
+    hole = _only_hole(_plate(tool))
+    assert hole.code == "hole.through.countersink" and hole.diameter == pytest.approx(6.6)
+    assert hole.entry.diameter == pytest.approx(12.4) and hole.entry.angle_deg == pytest.approx(90.0)
+    assert hole.entry.depth == pytest.approx(sink - 3.3) and hole.thread is None
+
+
+def test_both_ends_countersunk_enter_by_the_larger():
+    top = Part.makeCone(3.0, 8.0, 5.0, V(40, 40, DEPTH - 4.0))
+    bottom = Part.makeCone(6.0, 3.0, 3.0, V(40, 40, -1.0))
+    hole = _only_hole(_plate(_drill(40, 40, 3.0).fuse(top).fuse(bottom)))
+    assert hole.code == "hole.through.countersink.exit_countersink"
+    assert hole.entry.diameter == pytest.approx(14.0) and hole.exit.diameter == pytest.approx(10.0)
+    assert hole.axis == pytest.approx((0, 0, -1))
+
+
+def test_an_m8_tapping_hole_is_a_candidate_thread():
+    hole = _only_hole(_plate(_drill(30, 30, 3.4, depth=15.0)))
+    assert hole.code == "hole.blind.flat.thread"
+    assert (hole.thread.designation, hole.thread.pitch, hole.thread.source) == (
+        "M8", 1.25, "tapping_drill")
+
+
+def test_a_clearance_size_claims_no_thread_even_when_it_is_a_tapping_size():
+    assert thread_for_diameter(17.5) is None                     # M20 drill, M16 clearance
+    assert thread_for_diameter(6.6) is None and thread_for_diameter(5.0).designation == "M6"
+    assert thread_for_diameter(6.647).source == "minor_diameter"
+
+
+def test_a_2_by_3_grid():
+    tools = [_drill(20 + 25 * i, 20 + 30 * j, 3.0) for i in range(3) for j in range(2)]
+    found = _features(_plate(*tools))
+    (pattern,) = found.patterns
+    assert (pattern.kind, pattern.count) == ("grid", 6)
+    grid = pattern.layout
+    assert (grid.rows, grid.columns) == (2, 3)
+    assert (grid.column_pitch, grid.row_pitch) == pytest.approx((25.0, 30.0))
+    assert grid.column_direction == pytest.approx((1, 0, 0))
+
+
+def test_six_holes_on_a_pcd_60_circle_round_a_bore():
+    tools = [_drill(50 + 30 * math.cos(math.radians(15 + 60 * k)),
+                    40 + 30 * math.sin(math.radians(15 + 60 * k)), 3.0) for k in range(6)]
+    found = _features(_plate(_drill(50, 40, 12.0), *tools))
+    (pattern,) = found.patterns
+    assert (pattern.kind, pattern.count) == ("pitch_circle", 6)
+    circle = pattern.layout
+    assert circle.diameter == pytest.approx(60.0) and circle.equally_spaced
+    assert circle.start_angle_deg == pytest.approx(15.0) and circle.centre[:2] == pytest.approx((50, 40))
+    assert len(found.holes) == 7
+
+
+def test_unequally_spaced_holes_on_a_circle_are_a_pitch_circle_not_equally_spaced():
+    tools = [_drill(50 + 30 * math.cos(math.radians(a)), 40 + 30 * math.sin(math.radians(a)), 3.0)
+             for a in (0, 100, 200)]
+    (pattern,) = _features(_plate(*tools)).patterns
+    assert pattern.kind == "pitch_circle" and not pattern.layout.equally_spaced
+
+
+def test_a_pair_mirrored_about_the_mid_plane():
+    (pattern,) = _features(_plate(_drill(20, 50, 3.0), _drill(80, 50, 3.0))).patterns
+    assert pattern.kind == "mirrored_pair"
+    assert pattern.layout.normal == pytest.approx((1, 0, 0)) and pattern.layout.point[0] == pytest.approx(50)
+
+
+def test_a_pair_off_the_mid_plane_is_only_the_same():
+    (pattern,) = _features(_plate(_drill(20, 50, 3.0), _drill(70, 50, 3.0))).patterns
+    assert (pattern.kind, pattern.layout, pattern.count) == ("same", None, 2)
+
+
+def test_the_mounting_plate_example(doc):
+    path = os.path.join(REPO, "resources", "examples", "mounting_plate.FCStd")
+    document = FreeCAD.openDocument(path)
+    try:
+        solid = next(o.Shape for o in document.Objects
+                     if hasattr(o, "Shape") and o.Shape.Solids and not o.InList).Solids[0]
+        found = _features(solid)
+    finally:
+        FreeCAD.closeDocument(document.Name)
+    codes = sorted(h.code for h in found.holes)
+    print(codes, [(p.kind, p.count, p.layout) for p in found.patterns])
+    assert codes.count("hole.through") == 4 and codes.count("hole.through.counterbore") == 1
+    (pattern,) = found.patterns
+    assert (pattern.kind, pattern.layout.rows, pattern.layout.columns) == ("grid", 2, 2)

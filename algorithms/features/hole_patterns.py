@@ -22,8 +22,15 @@ from ..geometry import canonical_direction, distance_to_line, parallel, unit
 from ..model.brep import BRepModel
 from .parallel_surfaces import whole_surfaces
 
-__all__ = ["POSITION_SLACK", "SPACING_SLACK_DEG", "Grid", "PitchCircle", "MirrorPlane",
-           "HolePattern", "hole_patterns"]
+__all__ = [
+    "POSITION_SLACK",
+    "SPACING_SLACK_DEG",
+    "Grid",
+    "HolePattern",
+    "MirrorPlane",
+    "PitchCircle",
+    "hole_patterns",
+]
 
 #: Two hole positions, pitches or radii within this many mm are one: below the 0.01 mm
 #: the finest drawing states, above any rounding of a modelled position.
@@ -170,7 +177,8 @@ def _pitch_circle(points: np.ndarray, axis: np.ndarray,
     offsets = xy - (cx, cy)
     if radius <= POSITION_SLACK or np.ptp(np.hypot(*offsets.T)) > POSITION_SLACK:
         return None
-    angles = np.sort(np.degrees(np.arctan2(offsets[:, 1], offsets[:, 0])) % 360.0)
+    # Rounded first, so that a hole a rounding error below the reference starts at 0, not 360.
+    angles = np.sort(np.round(np.degrees(np.arctan2(offsets[:, 1], offsets[:, 0])), 9) % 360.0)
     gaps = np.diff(np.append(angles, angles[0] + 360.0))
     centre = cx * reference + cy * across
     return PitchCircle(tuple(map(float, centre)), 2.0 * radius,

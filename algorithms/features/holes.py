@@ -39,8 +39,16 @@ from ..standards import CLEARANCE_HOLES, COARSE_PITCH, TAPPING_DRILLS, THREAD_DE
 from .bores import SQUARE_END_ANGLE, Bore, bores
 from .hole_patterns import HolePattern, hole_patterns
 
-__all__ = ["DIAMETER_SLACK", "EndTreatment", "ThreadInference", "Hole", "HoleFeatures",
-           "hole_features", "holes", "thread_for_diameter"]
+__all__ = [
+    "DIAMETER_SLACK",
+    "EndTreatment",
+    "Hole",
+    "HoleFeatures",
+    "ThreadInference",
+    "hole_features",
+    "holes",
+    "thread_for_diameter",
+]
 
 #: Two lengths along a hole's axis or two diameters within this many mm are one: the
 #: finest a drawing states a size to is 0.01 mm, and a modelled drill size is exact, so
@@ -178,11 +186,14 @@ def thread_for_diameter(diameter: float) -> ThreadInference | None:
     """The ISO 261 coarse thread a hole of ``diameter`` is drilled for, or None.
 
     A tapping size that is also an ISO 273 clearance size claims no thread: Ø17.5 is
-    M20's tapping drill and M16's clearance hole. The drawings in the corpus note their
-    clearance holes as plain diameters and their threads by a modelled or written
-    thread, and a thread claimed for a bolt's clearance hole would make a wrong part
-    where a plain Ø17.5 is only a missing note, so the clearance reading wins."""
-    if any(abs(diameter - c) <= DIAMETER_SLACK for c in CLEARANCE_HOLES.values()):
+    M20's tapping drill and M16's clearance hole. Nor does a whole millimetre (Ø5 for
+    M6, Ø14 for M16): it is as likely the round size a designer types for a plain hole,
+    and the corpus's belt tensioner base notes its two Ø14 holes as plain "14.00" and
+    its Ø10.2 as "M12". A thread claimed for a plain hole makes a wrong part where a
+    plain diameter for a tapped one is only a missing note, so the doubtful reading is
+    the plain one; a tapping size of its own (6.8, 10.2) is the evidence of a thread."""
+    if any(abs(diameter - c) <= DIAMETER_SLACK for c in CLEARANCE_HOLES.values()) or abs(
+            diameter - round(diameter)) <= DIAMETER_SLACK:
         return None
     for nominal, drill in TAPPING_DRILLS.items():
         if abs(diameter - drill) <= DIAMETER_SLACK:

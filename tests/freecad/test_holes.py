@@ -8,7 +8,7 @@ import FreeCAD
 import Part
 import pytest
 
-from algorithms.features.holes import hole_features, thread_for_diameter
+from algorithms.features.holes import hole_features
 from supermodel_wb.adapter import model_from_solid
 
 from .conftest import REPO
@@ -17,7 +17,7 @@ V = FreeCAD.Vector
 DEPTH = 20.0
 
 
-def _plate(*tools, size=(100.0, 80.0, DEPTH)) -> "Part.Shape":
+def _plate(*tools, size=(100.0, 80.0, DEPTH)) -> Part.Shape:
     shape = Part.makeBox(*size)
     for tool in tools:
         shape = shape.cut(tool)
@@ -108,10 +108,9 @@ def test_an_m8_tapping_hole_is_a_candidate_thread():
         "M8", 1.25, "tapping_drill")
 
 
-def test_a_clearance_size_claims_no_thread_even_when_it_is_a_tapping_size():
-    assert thread_for_diameter(17.5) is None                     # M20 drill, M16 clearance
-    assert thread_for_diameter(6.6) is None and thread_for_diameter(5.0).designation == "M6"
-    assert thread_for_diameter(6.647).source == "minor_diameter"
+def test_a_clearance_hole_claims_no_thread():
+    hole = _only_hole(_plate(_drill(30, 30, 3.3)))
+    assert (hole.code, hole.thread) == ("hole.through", None)
 
 
 def test_a_2_by_3_grid():
@@ -135,6 +134,14 @@ def test_six_holes_on_a_pcd_60_circle_round_a_bore():
     assert circle.diameter == pytest.approx(60.0) and circle.equally_spaced
     assert circle.start_angle_deg == pytest.approx(15.0) and circle.centre[:2] == pytest.approx((50, 40))
     assert len(found.holes) == 7
+
+
+def test_four_holes_square_round_a_bore_are_a_bolt_circle_not_a_grid():
+    tools = [_drill(50 + sx * 20, 40 + sy * 20, 3.0) for sx in (-1, 1) for sy in (-1, 1)]
+    (pattern,) = _features(_plate(_drill(50, 40, 10.0), *tools)).patterns
+    assert pattern.kind == "pitch_circle" and pattern.layout.equally_spaced
+    assert pattern.layout.diameter == pytest.approx(40 * math.sqrt(2))
+    assert pattern.layout.start_angle_deg == pytest.approx(45.0)
 
 
 def test_unequally_spaced_holes_on_a_circle_are_a_pitch_circle_not_equally_spaced():

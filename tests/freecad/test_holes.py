@@ -10,6 +10,8 @@ import pytest
 
 from algorithms.features.holes import hole_features
 from supermodel_wb.adapter import model_from_solid
+from supermodel_wb.loaders import load_part
+from supermodel_wb.objects import largest_solid
 
 from .conftest import REPO
 
@@ -176,3 +178,65 @@ def test_the_mounting_plate_example(doc):
     assert codes.count("hole.through") == 4 and codes.count("hole.through.counterbore") == 1
     (pattern,) = found.patterns
     assert (pattern.kind, pattern.layout.rows, pattern.layout.columns) == ("grid", 2, 2)
+
+
+def _corpus_features(corpus: str, relative: str):
+    part = load_part(os.path.join(corpus, relative))
+    try:
+        return _features(largest_solid(part.obj.Shape)[0])
+    finally:
+        FreeCAD.closeDocument(part.doc.Name)
+
+
+def _by_diameter(found) -> dict[float, list]:
+    holes: dict[float, list] = {}
+    for hole in found.holes:
+        holes.setdefault(round(hole.diameter, 3), []).append(hole)
+    return holes
+
+
+def test_nist_ctc_01_holes_and_their_patterns(corpus):
+    # Its draughtsmen dimension Ø35, Ø25 and Ø20 (nist_ctc_01 *.dims.json).
+    found = _corpus_features(corpus, "nist/nist_ctc_01_asme1_ap242-e1.stp")
+    holes = _by_diameter(found)
+    assert sorted((d, len(h)) for d, h in holes.items()) == [(20.0, 2), (25.0, 4), (35.0, 4)]
+    assert {h.code for h in holes[35.0] + holes[25.0]} == {"hole.through"}
+    drilled = holes[20.0][0]
+    assert drilled.code == "hole.blind.drill_point" and drilled.point_angle_deg == pytest.approx(118.0)
+    assert drilled.depth == pytest.approx(45.0) and drilled.axis == pytest.approx((0, 1, 0))
+    layouts = {round(p.holes[0].diameter): (p.kind, p.layout) for p in found.patterns}
+    assert layouts[35][0] == layouts[25][0] == "grid" and layouts[20][0] == "mirrored_pair"
+    assert (layouts[35][1].column_pitch, layouts[35][1].row_pitch) == pytest.approx((650, 350))
+    assert (layouts[25][1].column_pitch, layouts[25][1].row_pitch) == pytest.approx((320, 90))
+
+
+def test_the_caster_cover_has_four_chamfered_holes_on_a_pcd_80(corpus):
+    found = _corpus_features(
+        corpus, "parts/General-Design-Parts/Caster_Cover__cover_or_retainer.STEP")
+    assert [h.code for h in found.holes] == ["hole.through.countersink"] * 4
+    for hole in found.holes:                     # the 1 x 45 degree chamfer at the mouth
+        assert (hole.diameter, hole.entry.diameter, hole.entry.angle_deg) == pytest.approx(
+            (8.0, 10.0, 90.0))
+    (pattern,) = found.patterns
+    assert pattern.kind == "pitch_circle" and pattern.layout.equally_spaced
+    assert pattern.layout.diameter == pytest.approx(80.0)
+
+
+def test_the_chinery_flange_has_eight_bolt_holes_round_its_bore(corpus):
+    found = _corpus_features(corpus, "parts/Chinery-Prototype/flange.step")
+    (pattern,) = found.patterns
+    assert (pattern.kind, pattern.count, round(pattern.holes[0].diameter, 3)) == (
+        "pitch_circle", 8, 18.0)
+    assert pattern.layout.diameter == pytest.approx(160.0) and pattern.layout.equally_spaced
+
+
+def test_tapped_and_plain_holes_as_the_human_drawings_note_them(corpus):
+    # Bracket.pdf: "M12x1.75 - 6H THRU" for its Ø10.2 and "50.20 THRU"; the belt
+    # tensioner base notes its Ø10.2 as M12 and its two Ø14 as plain 14.00.
+    bracket = _by_diameter(_corpus_features(corpus, "parts/ratchet-and-pawl-mechanism/Bracket.STEP"))
+    assert bracket[10.2][0].thread.designation == "M12" and bracket[50.2][0].thread is None
+    base = _corpus_features(corpus, "parts/General-Design-Parts/Belt_Tensioner__Part_1.STEP")
+    holes = _by_diameter(base)
+    assert holes[10.2][0].thread.designation == "M12"
+    assert [h.thread for h in holes[14.0]] == [None, None]
+    assert [p.kind for p in base.patterns] == ["mirrored_pair"]

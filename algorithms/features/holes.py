@@ -56,6 +56,10 @@ __all__ = [
 DIAMETER_SLACK = 0.005
 
 
+def _rounded(value: float | None, digits: int) -> float | None:
+    return None if value is None else round(value, digits)
+
+
 @dataclass(frozen=True)
 class EndTreatment:
     """A counterbore or a countersink at one end of a hole (ISO 129-1 symbols ⌴ and ⌵).
@@ -73,7 +77,7 @@ class EndTreatment:
     @property
     def signature(self) -> tuple:
         return (self.kind, round(self.diameter, 3), round(self.depth, 3),
-                None if self.angle_deg is None else round(self.angle_deg, 2))
+                _rounded(self.angle_deg, 2))
 
 
 @dataclass(frozen=True)
@@ -128,10 +132,10 @@ class Hole:
         """The hole's shape whatever its place, its axis line's direction included:
         holes of one signature are the same hole (n x the same, or one pattern)."""
         line = tuple(round(float(c), 6) for c in canonical_direction(np.asarray(self.axis)))
-        return (self.kind, round(self.diameter, 3),
-                None if self.depth is None else round(self.depth, 3), round(self.length, 3),
-                self.bottom, self.point_angle_deg and round(self.point_angle_deg, 2),
-                self.entry and self.entry.signature, self.exit and self.exit.signature, line)
+        return (self.kind, round(self.diameter, 3), _rounded(self.depth, 3),
+                round(self.length, 3), self.bottom, _rounded(self.point_angle_deg, 2),
+                self.entry.signature if self.entry else None,
+                self.exit.signature if self.exit else None, line)
 
 
 @dataclass(frozen=True)
@@ -206,8 +210,9 @@ def thread_for_diameter(diameter: float) -> ThreadInference | None:
 
 
 def _segments(model: BRepModel, bore: Bore) -> list[_Segment]:
-    """The bore's surfaces, a surface split into faces by the kernel made one, in order
-    along the axis."""
+    """The bore's surfaces, in order along the axis: the faces of one surface whose
+    spans along the axis touch made one (a kernel splits a hole into halves), those
+    apart kept apart (two blind holes drilled towards each other on one axis line)."""
     axis = np.asarray(bore.axis)
     surfaces: dict[tuple, list] = {}
     for face_id in bore.faces:
@@ -215,9 +220,18 @@ def _segments(model: BRepModel, bore: Bore) -> list[_Segment]:
         apex = float(np.dot(face.surface.origin, axis))
         key = (face.kind, round(face.surface.radius, 4), round(face.surface.semi_angle, 6),
                round(apex, 4) if face.kind is SurfaceKind.CONE else None)
-        surfaces.setdefault(key, []).append(face)
-    return sorted((_segment(model, axis, faces) for faces in surfaces.values()),
-                  key=lambda s: (s.low, s.high))
+        surfaces.setdefault(key, []).append(_segment(model, axis, [face]))
+    merged = [_merged(group) for pieces in surfaces.values() for group in _runs(
+        sorted(pieces, key=lambda s: (s.low, s.high)))]
+    return sorted(merged, key=lambda s: (s.low, s.high))
+
+
+def _merged(pieces: list[_Segment]) -> _Segment:
+    """One surface's touching pieces as one segment."""
+    low = min(pieces, key=lambda s: s.low)
+    high = max(pieces, key=lambda s: s.high)
+    return _Segment(low.kind, low.low, high.high, low.r_low, high.r_high, low.semi_angle,
+                    tuple(sorted(f for s in pieces for f in s.faces)))
 
 
 def _segment(model: BRepModel, axis: np.ndarray, faces: list) -> _Segment:

@@ -57,6 +57,14 @@ def test_a_blind_flat_bottomed_hole_has_its_depth_from_the_entry_face():
     assert len(hole.faces) == 2                                # the cylinder and its disc
 
 
+def test_two_blind_holes_on_one_axis_line_are_two_holes():
+    below = Part.makeCylinder(4.0, 7.0, V(30, 30, -1.0))
+    found = _features(_plate(_drill(30, 30, 4.0, depth=6.0), below))
+    assert sorted(h.code for h in found.holes) == ["hole.blind.flat"] * 2
+    assert sorted(h.axis[2] for h in found.holes) == pytest.approx([-1.0, 1.0])
+    assert sorted(h.depth for h in found.holes) == pytest.approx([6.0, 6.0])
+
+
 def test_a_blind_drilled_hole_has_a_118_degree_point():
     radius, depth = 3.0, 12.0
     point = radius / math.tan(math.radians(59.0))

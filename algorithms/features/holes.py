@@ -212,7 +212,7 @@ def thread_for_diameter(diameter: float) -> ThreadInference | None:
 def _segments(model: BRepModel, bore: Bore) -> list[_Segment]:
     """The bore's surfaces, in order along the axis: the faces of one surface whose
     spans along the axis touch made one (a kernel splits a hole into halves), those
-    apart kept apart (two blind holes drilled towards each other on one axis line)."""
+    apart made one only across an open gap (:func:`_bridged`)."""
     axis = np.asarray(bore.axis)
     surfaces: dict[tuple, list] = {}
     for face_id in bore.faces:
@@ -223,7 +223,33 @@ def _segments(model: BRepModel, bore: Bore) -> list[_Segment]:
         surfaces.setdefault(key, []).append(_segment(model, axis, [face]))
     merged = [_merged(group) for pieces in surfaces.values() for group in _runs(
         sorted(pieces, key=lambda s: (s.low, s.high)))]
-    return sorted(merged, key=lambda s: (s.low, s.high))
+    return _bridged(model, axis, sorted(merged, key=lambda s: (s.low, s.high)))
+
+
+def _bridged(model: BRepModel, axis: np.ndarray, pieces: list[_Segment]) -> list[_Segment]:
+    """The pieces with the cylinders of one radius joined across the gaps nothing
+    closes: a hole drilled through two lugs or across a tube is one hole through both
+    walls, as a draughtsman notes it ("Ø50.2 THRU"); two holes drilled towards each
+    other (a drill point, a flat bottom or a counterbore in the gap) stay two."""
+    ids = {f for p in pieces for f in p.faces}
+    kept = [p for p in pieces if p.kind is not SurfaceKind.CYLINDER]
+    by_radius: dict[float, list[_Segment]] = {}
+    for piece in pieces:
+        if piece.kind is SurfaceKind.CYLINDER:
+            by_radius.setdefault(round(piece.r_low, 4), []).append(piece)
+    for group in by_radius.values():
+        chain = [group[0]]
+        for piece in group[1:]:
+            below = chain[-1]
+            closed = any(p.high > below.high + DIAMETER_SLACK and p.low < piece.low - DIAMETER_SLACK
+                         for p in pieces if p is not below and p is not piece)
+            if closed or _bottom(model, axis, ids, below, below.high) or _bottom(
+                    model, axis, ids, piece, piece.low):
+                chain.append(piece)
+            else:
+                chain[-1] = _merged([below, piece])
+        kept.extend(chain)
+    return sorted(kept, key=lambda s: (s.low, s.high))
 
 
 def _merged(pieces: list[_Segment]) -> _Segment:

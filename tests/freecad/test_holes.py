@@ -65,6 +65,14 @@ def test_two_blind_holes_on_one_axis_line_are_two_holes():
     assert sorted(h.depth for h in found.holes) == pytest.approx([6.0, 6.0])
 
 
+def test_a_hole_through_two_lugs_is_one_hole_through_both():
+    lugs = Part.makeBox(60, 20, 40).cut(Part.makeBox(40, 20, 20, V(20, 0, 10)))   # a U
+    found = _features(lugs.cut(Part.makeCylinder(4.0, 50.0, V(40, 10, -5))).Solids[0])
+    (hole,) = found.holes
+    assert hole.code == "hole.through" and hole.length == pytest.approx(40.0)
+    assert len(hole.faces) == 2 and found.patterns == ()
+
+
 def test_a_blind_drilled_hole_has_a_118_degree_point():
     radius, depth = 3.0, 12.0
     point = radius / math.tan(math.radians(59.0))

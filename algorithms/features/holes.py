@@ -172,8 +172,9 @@ def hole_features(model: BRepModel) -> HoleFeatures:
 
 def holes(model: BRepModel) -> tuple[tuple[Hole, ...], tuple[tuple[str, ...], ...]]:
     """(holes, unrecognised bores' faces): each bore split into its runs of touching
-    surfaces along the axis (two lugs' holes on one axis line are two holes), each run
-    read as a hole or left unrecognised."""
+    surfaces along the axis (two holes drilled towards each other on one axis line are
+    two; one through two lugs is one, :func:`_bridged`), each run read as a hole or left
+    unrecognised."""
     found: list[Hole] = []
     unrecognised: list[tuple[str, ...]] = []
     for bore in bores(model):

@@ -22,7 +22,8 @@ from dataclasses import dataclass, field
 from enum import Enum, auto
 from typing import Protocol
 
-__all__ = ["Code", "A", "B", "C", "Views", "D", "E", "Hatching", "Lines", "SpacePlanning", "Decided",
+__all__ = ["Code", "A", "B", "C", "Views", "D", "E", "Hatching", "Lines", "SpacePlanning", "Datum",
+           "Decided",
            "DecisionRecord",
            "ViewDecisionRecord", "is_record", "record_dict"]
 
@@ -188,6 +189,20 @@ class SpacePlanning(Code):
     """The space planning (10.2)."""
 
     VIEW_LEFT_OUT = auto()          # no room for {view} on {sheet}
+
+
+class Datum(Code):
+    """The datum along a direction (4.4, 4.5, 9.2) and baseline or chain dimensioning."""
+
+    HARD_INTERFACE_PLANE = auto()   # {direction}: {faces}, a Hard Interface, at {position}
+    HARD_INTERFACE_AXIS = auto()    # {direction}: the axis of the Hard Interface bore {faces}
+    BASE_FACE = auto()              # {direction}: {faces}, the base it stands on
+    SYMMETRY_PLANE = auto()         # {direction}: the plane of symmetry at {position}
+    NO_DATUM = auto()               # {direction}: nothing to dimension from
+    SYMMETRIC = auto()              # clause: symmetric about {position}
+    BASELINE_SMALLER_W = auto()     # W {w_datum} < {w_chain} over {levels} levels: baseline
+    BASELINE_EQUAL_W = auto()       # W equal: baseline, as drawings are made (9.2)
+    CHAIN_EQUAL_PITCH = auto()      # {count} equal pitches of {pitch}: chained, W {w_kept}
 
 
 class Decided(Protocol):

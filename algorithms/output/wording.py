@@ -26,6 +26,7 @@ from ..decisions.records import (
     C,
     Code,
     D,
+    Datum,
     Decided,
     E,
     Hatching,
@@ -211,6 +212,25 @@ ENGLISH_SENTENCES: dict[Code, str] = {
     Lines.CORE_OUT_OF_BUDGET: "our hidden-line core ran out of its {seconds:.0f} s budget; "
                               "TechDraw's projection is drawn for {views}",
     SpacePlanning.VIEW_LEFT_OUT: "no room for the {view} view on {sheet}; it is left out",
+
+    Datum.HARD_INTERFACE_PLANE: "datum along {direction}: {faces}, a hard interface, at "
+                                "{position:g} (4.5.1); {symmetry}{scheme}",
+    Datum.HARD_INTERFACE_AXIS: "datum along {direction}: the axis of the hard-interface bore "
+                               "{faces}, at {position:g} (4.5.1); {symmetry}{scheme}",
+    Datum.BASE_FACE: "datum along {direction}: {faces}, the largest plane facing {facing}, "
+                     "the base the part stands on, at {position:g} (9.2); {symmetry}{scheme}",
+    Datum.SYMMETRY_PLANE: "datum along {direction}: the plane of symmetry at {position:g}, no "
+                          "plane faces that side; {symmetry}{scheme}",
+    Datum.NO_DATUM: "no datum along {direction}: nothing to dimension from",
+    Datum.SYMMETRIC: "the part is symmetric about {position:g}; ",
+    Datum.BASELINE_SMALLER_W: "datum dimensioning: W = {w_datum:g} t against {w_chain:g} t "
+                              "for a chain of the {levels} levels (4.4)",
+    Datum.BASELINE_EQUAL_W: "datum dimensioning: W = {w_datum:g} t, as for a chain of the "
+                            "{levels} levels (4.4); dimensions are taken from datums (9.2)",
+    Datum.CHAIN_EQUAL_PITCH: "{count} equal pitches of {pitch:g} between hard-interface bores "
+                             "are chained, the pitch matters (4.5): W = {w_kept:g} t against "
+                             "{w_datum:g} t from the datum, {w_chain:g} t for a chain of all "
+                             "{levels} levels",
 }
 _ENGLISH_FRONT_VIEW = {"criterion": "{role}", "algorithm": "Algorithm {mode} ({thesis_section})"}
 _ENGLISH_SECTION_VIEW = {"criterion": "Table 7.1, certainty", "algorithm": "E"}

@@ -32,7 +32,7 @@ the tangent Nodes where a blend meets a plane.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -52,6 +52,7 @@ HARD_INTERFACE = FUNCTION_CLASSES[0]
 #: A row of bores is chained for its pitch from this many equal pitches (three bores) on.
 MIN_PITCHES = 2
 
+_MIRROR_BLOCK = 256
 _COS_TOL = float(np.cos(np.radians(ANGLE_TOLERANCE_DEG)))
 
 
@@ -198,14 +199,23 @@ def _insertion(levels: list[Level], position: float) -> int:
 
 def _symmetry_plane(model: BRepModel, d: np.ndarray) -> float | None:
     """The mid plane of the part's extent along ``d`` if its Nodes and Centres mirror onto
-    themselves across it (4.4: a symmetric part may be dimensioned from its centre plane)."""
-    points = np.vstack([model.nodes(), model.centres()])
+    themselves across it (4.4: a symmetric part may be dimensioned from its centre plane).
+    A complete circle's Node is left out: it lies anywhere on the circle, a Dormant Node
+    (9.2), where the kernel happened to start the curve."""
+    dormant = {v for e in model.edges if e.closed for v in e.vertices}
+    nodes = [v.point for v in model.vertices if v.id not in dormant]
+    points = np.vstack([np.array(nodes, dtype=float).reshape(-1, 3), model.centres()])
     extent = np.concatenate([e.points for e in model.edges]) @ d
     mid = float(extent.min() + extent.max()) / 2
     mirrored = points - 2 * ((points @ d) - mid)[:, None] * d
     slack = max(model.tolerances.linear, 1e-6) * 10
-    gaps = np.linalg.norm(mirrored[:, None, :] - points[None, :, :], axis=2).min(axis=1)
-    return round(mid, 9) if bool(np.all(gaps < slack)) else None
+    # In blocks of rows, so a model of thousands of Nodes needs no n x n x 3 array at once.
+    for start in range(0, len(points), _MIRROR_BLOCK):
+        block = mirrored[start:start + _MIRROR_BLOCK]
+        gaps = np.linalg.norm(block[:, None, :] - points[None, :, :], axis=2).min(axis=1)
+        if not bool(np.all(gaps < slack)):
+            return None
+    return round(mid, 9)
 
 
 def _scheme(levels: list[Level], datum: int, face_classes: Mapping[str, str],

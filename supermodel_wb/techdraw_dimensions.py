@@ -45,7 +45,8 @@ KINDS = ("linear", "distance", "diameter", "radius", "angle")
 _FIXED_TYPES = {"distance": "Distance", "diameter": "Diameter", "radius": "Radius",
                 "angle": "Angle"}
 _COUNT_PREFIX = re.compile(r"^\d+\s*[×xX]\s*")
-_NUMBER = re.compile(r"\d+(?:\.\d+)?")
+#: A number written with a decimal point, not part of one written with a comma.
+_NUMBER = re.compile(r"(?<![\d.,])\d+(?:\.\d+)?(?![.,]?\d)")
 
 
 class DimensionNotFound(LookupError):
@@ -157,7 +158,7 @@ def _resolve(view, frame: _ViewFrame, request: DimensionRequest) -> tuple[str, l
         measured = request.radius * (2.0 if request.kind == "diameter" else 1.0)
         return _FIXED_TYPES[request.kind], [edge], measured
     edges = [_line_edge(view, frame, line) for line in request.lines]
-    return "Angle", edges, _angle_between(frame, request.lines)
+    return "Angle", edges, _angle_between(view, frame, request.lines)
 
 
 def _resolve_distance(view, frame: _ViewFrame,
@@ -251,19 +252,29 @@ def _line_edge(view, frame: _ViewFrame, line: tuple[Point3, Point3]) -> str:
                             f"model segment {tuple(map(tuple, line))}")
 
 
-def _angle_between(frame: _ViewFrame, lines) -> float:
-    """The acute or right angle, degrees, of two model segments as the view shows them."""
-    directions = [frame.project(b) - frame.project(a) for a, b in lines]
-    cosine = abs(directions[0] @ directions[1]) / (
-        np.linalg.norm(directions[0]) * np.linalg.norm(directions[1]))
-    return math.degrees(math.acos(min(1.0, cosine)))
+def _angle_between(view, frame: _ViewFrame, lines) -> float:
+    """The angle, degrees, TechDraw measures between two straight edges: at the point
+    where their lines cross, between the legs to each edge's end farther from it (so the
+    sector the edges are drawn in: a 30° chamfer meets the face it cuts at 150°)."""
+    (a0, a1), (b0, b1) = ([frame.project(p) for p in line] for line in lines)
+    da, db = a1 - a0, b1 - b0
+    cross = da[0] * db[1] - da[1] * db[0]
+    if abs(cross) <= 1e-12 * np.linalg.norm(da) * np.linalg.norm(db):
+        raise ValueError(f"view {view.Label}: the edges of an angle are parallel")
+    t = ((b0[0] - a0[0]) * db[1] - (b0[1] - a0[1]) * db[0]) / cross
+    apex = a0 + t * da
+    legs = [max(ends, key=lambda p: np.linalg.norm(p - apex)) - apex
+            for ends in ((a0, a1), (b0, b1))]
+    cosine = legs[0] @ legs[1] / (np.linalg.norm(legs[0]) * np.linalg.norm(legs[1]))
+    return math.degrees(math.acos(max(-1.0, min(1.0, cosine))))
 
 
 def format_spec(callout: Callout, measured: float) -> str | None:
     """The callout's ``main`` text as a TechDraw FormatSpec, its number replaced by a
     printf ``%.Nf`` with the decimals printed, or None when TechDraw cannot print what
     the callout states from ``measured`` (another value or unit, a decimal comma, a
-    literal ``%``): the text is then shown as it is (``Arbitrary``).
+    literal ``%``, a number ``%.Nf`` does not print back): the text is then shown as it
+    is (``Arbitrary``).
 
     >>> from algorithms.annotation.callouts import dimension_callout
     >>> format_spec(dimension_callout("diameter", 20.0, count=4), 20.0)
@@ -278,9 +289,9 @@ def format_spec(callout: Callout, measured: float) -> str | None:
     if number is None:
         return None
     decimals = len(number.group().partition(".")[2])
-    if abs(float(number.group()) - measured) > 0.5 * 10.0 ** -decimals + 1e-9:
-        return None
-    return f"{main[:number.start()]}%.{decimals}f{main[number.end():]}"
+    spec = f"{main[:number.start()]}%.{decimals}f{main[number.end():]}"
+    # TechDraw formats like printf: the spec must give back the callout's text.
+    return spec if spec % measured == main else None
 
 
 def _set_text(dimension, callout: Callout, measured: float) -> None:

@@ -65,6 +65,7 @@ def make_page(doc):
 
 X_AXIS, Y_AXIS, Z_AXIS = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
 TOP_EDGE = ((0.0, 0.0, 20.0), (100.0 - CHAMFER_WIDTH, 0.0, 20.0))
+BOTTOM_EDGE = ((0.0, 0.0, 0.0), (100.0, 0.0, 0.0))
 CHAMFER_EDGE = ((100.0 - CHAMFER_WIDTH, 0.0, 20.0), (100.0, 0.0, 20.0 - CHAMFER_DROP))
 INCH = CalloutStyle(units="inch")
 
@@ -93,10 +94,22 @@ REQUESTS = {
         "radius", dimension_callout("radius", FILLET_RADIUS),
         centre=(100.0 - FILLET_RADIUS, 60.0 - FILLET_RADIUS, 20.0), radius=FILLET_RADIUS),
         "Radius", 1, False),
+    # TechDraw measures the sector the two edges are drawn in, from where their lines
+    # cross: the chamfer against the bottom edge (parallel to the face it cuts) is 30°,
     "chamfer": ("Front", DimensionRequest(
         "angle", dimension_callout("angle", CHAMFER_ANGLE_DEG),
+        lines=(BOTTOM_EDGE, CHAMFER_EDGE)), "Angle", 2, False),
+    # against the face it cuts 150°;
+    "chamfer_face": ("Front", DimensionRequest(
+        "angle", dimension_callout("angle", 180.0 - CHAMFER_ANGLE_DEG),
         lines=(TOP_EDGE, CHAMFER_EDGE)), "Angle", 2, False),
+    # and a 30° callout on those edges is text only (Arbitrary): TechDraw still measures 150°.
+    "chamfer_face_as_30": ("Front", DimensionRequest(
+        "angle", dimension_callout("angle", CHAMFER_ANGLE_DEG),
+        lines=(TOP_EDGE, CHAMFER_EDGE)), "Angle", 2, True),
 }
+#: What TechDraw measures where it is not the callout's value.
+MEASURED = {"chamfer_face_as_30": 180.0 - CHAMFER_ANGLE_DEG}
 
 
 def _state(doc, names: dict[str, str]) -> dict[str, dict]:
@@ -121,6 +134,7 @@ def reopened(tmp_path_factory):
     doc = FreeCAD.newDocument("SuperModelDimensions")
     doc.UndoMode = 0
     page, views = make_page(doc)
+    page_name = page.Name
     names = {key: add_dimension(views[view], request)
              for key, (view, request, *_) in REQUESTS.items()}
     doc.recompute()
@@ -130,7 +144,7 @@ def reopened(tmp_path_factory):
     FreeCAD.closeDocument(doc.Name)
     doc = FreeCAD.openDocument(path)
     doc.recompute()
-    wait_for_views(doc.getObject(page.Name))
+    wait_for_views(doc.getObject(page_name))
     after = _state(doc, names)
     yield before, after, doc
     FreeCAD.closeDocument(doc.Name)
@@ -150,15 +164,17 @@ def test_dimension_type_references_and_text(reopened, key):
         assert got["format"] == request.callout.main
     else:
         assert got["format"] == format_spec(request.callout, request.callout.value)
+        assert got["format"] % request.callout.value == request.callout.main
 
 
 @pytest.mark.parametrize("key", sorted(REQUESTS))
 def test_techdraw_measures_the_callout_value_after_save_and_reopen(reopened, key):
     before, after, _ = reopened
-    value = REQUESTS[key][1].callout.value
+    value = MEASURED.get(key, REQUESTS[key][1].callout.value)
     assert before[key]["raw"] == pytest.approx(value, abs=1e-6)
     assert after[key]["raw"] == pytest.approx(value, abs=1e-6)
-    assert after[key] == before[key]
+    unchanged = {k: v for k, v in before[key].items() if k != "raw"}
+    assert {k: v for k, v in after[key].items() if k != "raw"} == unchanged
 
 
 def test_text_has_the_callouts_symbol_once(reopened):

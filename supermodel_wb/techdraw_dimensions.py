@@ -269,34 +269,44 @@ def _angle_between(view, frame: _ViewFrame, lines) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, cosine))))
 
 
-def format_spec(callout: Callout, measured: float) -> str | None:
+def format_spec(callout: Callout, measured: float, unit_text: str = "") -> str | None:
     """The callout's ``main`` text as a TechDraw FormatSpec, its number replaced by a
     printf ``%.Nf`` with the decimals printed, or None when TechDraw cannot print what
     the callout states from ``measured`` (another value or unit, a decimal comma, a
     literal ``%``, a number ``%.Nf`` does not print back): the text is then shown as it
-    is (``Arbitrary``).
+    is (``Arbitrary``). ``unit_text`` is what TechDraw writes after the FormatSpec's text
+    itself ("°" for an angle), left out of the spec.
 
     >>> from algorithms.annotation.callouts import dimension_callout
     >>> format_spec(dimension_callout("diameter", 20.0, count=4), 20.0)
     '4× Ø%.0f'
+    >>> format_spec(dimension_callout("angle", 30.0), 30.0, "°")
+    '%.0f'
     """
     main = callout.main
-    if "%" in main or abs(callout.value - measured) > 1e-6:
+    if "%" in main or abs(callout.value - measured) > 1e-6 or not main.endswith(unit_text):
         return None
-    prefix = _COUNT_PREFIX.match(main) if callout.count > 1 else None
-    start = prefix.end() if prefix else 0
-    number = _NUMBER.search(main, start)
+    text = main[:len(main) - len(unit_text)]
+    prefix = _COUNT_PREFIX.match(text) if callout.count > 1 else None
+    number = _NUMBER.search(text, prefix.end() if prefix else 0)
     if number is None:
         return None
     decimals = len(number.group().partition(".")[2])
-    spec = f"{main[:number.start()]}%.{decimals}f{main[number.end():]}"
+    spec = f"{text[:number.start()]}%.{decimals}f{text[number.end():]}"
     # TechDraw formats like printf: the spec must give back the callout's text.
-    return spec if spec % measured == main else None
+    return spec if spec % measured + unit_text == main else None
+
+
+def _unit_text(dimension) -> str:
+    """What TechDraw writes after a dimension's FormatSpec text: the degree sign of an
+    angle, always (FreeCAD 0.20's formatValue, partial 2); a length's unit only when the
+    ShowUnits preference is on (off by default), which a drawing of ours leaves off."""
+    return "°" if dimension.Type in ("Angle", "Angle3Pt") else ""
 
 
 def _set_text(dimension, callout: Callout, measured: float) -> None:
     """FormatSpec (or Arbitrary text) and the deviations the callout prints."""
-    spec = format_spec(callout, measured)
+    spec = format_spec(callout, measured, _unit_text(dimension))
     dimension.Arbitrary = spec is None
     dimension.FormatSpec = callout.main if spec is None else spec
     # A fit written without its limits ("Ø20 H7") prints no deviations: its class is in

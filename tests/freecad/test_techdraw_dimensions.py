@@ -163,8 +163,9 @@ def test_dimension_type_references_and_text(reopened, key):
     if arbitrary:
         assert got["format"] == request.callout.main
     else:
-        assert got["format"] == format_spec(request.callout, request.callout.value)
-        assert got["format"] % request.callout.value == request.callout.main
+        unit = "°" if request.kind == "angle" else ""   # TechDraw writes an angle's ° itself
+        assert got["format"] == format_spec(request.callout, request.callout.value, unit)
+        assert got["format"] % request.callout.value + unit == request.callout.main
 
 
 @pytest.mark.parametrize("key", sorted(REQUESTS))
@@ -181,7 +182,7 @@ def test_text_has_the_callouts_symbol_once(reopened):
     before, _, _ = reopened
     assert before["hole"]["format"] == "Ø%.0f H7"   # TechDraw's own ⌀ replaced
     assert before["fillet"]["format"] == "R%.0f"
-    assert before["chamfer"]["format"] == "%.0f°"
+    assert before["chamfer"]["format"] == "%.0f"   # TechDraw appends the ° of an angle
     assert before["width"]["format"] == "%.0f"
 
 

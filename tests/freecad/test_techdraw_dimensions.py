@@ -219,6 +219,7 @@ def test_a_request_matching_nothing_raises_and_adds_nothing(reopened, view, requ
     _, _, doc = reopened
     view_object = doc.getObject(f"Plate_{view}")
     objects = [o.Name for o in doc.Objects]
+    state = list(view_object.State)
     page = doc.getObject("Plate_Page")
     page_views = [v.Name for v in page.Views]
     with pytest.raises(DimensionNotFound, match=f"view {view}"):
@@ -226,6 +227,7 @@ def test_a_request_matching_nothing_raises_and_adds_nothing(reopened, view, requ
     assert [o.Name for o in doc.Objects] == objects
     assert [v.Name for v in page.Views] == page_views
     assert view_object.CosmeticVertexes == []
+    assert list(view_object.State) == state   # nor is the view left to recompute
 
 
 def test_a_view_that_cannot_show_the_axis_raises(reopened):

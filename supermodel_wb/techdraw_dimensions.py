@@ -33,7 +33,7 @@ import Part
 
 from algorithms.annotation.callouts import Callout
 
-__all__ = ["DimensionRequest", "DimensionNotFound", "add_dimension", "format_spec"]
+__all__ = ["DimensionNotFound", "DimensionRequest", "add_dimension", "format_spec"]
 
 Point3 = tuple[float, float, float]
 

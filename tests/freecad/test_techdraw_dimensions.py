@@ -101,7 +101,8 @@ REQUESTS = {
         lines=(BOTTOM_EDGE, CHAMFER_EDGE)), "Angle", 2, False),
     # against the face it cuts 150°;
     "chamfer_face": ("Front", DimensionRequest(
-        "angle", dimension_callout("angle", 180.0 - CHAMFER_ANGLE_DEG),
+        "angle", dimension_callout("angle", 180.0 - CHAMFER_ANGLE_DEG,
+                                   tolerance=Tolerance.plus_minus(0.5)),
         lines=(TOP_EDGE, CHAMFER_EDGE)), "Angle", 2, False),
     # and a 30° callout on those edges is text only (Arbitrary): TechDraw still measures 150°.
     "chamfer_face_as_30": ("Front", DimensionRequest(
@@ -196,6 +197,9 @@ def test_deviations(reopened):
     assert (hole["over"], hole["under"]) == pytest.approx((0.021, 0.0))
     assert (hole["over_text"], hole["under_text"]) == ("+0.021", "0")
     assert before["depth"]["over"] == 0.0 and before["depth"]["under"] == 0.0
+    angle = before["chamfer_face"]   # the degree sign is in the deviation texts
+    assert angle["equal"] is True and angle["over"] == pytest.approx(0.5)
+    assert (angle["over_text"], angle["under_text"]) == ("+0.5°", "-0.5°")
 
 
 def test_format_spec_of_a_counted_callout():

@@ -1,0 +1,68 @@
+"""Dimension page test, run as a FreeCAD macro: ``freecad dimension_page_macro.py`` (Xvfb).
+
+Builds the dimensioned plate's page of ``tests/freecad/test_techdraw_dimensions.py`` with
+all its dimensions (``techdraw_dimensions.add_dimension``), shows the page in the GUI, and
+exports it as SVG as the user would print it: the record holds every text on the sheet,
+so the test sees what TechDraw's GUI writes for each dimension (FormatSpec, its own unit
+and symbol, the deviations), which headless FreeCAD cannot show.
+
+Driven by ``test_dimension_page_gui.py``; writes ``out/gui/dimension_page.json`` and
+``dimension_page.svg`` beside it unless the environment says otherwise.
+"""
+import os
+import re
+import sys
+
+import FreeCAD as App
+import FreeCADGui as Gui
+from macro_support import REPO, MacroRun, settle
+
+sys.path.insert(0, REPO)
+
+run = MacroRun("dimension page", "dimension_window.png", "dimension_page.json")
+state = {}
+
+
+def build():
+    from supermodel_wb.freecad_env import ensure_module_paths
+
+    ensure_module_paths()
+    from supermodel_wb.techdraw_dimensions import add_dimension
+    from tests.freecad.test_techdraw_dimensions import REQUESTS, make_page
+
+    doc = App.newDocument("SuperModelDimensionsGui")
+    page, views = make_page(doc)
+    names = {key: add_dimension(views[view], request)
+             for key, (view, request, *_) in REQUESTS.items()}
+    doc.recompute()
+    state["page"] = page
+    return names
+
+
+def show():
+    state["page"].ViewObject.show()
+    settle(1.0)
+    return True
+
+
+def export():
+    import TechDrawGui
+
+    path = os.path.join(os.path.dirname(run.result_path), "dimension_page.svg")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    TechDrawGui.exportPageAsSvg(state["page"], path)
+    with open(path, encoding="utf-8") as f:
+        svg = f.read()
+    texts = [re.sub(r"<[^>]+>", "", t).strip() for t in re.findall(r"<text[^>]*>(.*?)</text>",
+                                                                     svg, re.S)]
+    return {"path": path, "texts": [t for t in texts if t]}
+
+
+def run_steps():
+    for name, function in (("build", build), ("show", show), ("export", export)):
+        if not run.step(name, function):
+            break
+    run.finish()
+
+
+run.start(run_steps)

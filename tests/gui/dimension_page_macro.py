@@ -14,7 +14,6 @@ import re
 import sys
 
 import FreeCAD as App
-import FreeCADGui as Gui
 from macro_support import REPO, MacroRun, settle
 
 sys.path.insert(0, REPO)
@@ -54,7 +53,7 @@ def export():
     with open(path, encoding="utf-8") as f:
         svg = f.read()
     texts = [re.sub(r"<[^>]+>", "", t).strip() for t in re.findall(r"<text[^>]*>(.*?)</text>",
-                                                                     svg, re.S)]
+                                                                     svg, re.DOTALL)]
     return {"path": path, "texts": [t for t in texts if t]}
 
 

@@ -21,21 +21,21 @@ import json
 import os
 import sys
 import tempfile
+from collections import Counter
 
 from supermodel_wb.freecad_env import ensure_module_paths
 
 ensure_module_paths()
 
-import FreeCAD  # noqa: E402
-import Part  # noqa: E402
+import FreeCAD
+import Part
 
-from algorithms.features.holes import HoleFeatures, hole_features  # noqa: E402
-from supermodel_wb.adapter import model_for_hidden_lines  # noqa: E402
-from supermodel_wb.cli import draw_file  # noqa: E402
-from tests.bench.dimension_match import (  # noqa: E402
-    DimensionValue, Match, human_values, match, report_values)
-from tests.bench.step_pmi import answer_entities, dangling_references, strip_pmi  # noqa: E402
-from tests.corpus import corpus_folder_or_exit  # noqa: E402
+from algorithms.features.holes import HoleFeatures, hole_features
+from supermodel_wb.adapter import model_for_hidden_lines
+from supermodel_wb.cli import draw_file
+from tests.bench.dimension_match import DimensionValue, Match, human_values, match, report_values
+from tests.bench.step_pmi import answer_entities, dangling_references, strip_pmi
+from tests.corpus import corpus_folder_or_exit
 
 #: Equal volumes to this share: the copy holds the same B-rep entities, read the same way.
 VOLUME_TOLERANCE = 1e-9
@@ -66,14 +66,14 @@ def write_stripped_copy(step: str, folder: str) -> tuple[str, dict[str, int]]:
     return copy, result.removed_by_type
 
 
-def solid_of(path: str) -> "Part.Shape":
+def solid_of(path: str) -> Part.Shape:
     shape = Part.read(path)
     if len(shape.Solids) != 1:
         raise AssertionError(f"{path}: {len(shape.Solids)} solids, expected 1")
     return shape.Solids[0]
 
 
-def assert_same_solid(original: "Part.Shape", copy: "Part.Shape", name: str) -> None:
+def assert_same_solid(original: Part.Shape, copy: Part.Shape, name: str) -> None:
     """The stripped copy must be the part the human dimensioned, not a damaged one."""
     if len(copy.Faces) != len(original.Faces):
         raise AssertionError(f"{name}: {len(copy.Faces)} faces, original {len(original.Faces)}")
@@ -115,7 +115,10 @@ def measure_part(step: str, dims_path: str, scratch: str) -> dict:
     report = draw_file(copy, os.path.join(scratch, "drawing"))
     features = hole_features(model_for_hidden_lines(stripped))
     human = human_values(dims)
+    # A location given only by its tolerance has no value to match; listed, not scored.
+    valueless = Counter(d["kind"] for d in dims["dimensions"] if d.get("value") is None)
     return {
+        "valueless": valueless,
         "name": name, "human": human, "annotations": len(dims["dimensions"]),
         "removed": sum(removed.values()), "faces": len(stripped.Faces),
         "drawing": match(human, report_values(report)),
@@ -141,6 +144,8 @@ def print_table(rows: list[dict]) -> None:
         print(f"{row['name']}: PMI stripped ({row['removed']} entities removed, "
               f"{row['faces']} faces, same volume)")
         print(f"  human values: {', '.join(map(str, row['human']))}")
+        valueless = ", ".join(f"{n}x {k}" for k, n in sorted(row["valueless"].items()))
+        print(f"  human annotations without a value (not scored): {valueless or '-'}")
         print(f"  not stated by the drawing: "
               f"{', '.join(map(str, row['drawing'].missing)) or '-'}")
         print(f"  known to the hole features: {', '.join(map(str, row['holes'].found)) or '-'}")

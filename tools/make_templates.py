@@ -2,7 +2,7 @@
 
 One file per ISO sheet (A4..A0, landscape) and projection method, drawn by
 ``algorithms.output.sheet_svg.template_svg`` so templates and our own SVG drawings share one
-title block. Run from anywhere: ``/usr/bin/python3 tools/make_templates.py [--check]``;
+title block. Run from anywhere: ``.venv/bin/python tools/make_templates.py [--check]``;
 ``--check`` reports (exit 1) templates that are missing or out of date instead of writing.
 """
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The bundled example parts (resources/examples): valid solids that match the thesis tables.
 
-Run with ``/usr/bin/python3 -m pytest tests/freecad/test_examples.py`` (or the venv Python).
+Run with ``./supermodel test -k examples`` (or ``.venv/bin/python -m pytest tests/freecad/test_examples.py``).
 """
 import json
 import math

@@ -1,7 +1,7 @@
 """A sample A3 first-angle drawing, written to SVG, PDF and PNG through the whole chain.
 
 Run as a script to keep the files for looking at:
-``/usr/bin/python3 tests/unit/test_sample_drawing.py /tmp/sample``.
+``./supermodel run tests/unit/test_sample_drawing.py out/sample``.
 """
 from __future__ import annotations
 

@@ -23,7 +23,7 @@ from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting
                                         room_for_arrow, viewing_arrow)
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
-from .drawing.views import ViewSpec
+from .drawing.views import ViewSpec, view_title
 from .hidden_lines.core import HiddenLineCore
 from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 from .kernel import Kernel
@@ -31,12 +31,9 @@ from .model.brep import BRepModel
 from .model.validation import ValidationReport, validate
 from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
-from .output.report import ViewDecision
 from .output.wording import sentence, worded
-from .output.wording import view_decision as worded_view_decision
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import LABEL_ROOM_MM, Layout, ViewBox, plan_layout
-from .standards import format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
@@ -333,11 +330,6 @@ def draw(part: PartToDraw, options: DrawingOptions,
     return DrawingPlan(model, views, lines, layout, annotations, sheet, clock.timings, warnings)
 
 
-def view_decision(selected: SelectedView) -> ViewDecision:
-    """The report's record of why a view is drawn, in words."""
-    return worded_view_decision(selected.decision)
-
-
 def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:
     """A view's Algorithm D decision ("section") and, drawn in section, what was drawn
     and Algorithm E's decision ("sectional_view"), for report.json and the panel."""
@@ -354,10 +346,11 @@ def _view_label(selected, section: DrawnSection | None, scale: float,
                 sheet_scale: float) -> str | None:
     """A section is titled "SECTION A-A" (ISO 128-40), an auxiliary view with its arrow's
     letter; a view drawn at another scale than the sheet's says so under it (ISO 5455)."""
-    name = section.label if section else (selected.letter or selected.spec.name.upper())
     if scale == sheet_scale:
         return section.label if section else selected.letter
-    return f"{name} ({format_scale(scale)})"
+    return view_title(section.label if section else (selected.letter or
+                                                     selected.spec.name.upper()),
+                      scale, sheet_scale)
 
 
 def _section_decision(section: DrawnSection) -> ViewDecisionRecord:

@@ -15,13 +15,12 @@ from dataclasses import dataclass
 from algorithms.drawing.primitives import Drawing, TitleBlock
 from algorithms.options import DrawingOptions
 from algorithms.output.report import drawing_report
-from algorithms.output.wording import worded
-from algorithms.pipeline import (DrawingPlan, PartToDraw, draw, section_records,
-                                 view_decision)
+from algorithms.output.wording import view_decision, worded
+from algorithms.pipeline import DrawingPlan, PartToDraw, draw, section_records
 from algorithms.sheet.layout import LayoutError
 
 from .adapter import model_for_hidden_lines
-from .document import add_to_document
+from .document import PageContent, add_to_document
 from .errors import SuperModelError
 from .history import extract as extract_history
 from .history import history_note
@@ -116,18 +115,19 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     except LayoutError as error:
         raise SuperModelError(str(error)) from None
     placed_started = time.perf_counter()
-    supermodel, page = add_to_document(doc, obj, plan.layout, list(plan.sheet.placed),
-                                       plan.drawing.title_block, opts, plan.annotations.centres,
-                                       plan.annotations.arrows, _labels(plan),
-                                       _panel_report(plan), _page_sections(plan),
+    decisions = {s.name: view_decision(plan.views.chosen[s.name].decision)
+                 for s, _ in plan.sheet.placed}
+    evidence = worded(plan.views.selection.evidence)
+    supermodel, page = add_to_document(doc, obj, _page_content(plan, opts),
+                                       _panel_report(plan, decisions, evidence),
                                        supermodel=supermodel)
     timings = {"model": model_seconds, **plan.timings,
                "techdraw_page": time.perf_counter() - placed_started}
     timings["total"] = time.perf_counter() - started
     report = drawing_report(obj.Label, _solid_summary(solid, model, plan.model.validation),
-                            plan.drawing, _decisions(plan), timings,
+                            plan.drawing, decisions, timings,
                             warnings + list(plan.warnings))
-    report["view_selection"] = worded(plan.views.selection.evidence)
+    report["view_selection"] = evidence
     report["faces"] = faces
     report["history"] = [r.as_dict() for r in extract_history(obj)]
     report["history_note"] = history_note(obj)
@@ -137,15 +137,11 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     return DrawingResult(supermodel, page, plan.drawing, report)
 
 
-def _labels(plan: DrawingPlan) -> dict[str, str | None]:
-    return {v.name: v.label for v in plan.drawing.views}
-
-
-def _page_sections(plan: DrawingPlan) -> tuple:
-    """What the TechDraw page needs of the sections: by section view, the cut (planes,
-    hatch angle and pitch on the sheet), our cut solid where TechDraw cannot cut the part
-    itself, the cutting planes, our hatching and the rib junctions."""
-    labels = _labels(plan)
+def _page_content(plan: DrawingPlan, opts: DrawingOptions) -> PageContent:
+    """What the TechDraw page is drawn from. Of the sections: by section view, the cut
+    (planes, hatch angle and pitch on the sheet), our cut solid where TechDraw cannot cut
+    the part itself, the cutting planes, our hatching and the rib junctions."""
+    labels = {v.name: v.label for v in plan.drawing.views}
     sections = plan.views.sections.sections
     sectioned = plan.views.sectioned
     cuts = {s.spec.name: s.cut(plan.layout.scales[s.spec.name]) for s in sections
@@ -154,7 +150,9 @@ def _page_sections(plan: DrawingPlan) -> tuple:
               if s.spec.name in labels and _drawn_from_solid(s, sectioned)}
     hatching = {s.spec.name: s.geometry.hatching for s in sections}
     junctions = {s.spec.name: s.geometry.junctions for s in sections}
-    return cuts, solids, plan.annotations.planes, hatching, junctions
+    return PageContent(plan.layout, list(plan.sheet.placed), plan.drawing.title_block, opts,
+                       plan.annotations.centres, plan.annotations.arrows, labels,
+                       (cuts, solids, plan.annotations.planes, hatching, junctions))
 
 
 def _drawn_from_solid(section, sectioned: dict) -> bool:
@@ -163,15 +161,10 @@ def _drawn_from_solid(section, sectioned: dict) -> bool:
     return section.role not in ("section", "additional") or section.parent in sectioned
 
 
-def _decisions(plan: DrawingPlan) -> dict:
-    return {s.name: view_decision(plan.views.chosen[s.name]) for s, _ in plan.sheet.placed}
-
-
-def _panel_report(plan: DrawingPlan) -> str:
+def _panel_report(plan: DrawingPlan, decisions: dict, evidence: dict) -> str:
     """The decisions by view for the DecisionReport property and the GUI's panel."""
-    decisions = _decisions(plan)
     return json.dumps({
         "views": [dict({"name": s.name, "decision": decisions[s.name].as_dict()},
                        **section_records(plan, s.name, plan.layout.scales[s.name]))
                   for s, _ in plan.sheet.placed],
-        "view_selection": worded(plan.views.selection.evidence)})
+        "view_selection": evidence})

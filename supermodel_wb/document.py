@@ -21,11 +21,13 @@ from .techdraw_page import (
     wait_for_views,
 )
 
-__all__ = ["add_to_document"]
+__all__ = ["PageContent", "add_to_document"]
 
 
-class _PageContent(NamedTuple):
-    """What ``build_drawing`` hands over for the page (see :func:`add_to_document`)."""
+class PageContent(NamedTuple):
+    """What the page is drawn from: the layout, the placed views, the title block, the
+    options, the centre lines and arrows by view, the view titles, and the sections'
+    (cuts, cut solids, cutting planes, hatching, rib junctions) by section view."""
 
     layout: object
     placed: list
@@ -37,14 +39,13 @@ class _PageContent(NamedTuple):
     sections: tuple
 
 
-def add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, labels,
-                     decision_report: str, sections: tuple, supermodel=None):
+def add_to_document(doc, obj, drawing: PageContent, decision_report: str, supermodel=None):
     """The page and the SuperModel object, in one transaction; nothing left on failure.
 
     Given ``supermodel`` (a SuperModel object of ``obj`` with a page), that page is drawn
-    again instead, and the object records ``opts`` as the options it is drawn with.
+    again instead, and the object records the drawing's options as those it is drawn with.
     """
-    drawing = _PageContent(layout, placed, title, opts, centres, arrows, labels, sections)
+    opts = drawing.opts
     if supermodel is not None:
         _redraw(doc, supermodel, drawing, decision_report)
         return supermodel, supermodel.Page
@@ -75,14 +76,14 @@ def add_to_document(doc, obj, layout, placed, title, opts, centres, arrows, labe
     return supermodel, page
 
 
-def _build_page(doc, obj, drawing: _PageContent):
+def _build_page(doc, obj, drawing: PageContent):
     cuts, section_solids = drawing.sections[:2]
     return build_page(doc, obj, obj.Name, drawing.layout, drawing.placed, drawing.title,
                       drawing.opts.projection, drawing.opts.hidden_lines, drawing.labels,
                       sections=cuts, section_solids=section_solids)
 
 
-def _annotate(page, views, drawing: _PageContent) -> None:
+def _annotate(page, views, drawing: PageContent) -> None:
     """Centre lines, arrows, cutting planes and hatching: they need the views computed."""
     cuts, _, planes, hatching, junctions = drawing.sections
     specs = [spec for spec, _ in drawing.placed]
@@ -99,7 +100,7 @@ def _record_drawing(supermodel, opts, decision_report: str) -> None:
     supermodel.DecisionReport = decision_report
 
 
-def _redraw(doc, supermodel, drawing: _PageContent, decision_report: str) -> None:
+def _redraw(doc, supermodel, drawing: PageContent, decision_report: str) -> None:
     """Draw ``supermodel``'s page again, in the transaction that is open (the edit of the
     option is then undone with it), else in one of its own, "Redraw ...".
 

@@ -44,7 +44,7 @@ import Part
 
 from algorithms.decisions.sectioning import SectionCut
 from algorithms.drawing.primitives import Line, LineKind, Polyline, TitleBlock, ViewKind
-from algorithms.drawing.views import ViewSpec
+from algorithms.drawing.views import ViewSpec, section_title, view_title
 from algorithms.annotation.viewing_arrows import CUTTING_PLANE_END_LENGTH, cutting_plane_ends
 from algorithms.sheet.layout import Layout, ViewBox
 from algorithms.standards import format_scale
@@ -52,7 +52,7 @@ from algorithms.standards import format_scale
 __all__ = ["build_page", "add_centre_lines", "add_viewing_arrows", "add_cutting_planes",
            "add_section_hatching",
            "template_path", "wait_for_views", "view_centre", "hatch_cut_surface",
-           "pat_pattern", "section_title", "SECTION_HATCH_PATTERN"]
+           "pat_pattern", "SECTION_HATCH_PATTERN"]
 
 # TechDraw's LineFormat: style 4 is dash-dot (ISO 128 long-dash dotted), weight in mm.
 _CHAIN_STYLE, _CONTINUOUS_STYLE = 4, 1
@@ -135,7 +135,8 @@ def build_page(doc, source, name: str, layout: Layout, views: list[tuple[ViewSpe
         else:
             view = _sectional_view(doc, object_name, source, cut, made.get(cut.parent),
                                    specs[cut.parent], section_solids.get(spec.name))
-            caption = section_title(cut.letter, layout.scales[spec.name], layout.scale)
+            caption = view_title(section_title(cut.letter), layout.scales[spec.name],
+                                 layout.scale)
             view.Label = caption
         made[spec.name] = view
         page.addView(view)
@@ -157,13 +158,6 @@ def _exterior_view(doc, object_name: str, source, spec: ViewSpec, hidden_lines: 
     view.Source = [source]
     view.HardHidden = hidden_lines and spec.kind is not ViewKind.PICTORIAL
     return view
-
-
-def section_title(letter: str, scale: float, sheet_scale: float) -> str:
-    """A section's caption (ISO 128-44): "SECTION A-A", with its scale when it is drawn at
-    another scale than the sheet's (ISO 5455)."""
-    title = f"SECTION {letter}-{letter}"
-    return title if scale == sheet_scale else f"{title} ({format_scale(scale)})"
 
 
 def _parents_first(views: list[tuple[ViewSpec, ViewBox]], sections: dict[str, SectionCut],

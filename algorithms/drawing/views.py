@@ -17,9 +17,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import unit
+from ..standards import format_scale
 from .primitives import Projection, ViewKind
 
-__all__ = ["ViewSpec", "view_frame", "view_spec", "standard_views", "ISOMETRIC_DIRECTION"]
+__all__ = ["ViewSpec", "view_frame", "view_spec", "standard_views", "ISOMETRIC_DIRECTION",
+           "section_title", "view_title"]
 
 Vector3 = tuple[float, float, float]
 
@@ -95,3 +97,14 @@ def standard_views(projection: Projection, pictorial: bool = True) -> list[ViewS
     if pictorial:
         specs.append(view_spec("Isometric", ViewKind.PICTORIAL, ISOMETRIC_DIRECTION))
     return specs
+
+
+def section_title(letter: str) -> str:
+    """A sectional view's title (ISO 128-44): "SECTION A-A"."""
+    return f"SECTION {letter}-{letter}"
+
+
+def view_title(title: str, scale: float, sheet_scale: float) -> str:
+    """``title`` with the view's scale after it when that is not the sheet's (ISO 5455):
+    "SECTION A-A (1:2)"."""
+    return title if scale == sheet_scale else f"{title} ({format_scale(scale)})"

@@ -23,7 +23,7 @@ from ..decisions.section_strategies import (Interface, SectionStrategy, algorith
 from ..decisions.sectioning import (SectionCut, SectionDecision, algorithm_d, cutting_profile,
                                     section_letters, section_parent)
 from ..drawing.primitives import ViewKind
-from ..drawing.views import ViewSpec
+from ..drawing.views import ViewSpec, section_title
 from ..kernel import Kernel, KernelError, Removal
 from ..model.brep import BRepModel
 from .views import SectionView, rehatched, removed_section, section_view
@@ -52,7 +52,7 @@ class DrawnSection:
 
     @property
     def label(self) -> str:
-        return f"SECTION {self.letter}-{self.letter}"
+        return section_title(self.letter)
 
     def cut(self, scale: float) -> SectionCut:
         """The record the TechDraw page and our SVG share, hatching on the sheet."""

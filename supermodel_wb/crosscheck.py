@@ -36,7 +36,7 @@ from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE, Agreement, agre
 from algorithms.output.overlay import OverlayLayer, overlay_svg
 
 from .projection import project_view
-from .techdraw_page import template_path
+from .techdraw_page import model_origin_in_view, template_path
 
 __all__ = [
     "ViewProjector", "OursFactory", "core_projector", "projectex_stand_in",
@@ -167,18 +167,10 @@ class DrawViewPartSession:
         return curves, elapsed
 
 
-def _origin_in_view(view) -> tuple[float, float]:
-    """Where the model origin lies in the view's centred, y-up frame (asked of TechDraw)."""
-    tag = view.makeCosmeticVertex3d(FreeCAD.Vector(0, 0, 0))
-    point = view.getCosmeticVertex(tag).Point
-    view.removeCosmeticVertex(tag)
-    return float(point.x), float(point.y)
-
-
 def drawviewpart_curves(view, deflection: float) -> list[Curve]:
     """A computed DrawViewPart's visible and hidden edges in our view frame at 1:1."""
     scale = float(view.Scale)
-    ox, oy = _origin_in_view(view)
+    ox, oy = model_origin_in_view(view)
 
     def to_ours(p) -> tuple[float, float]:
         return ((float(p.x) - ox) / scale, (-float(p.y) - oy) / scale)

@@ -32,6 +32,9 @@ import numpy as np
 import Part
 
 from algorithms.annotation.callouts import Callout
+from algorithms.geometry import unit
+
+from .techdraw_page import model_origin_in_view
 
 __all__ = ["DimensionNotFound", "DimensionRequest", "add_dimension", "format_spec"]
 
@@ -131,22 +134,10 @@ def _page_of(view):
 def _view_frame(view) -> _ViewFrame:
     """The view's frame: ``right`` is XDirection, ``up`` is Direction × XDirection (as
     TechDraw builds its projection), and where TechDraw puts the model origin."""
-    direction = _unit(view.Direction)
-    right = _unit(view.XDirection)
+    direction = unit(tuple(view.Direction))
+    right = unit(tuple(view.XDirection))
     up = np.cross(direction, right)
-    # TechDraw centres the projected shape on its own centroid; a cosmetic vertex at the
-    # model origin tells where that puts the origin. It is removed straight away.
-    tag = view.makeCosmeticVertex3d(FreeCAD.Vector(0.0, 0.0, 0.0))
-    try:
-        point = view.getCosmeticVertex(tag).Point
-    finally:
-        view.removeCosmeticVertex(tag)
-    return _ViewFrame(right, up, direction, np.array([float(point.x), float(point.y)]))
-
-
-def _unit(vector) -> np.ndarray:
-    v = np.array([float(vector.x), float(vector.y), float(vector.z)])
-    return v / np.linalg.norm(v)
+    return _ViewFrame(right, up, direction, np.array(model_origin_in_view(view)))
 
 
 def _resolve(view, frame: _ViewFrame, request: DimensionRequest) -> tuple[str, list[str], float]:

@@ -52,7 +52,8 @@ from algorithms.standards import format_scale
 __all__ = ["build_page", "add_centre_lines", "add_viewing_arrows", "add_cutting_planes",
            "add_section_hatching",
            "template_path", "wait_for_views", "view_centre", "hatch_cut_surface",
-           "pat_pattern", "SECTION_HATCH_PATTERN"]
+           "pat_pattern", "SECTION_HATCH_PATTERN",
+           "model_origin_in_view"]
 
 # TechDraw's LineFormat: style 4 is dash-dot (ISO 128 long-dash dotted), weight in mm.
 _CHAIN_STYLE, _CONTINUOUS_STYLE = 4, 1
@@ -485,3 +486,15 @@ def _process_events() -> None:
         from PySide import QtGui
 
         QtGui.QApplication.processEvents()
+
+
+def model_origin_in_view(view) -> tuple[float, float]:
+    """Where the model origin lies in ``view``'s unscaled, centred, y-up frame. TechDraw
+    centres the projected shape on its own centroid; a cosmetic vertex at the origin,
+    removed straight away, tells where that puts it."""
+    tag = view.makeCosmeticVertex3d(FreeCAD.Vector(0.0, 0.0, 0.0))
+    try:
+        point = view.getCosmeticVertex(tag).Point
+    finally:
+        view.removeCosmeticVertex(tag)
+    return float(point.x), float(point.y)

@@ -23,6 +23,7 @@ from enum import Enum, auto
 from typing import Protocol
 
 __all__ = ["Code", "A", "B", "C", "Views", "D", "E", "Hatching", "Lines", "SpacePlanning", "Datum",
+           "Dimensioned",
            "Decided",
            "DecisionRecord",
            "ViewDecisionRecord", "is_record", "record_dict"]
@@ -203,6 +204,22 @@ class Datum(Code):
     BASELINE_SMALLER_W = auto()     # W {w_datum} < {w_chain} over {levels} levels: baseline
     BASELINE_EQUAL_W = auto()       # W equal: baseline, as drawings are made (9.2)
     CHAIN_EQUAL_PITCH = auto()      # {count} equal pitches of {pitch}: chained, W {w_kept}
+
+
+class Dimensioned(Code):
+    """Why an item of the dimensioning scheme is stated (Algorithm J, 10.4; 9.2; 11.5)."""
+
+    HISTORY_VALUE = auto()        # {operation}.{property} = {value}: the value typed (10.1.1)
+    HOLE_NOTE = auto()            # {count} hole(s) {code}: one note (11.5)
+    PATTERN_PITCH = auto()        # a grid of {count} at pitch {pitch} along {direction}
+    PITCH_CIRCLE = auto()         # {count} holes on a pitch circle of diameter {diameter}
+    FEATURE_SIZE = auto()         # the {name} of a {feature}
+    LOCATION = auto()             # {what} located along {direction} from {datum}
+    OVERALL_SIZE = auto()         # the part's overall size along {direction}
+    REFERENCE_CLOSES_CHAIN = auto()  # the overall size along {direction} closes a chain
+    BLEND_RADIUS = auto()         # {count} blend(s) of radius {radius} (Dormant Node, 9.2)
+    CHAMFER = auto()              # {count} chamfer(s) {length} x {angle}
+    TURNED_DIAMETER = auto()      # a turned diameter {diameter} on the axis {direction}
 
 
 class Decided(Protocol):

@@ -320,6 +320,8 @@ class Dimension:
     the baseline centre of the text; left as None it is set to the middle of the
     dimension line, ``DIMENSION_TEXT_GAP`` above it along ``text_rotation_deg``.
     ``arrows_outside`` draws the arrows outside the extension lines, for small spaces.
+    ``name`` is the scheme item's it draws; ``leader`` a note's leader polyline from the
+    arrow on the feature to the text (a hole callout, a chamfer), empty otherwise.
     """
 
     kind: DimensionKind
@@ -336,6 +338,8 @@ class Dimension:
     text_height: float = DIMENSION_TEXT_HEIGHT
     arc_centre: Point | None = None
     arrows_outside: bool = False
+    name: str = ""
+    leader: tuple[Point, ...] = ()
 
     def __post_init__(self) -> None:
         if self.text_position is None:

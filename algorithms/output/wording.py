@@ -28,6 +28,7 @@ from ..decisions.records import (
     D,
     Datum,
     Decided,
+    Dimensioned,
     E,
     Hatching,
     SpacePlanning,
@@ -231,6 +232,23 @@ ENGLISH_SENTENCES: dict[Code, str] = {
                              "are chained, the pitch matters (4.5): W = {w_kept:g} t against "
                              "{w_datum:g} t from the datum, {w_chain:g} t for a chain of all "
                              "{levels} levels",
+    Dimensioned.HISTORY_VALUE: "the value the designer typed: {operation}.{property} = "
+                               "{value:g} (10.1.1)",
+    Dimensioned.HOLE_NOTE: "one note for {count} hole(s) of one shape ({code}, 11.5)",
+    Dimensioned.PATTERN_PITCH: "{count} holes at a pitch of {pitch:g} along {direction}: "
+                               "the pitch is stated once",
+    Dimensioned.PITCH_CIRCLE: "{count} holes equally spaced on a pitch circle of "
+                              "diameter {diameter:g}",
+    Dimensioned.FEATURE_SIZE: "the {name} of a {feature}",
+    Dimensioned.LOCATION: "{what} located along {direction} from the datum {datum}",
+    Dimensioned.OVERALL_SIZE: "the overall size along {direction}",
+    Dimensioned.REFERENCE_CLOSES_CHAIN: "the overall size along {direction} would close a "
+                                        "chain: a reference dimension (ISO 129-1)",
+    Dimensioned.BLEND_RADIUS: "{count} blend(s) of radius {radius:g}; their tangent Nodes "
+                              "are dormant (9.2)",
+    Dimensioned.CHAMFER: "{count} chamfer(s) of {length:g} at {angle:g}°",
+    Dimensioned.TURNED_DIAMETER: "a turned diameter of {diameter:g} on the axis along "
+                                 "{direction}",
 }
 _ENGLISH_FRONT_VIEW = {"criterion": "{role}", "algorithm": "Algorithm {mode} ({thesis_section})"}
 _ENGLISH_SECTION_VIEW = {"criterion": "Table 7.1, certainty", "algorithm": "E"}

@@ -30,6 +30,7 @@ LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(names) for names in (
     ("decisions",),
     ("sections",),
     ("annotation",),
+    ("dimensioning",),
     ("sheet",),
     ("output",),
     ("pipeline",),

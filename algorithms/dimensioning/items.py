@@ -1,0 +1,78 @@
+"""The records of a dimensioning scheme: each annotation a reader will see, what it
+measures in model terms, why it is there, and the scheme's account of itself."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..annotation.callouts import Callout
+from ..decisions.records import DecisionRecord
+from ..features.measures import Measure
+
+__all__ = ["Source", "DimensionItem", "DimensionScheme"]
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where an item's value comes from: ``kind`` "history" (the value the designer
+    typed, 10.1.1), "feature" (recognised on the neutral model) or "geometry" (a level,
+    an overall size); ``detail`` a code: "Pad.Length", "hole.through.counterbore",
+    "overall_size", "location"."""
+
+    kind: str
+    detail: str
+
+    def as_report(self) -> dict:
+        return {"from": self.kind, "detail": self.detail}
+
+
+@dataclass(frozen=True)
+class DimensionItem:
+    """One annotation of the scheme: its callout (text, values, count, tolerance), the
+    view it is drawn on, the model faces it measures (every occurrence for a pattern),
+    what it measures (``measure``: the first value's geometry), its source, the function
+    class of the surface it serves, the datum it is measured from (None for a size), and
+    the decision record of why it is stated (``reason``). ``direction`` is the model
+    direction (a principal direction's name) a linear location or size runs along, or
+    None; ``leader`` an item drawn as a note on a leader (a hole callout, a chamfer)."""
+
+    name: str
+    callout: Callout
+    view: str
+    references: tuple[str, ...]
+    measure: Measure
+    source: Source
+    reason: DecisionRecord
+    function_class: str | None = None
+    datum: str | None = None
+    direction: str | None = None
+    leader: bool = False
+
+    @property
+    def kind(self) -> str:
+        return self.callout.kind
+
+    @property
+    def reference(self) -> bool:
+        return self.callout.reference
+
+
+@dataclass(frozen=True)
+class DimensionScheme:
+    """Algorithm J's scheme for the whole model: the items in class order, the datum
+    records per principal direction, what is left undetermined and what is stated twice
+    (both empty when the scheme is complete and not redundant), Hillyard's W per
+    direction, and the hidden edges dimensions need per view (Algorithm G's input)."""
+
+    items: tuple[DimensionItem, ...]
+    datums: tuple = ()
+    undetermined: tuple[str, ...] = ()
+    redundant: tuple[str, ...] = ()
+    hillyard: tuple[dict, ...] = ()
+    needed_hidden: dict = field(default_factory=dict)
+
+    @property
+    def complete(self) -> bool:
+        return not self.undetermined
+
+    def on_view(self, view: str) -> tuple[DimensionItem, ...]:
+        return tuple(i for i in self.items if i.view == view)

@@ -1,0 +1,9 @@
+"""(being written)"""
+from __future__ import annotations
+
+from ..model.brep import BRepModel
+from .measures import FormFeature
+
+
+def slot_features(model: BRepModel) -> tuple[FormFeature, ...]:
+    return ()

@@ -46,7 +46,9 @@ class DrawingOptions:
     sections (11.5.1's company option); ``section_mode`` is 7.3's "on-line" user (fast
     evidence, the default) or "off-line" (a full hidden-line run first);
     ``section_strategy`` asks Algorithm E for one of 7.4's strategies "S1".."S6" where it
-    can be carried out.
+    can be carried out; ``dimensions`` dimensions the drawing (Algorithm J), written to
+    ``standard`` "iso" (ISO 129-1) or "asme" (ASME Y14.5) in ``units`` "mm" or "inch"
+    (the report's values stay in mm).
     """
 
     projection: str = "first"
@@ -61,6 +63,9 @@ class DrawingOptions:
     sections: bool = True
     section_mode: str = "on-line"
     section_strategy: str | None = None
+    dimensions: bool = True
+    standard: str = "iso"
+    units: str = "mm"
 
     def __post_init__(self) -> None:
         if self.projection not in ("first", "third"):
@@ -80,6 +85,12 @@ class DrawingOptions:
         if self.section_strategy not in (None, "S1", "S2", "S3", "S4", "S5", "S6"):
             raise ValueError(f"section strategy {self.section_strategy!r} is unknown: use "
                              "S1 to S6 (thesis 7.4)")
+        if self.standard not in ("iso", "asme"):
+            raise ValueError(f"dimensioning standard {self.standard!r} is unknown: use 'iso' "
+                             "(ISO 129-1, the default) or 'asme' (ASME Y14.5)")
+        if self.units not in ("mm", "inch"):
+            raise ValueError(f"units {self.units!r} are unknown: use 'mm' (the default) or "
+                             "'inch'")
         object.__setattr__(self, "scale", parse_scale(self.scale))
 
     @property

@@ -18,16 +18,20 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
+from .annotation.callouts import CalloutStyle
 from .annotation.centre_lines import centre_lines
 from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
                                         room_for_arrow, viewing_arrow)
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
+from .dimensioning.items import DimensionScheme
+from .dimensioning.scheme import dimension_scheme
 from .drawing.views import ViewSpec, view_title
 from .hidden_lines.core import HiddenLineCore
 from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 from .kernel import Kernel
 from .model.brep import BRepModel
+from .model.history_records import HistoryRecord
 from .model.validation import ValidationReport, validate
 from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
@@ -37,19 +41,21 @@ from .sheet.layout import LABEL_ROOM_MM, Layout, ViewBox, plan_layout
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
-           "project_lines", "annotate", "lay_out", "compose_sheet", "draw"]
+           "project_lines", "dimension", "annotate", "lay_out", "compose_sheet", "draw"]
 
 
 @dataclass(frozen=True)
 class PartToDraw:
     """The pipeline's input: the part's neutral model, its kernel, its faces' function
-    classes (None: all Boundaries), and its name and label for the title block."""
+    classes (None: all Boundaries), its name and label for the title block, and its
+    draughting history (10.1: the values the designer typed, which the dimensions state)."""
 
     model: BRepModel
     kernel: Kernel
     label: str
     name: str
     face_classes: dict[str, str] | None = None
+    history: tuple[HistoryRecord, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -124,6 +130,7 @@ class DrawingPlan:
     model: ModelStage
     views: ViewsStage
     lines: LinesStage
+    scheme: DimensionScheme
     layout: Layout
     annotations: Annotations
     sheet: SheetStage
@@ -201,6 +208,16 @@ def _kernel_drawn_because(view: str, record: dict) -> DecisionRecord | None:
     shares = [v for kind in ("visible", "hidden") if kind in record
               for v in record[kind].values() if v is not None]
     return DecisionRecord(Lines.CORE_DISAGREES, {"view": view, "percent": 100 * min(shares)})
+
+
+def dimension(stage: ModelStage, views: ViewsStage, options: DrawingOptions) -> DimensionScheme:
+    """Algorithm J's scheme (10.4): what is dimensioned on which view; empty when the
+    drawing is asked without dimensions."""
+    if not options.dimensions:
+        return DimensionScheme(())
+    part = stage.part
+    return dimension_scheme(part.model, views.specs, part.face_classes, part.history,
+                            CalloutStyle(options.standard, options.units))
 
 
 def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
@@ -315,6 +332,8 @@ def draw(part: PartToDraw, options: DrawingOptions,
     clock.lap("sectioning")
     lines = project_lines(model, views, options)
     clock.lap("project")
+    scheme = dimension(model, views, options)
+    clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
     layout = lay_out(views, boxes, options)
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
@@ -327,7 +346,8 @@ def draw(part: PartToDraw, options: DrawingOptions,
         w if isinstance(w, str) else sentence(w) for w in views.sections.warnings
         + lines.warnings + tuple(DecisionRecord(SpacePlanning.VIEW_LEFT_OUT, {
             "view": name, "sheet": layout.sheet.size}) for name in layout.omitted))
-    return DrawingPlan(model, views, lines, layout, annotations, sheet, clock.timings, warnings)
+    return DrawingPlan(model, views, lines, scheme, layout, annotations, sheet, clock.timings,
+                       warnings)
 
 
 def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:

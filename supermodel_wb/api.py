@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from algorithms.drawing.primitives import Drawing, TitleBlock
 from algorithms.options import DrawingOptions
+from algorithms.output.dimension_report import dimension_entries, dimensioning_record
 from algorithms.output.report import drawing_report
 from algorithms.output.wording import view_decision, worded
 from algorithms.pipeline import DrawingPlan, PartToDraw, draw, section_records
@@ -107,7 +108,8 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     model = model_for_hidden_lines(solid)
     model_seconds = time.perf_counter() - started
     face_classes, faces = _function_classes(obj, model, opts.face_classes)
-    part = PartToDraw(model, FreeCADKernel(solid), obj.Label, obj.Name, face_classes)
+    history = tuple(extract_history(obj))
+    part = PartToDraw(model, FreeCADKernel(solid), obj.Label, obj.Name, face_classes, history)
     try:
         plan = draw(part, opts, lambda layout: TitleBlock(
             title=opts.title or obj.Label, drawing_number=obj.Name, scale=layout.scale,
@@ -126,10 +128,12 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     timings["total"] = time.perf_counter() - started
     report = drawing_report(obj.Label, _solid_summary(solid, model, plan.model.validation),
                             plan.drawing, decisions, timings,
-                            warnings + list(plan.warnings))
+                            warnings + list(plan.warnings),
+                            dimension_entries(plan.scheme, plan.drawing))
+    report["dimensioning"] = dimensioning_record(plan.scheme, plan.timings)
     report["view_selection"] = evidence
     report["faces"] = faces
-    report["history"] = [r.as_dict() for r in extract_history(obj)]
+    report["history"] = [r.as_dict() for r in history]
     report["history_note"] = history_note(obj)
     for view in report["views"]:
         view["hlr"] = plan.sheet.lines[view["name"]].record

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..drawing.primitives import Dimension, Drawing, View
+from ..drawing.primitives import Drawing, View
 from ..standards import format_scale
 
 __all__ = ["ViewDecision", "drawing_report", "report_markdown"]
@@ -63,27 +63,14 @@ def _view_entry(view: View, decision: ViewDecision) -> dict:
     }
 
 
-def _dimension_entry(dimension: Dimension) -> dict:
-    return {
-        "kind": dimension.kind.value,
-        "value": round(dimension.value, 6),
-        "unit": dimension.unit,
-        "view": dimension.view,
-        "references": list(dimension.references),
-        "tolerance": dimension.tolerance,
-        "text_box": _rounded(dimension.text_box(), 3),
-        "dimension_line": [_rounded(p, 3) for p in dimension.dimension_line],
-        "extension_lines": [[_rounded(p, 3) for p in line] for line in dimension.extension_lines],
-    }
-
-
 def drawing_report(input_name: str, solid: dict, drawing: Drawing,
                    decisions: dict[str, ViewDecision], timings_s: dict[str, float],
-                   warnings: list[str]) -> dict:
+                   warnings: list[str], dimensions: list[dict] | None = None) -> dict:
     """The report.json record of one drawing.
 
     ``solid`` holds ``faces``, ``edges``, ``volume``, ``bbox`` and may add more (the
-    validation); ``decisions`` maps each view name to its :class:`ViewDecision`.
+    validation); ``decisions`` maps each view name to its :class:`ViewDecision`;
+    ``dimensions`` are the entries of :func:`.dimension_report.dimension_entries`.
     """
     return {
         "input": input_name,
@@ -95,7 +82,7 @@ def drawing_report(input_name: str, solid: dict, drawing: Drawing,
             "projection": drawing.title_block.projection.value,
         },
         "views": [_view_entry(v, decisions[v.name]) for v in drawing.views],
-        "dimensions": [_dimension_entry(d) for d in drawing.dimensions],
+        "dimensions": list(dimensions or ()),
         "timings_s": {k: round(v, 4) for k, v in timings_s.items()},
         "warnings": list(warnings),
     }
@@ -143,12 +130,7 @@ def report_markdown(report: dict) -> str:
         lines += ["", "Sets of parallel surfaces (Table 6.4), most first:", ""]
         lines += [f"- {s['count']} normal to ({', '.join(f'{c:g}' for c in s['direction'])})"
                   f": {', '.join(s['faces'])}" for s in selection["parallel_sets"]]
-    lines += ["", "## Dimensions", ""]
-    if report["dimensions"]:
-        lines += [f"- {d['kind']} {d['value']:g} {d['unit']} on {d['view']}"
-                  for d in report["dimensions"]]
-    else:
-        lines.append("None placed on this drawing.")
+    lines += ["", "## Dimensions", ""] + _dimension_lines(report)
     lines += ["", "## Warnings", ""]
     lines += [f"- {w}" for w in report["warnings"]] or ["None."]
     lines += ["", "## Timings", ""]
@@ -189,3 +171,23 @@ def _hlr_sentence(hlr: dict) -> str:
     agreement = f"; our core and TechDraw agree on {', '.join(parts)} of the length" \
         if parts else ""
     return f"{source}{agreement} (within {hlr.get('tolerance_mm', 0.05)} mm)."
+
+
+def _dimension_lines(report: dict) -> list[str]:
+    """report.md's Dimensions section: every dimension and its reason, then the datums
+    and the scheme's completeness."""
+    entries = report.get("dimensions") or []
+    if not entries:
+        return ["None on this drawing."]
+    lines = [f"- `{d['text']}` on {d['view']}: {d['reason']}"
+             + (f" (from {d['source']['detail']})" if d["source"]["from"] == "history" else "")
+             for d in entries]
+    record = report.get("dimensioning") or {}
+    if record:
+        lines += ["", "Datums:", ""] + [f"- {d['why']}" for d in record["datums"]]
+        lines.append("")
+        lines.append("Every size and location is stated once." if record["complete"]
+                     and not record["redundant"] else
+                     "Undetermined: " + ("; ".join(record["undetermined"]) or "nothing")
+                     + ". Stated twice: " + ("; ".join(record["redundant"]) or "nothing") + ".")
+    return lines

@@ -1,0 +1,82 @@
+"""The Nodes of one direction's chain (4.4) with what lies at each, for the scheme.
+
+Along a principal direction a Level is a position where plane faces normal to it lie or
+axes of surfaces of revolution square to it run (a hole's, a boss's, a lug's arc): what a
+linear dimension along the direction starts or ends at. The tangent Nodes of a blend are
+not Levels (the Dormant Node axiom, 9.2): a fillet's axis is left out, its faces are sized
+by their radius alone. Each Level also knows the model point that shows it in a view: a
+vertex of one of its plane faces, or the centre of one of its circular edges, so that the
+drawing and TechDraw both find it as a vertex of the view.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..drawing.views import ViewSpec
+from ..features.parallel_surfaces import ANGLE_TOLERANCE_DEG
+from ..geometry import unit
+from ..model.brep import BRepModel, SurfaceKind
+
+__all__ = ["Level", "levels_along", "level_point"]
+
+_COS_TOL = float(np.cos(np.radians(ANGLE_TOLERANCE_DEG)))
+_AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE)
+
+
+@dataclass(frozen=True)
+class Level:
+    """A position along the direction and the faces there: ``planes`` normal to it,
+    ``axial`` faces of revolution whose axis crosses it square."""
+
+    position: float
+    planes: tuple[str, ...] = ()
+    axial: tuple[str, ...] = ()
+
+    @property
+    def faces(self) -> tuple[str, ...]:
+        return self.planes + self.axial
+
+
+def levels_along(model: BRepModel, direction, dormant: Iterable[str] = ()) -> tuple[Level, ...]:
+    """The distinct Levels along ``direction``, lowest first; positions within the model's
+    linear tolerance are one. Faces in ``dormant`` (blends) give no Level."""
+    d = unit(direction)
+    skip = set(dormant)
+    entries: list[tuple[float, str, str]] = []
+    for face in model.faces:
+        if face.id in skip:
+            continue
+        if face.kind is SurfaceKind.PLANE and abs(float(np.dot(face.normal, d))) > _COS_TOL:
+            entries.append((float(np.dot(face.normal_point, d)), "plane", face.id))
+        elif face.kind in _AXIAL and abs(float(np.dot(unit(face.surface.axis), d))) < 1 - _COS_TOL:
+            entries.append((float(np.dot(face.surface.origin, d)), "axial", face.id))
+    slack = max(model.tolerances.linear, 1e-6)
+    levels: list[dict] = []
+    for position, kind, face_id in sorted(entries):
+        if not levels or position - levels[-1]["position"] > slack:
+            levels.append({"position": position, "plane": [], "axial": []})
+        levels[-1][kind].append(face_id)
+    return tuple(Level(round(lv["position"], 9), tuple(lv["plane"]), tuple(lv["axial"]))
+                 for lv in levels)
+
+
+def level_point(model: BRepModel, level: Level, spec: ViewSpec) -> tuple[float, float, float]:
+    """The model point that shows ``level`` in the view ``spec``: the centre of a circular
+    edge of its axial faces (a hole's centre, seen as the centre of its circle), else the
+    vertex of its plane faces nearest the viewer and, of those, on the view's outline
+    (the lowest or leftmost), so the view draws it as a visible vertex."""
+    centres = [model.edge(e).centre for f in level.axial for e in model.face(f).edge_ids()
+               if model.edge(e).centre is not None and not model.edge(e).degenerate]
+    if centres:
+        points = np.array(centres, dtype=float)
+        return tuple(float(c) for c in points[int(np.argmax(spec.depth(points)))])
+    edges = [model.edge(e) for f in level.planes for e in model.face(f).edge_ids()]
+    vertices = np.array([p for e in edges if not e.closed for p in (e.start, e.end)]
+                        or [p for e in edges for p in e.points], dtype=float).reshape(-1, 3)
+    depth = spec.depth(vertices)
+    nearest = vertices[depth >= depth.max() - max(model.tolerances.linear, 1e-6)]
+    projected = spec.project(nearest)
+    return tuple(float(c) for c in nearest[int(np.lexsort((projected[:, 0], projected[:, 1]))[0])])

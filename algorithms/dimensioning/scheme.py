@@ -1,0 +1,340 @@
+"""Algorithm J's scheme for the whole model (thesis 10.4; issue 13): what is dimensioned.
+
+1. The sizes (:mod:`.sizes`): each hole or pattern one note, each radius, diameter and
+   chamfer once (equal ones together), an arc no feature explains by its radius.
+2. Per principal direction, the locations (:mod:`.locations`): the Levels there joined
+   to the datum (:mod:`..decisions.datums`: a hard interface, else the base face, else a
+   plane of symmetry) by the sizes already stated, the overall size, and datum
+   dimensions for the rest, so every Level is fixed once and none twice.
+3. Where the values come from: the draughting history first (the values the designer
+   typed are the right dimensions, 10.1.1, Fig. 9.6): an item whose faces and value a
+   history record has takes its source from it, and a record's length between two
+   planes of one direction is a size of that direction's chain before any feature's.
+4. Each item on the view where what it measures is seen true (:mod:`.view_choice`),
+   toleranced by the class of its surface (:mod:`.tolerancing`), and all in class order:
+   Hard Interfaces first, Signals last (10.1, 10.4.1-10.4.9).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..annotation.callouts import DEFAULT_STYLE, CalloutStyle, dimension_callout
+from ..decisions.datums import datum_along, principal_directions
+from ..decisions.records import DecisionRecord, Dimensioned
+from ..decisions.view_selection import arrow_name
+from ..drawing.primitives import ViewKind
+from ..drawing.views import ViewSpec
+from ..features.bores import bores
+from ..features.form_features import form_features
+from ..features.holes import HoleFeatures, hole_features
+from ..features.measures import AngleMeasure, LinearMeasure
+from ..geometry import canonical_direction, unit
+from ..model.brep import BRepModel
+from ..model.function_classes import precedence
+from ..model.history_records import HistoryRecord
+from .items import DimensionItem, DimensionScheme, Source
+from .levels import Level, level_point, levels_along
+from .locations import Strut, close_chain
+from .sizes import BLEND_KINDS, SizeStatement, arc_statements, form_statements, hole_statements
+from .tolerancing import tolerance_for
+from .view_choice import view_along, view_square_to, view_square_to_lines
+
+__all__ = ["dimension_scheme"]
+
+_PARALLEL = 1.0 - 1e-6
+_VALUE_SLACK = 1e-6
+
+
+@dataclass
+class _Context:
+    model: BRepModel
+    views: tuple[ViewSpec, ...]
+    face_classes: Mapping[str, str]
+    history: tuple[HistoryRecord, ...]
+    style: CalloutStyle
+    items: list[DimensionItem] = field(default_factory=list)
+    undetermined: list[str] = field(default_factory=list)
+    redundant: list[str] = field(default_factory=list)
+
+    def function_class(self, faces) -> str | None:
+        classes = [self.face_classes.get(f) for f in faces]
+        named = [c for c in classes if c]
+        return min(named, key=precedence) if named else None
+
+    def history_source(self, faces, values, diameter: bool = False
+                       ) -> tuple[Source, DecisionRecord] | None:
+        """The record that typed one of ``values`` for one of ``faces``, if any; a
+        ``diameter`` is also the double of a typed radius."""
+        faces = set(faces)
+        factors = (1.0, 2.0) if diameter else (1.0,)
+        for record in self.history:
+            if not faces.intersection(record.faces):
+                continue
+            for typed in (record.value1, record.value2):
+                if typed and any(abs(k * typed - v) <= _VALUE_SLACK
+                                 for v in values for k in factors):
+                    return (Source("history", f"{record.source_object}.{record.source_property}"),
+                            DecisionRecord(Dimensioned.HISTORY_VALUE, {
+                                "operation": record.source_object,
+                                "property": record.source_property, "value": typed}))
+        return None
+
+    def add(self, prefix: str, item: DimensionItem) -> None:
+        number = sum(1 for i in self.items if i.name.startswith(prefix + ".")) + 1
+        self.items.append(replace(item, name=f"{prefix}.{number}"))
+
+
+def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
+                     face_classes: Mapping[str, str] | None = None,
+                     history: Sequence[HistoryRecord] = (),
+                     style: CalloutStyle = DEFAULT_STYLE) -> DimensionScheme:
+    """The scheme for ``model`` drawn on the views ``specs`` (pictorial ones carry no
+    dimensions), from its face classes and draughting history, written in ``style``."""
+    views = tuple(s for s in specs if s.kind is not ViewKind.PICTORIAL)
+    context = _Context(model, views, face_classes or {}, tuple(history), style)
+    found = hole_features(model)
+    forms = form_features(model)
+    statements, linear_sizes = form_statements(forms, style)
+    statements = hole_statements(found, style) + statements
+    explained = {f for s in statements for f in s.faces} | {
+        f for feature in forms for f in feature.faces}
+    statements += arc_statements(model, explained, style)
+    for statement in statements:
+        _state_size(context, statement)
+    dormant = {f for feature in forms if feature.kind in BLEND_KINDS for f in feature.faces}
+    datum_records, hillyard = [], []
+    for direction in principal_directions(model):
+        record, w = _locate_along(context, canonical_direction(unit(direction)), found,
+                                  linear_sizes, dormant)
+        datum_records.append(record)
+        hillyard.append(w)
+    items = sorted(context.items, key=lambda i: precedence(i.function_class))
+    return DimensionScheme(tuple(items), tuple(datum_records), tuple(context.undetermined),
+                           tuple(context.redundant), tuple(hillyard))
+
+
+def _state_size(context: _Context, statement: SizeStatement) -> None:
+    """One size on the view that shows it true, toleranced by its class."""
+    measure = statement.measure
+    if isinstance(measure, AngleMeasure):
+        view = view_square_to_lines(context.views, measure.lines)
+    else:
+        view, _ = view_along(context.views, measure.axis, statement.prefer, statement.entry_axis)
+    if view is None:
+        context.undetermined.append(f"{statement.feature} {', '.join(statement.faces)}")
+        return
+    function_class = context.function_class(statement.faces)
+    callout = statement.callout
+    tolerance = tolerance_for(callout.kind, callout.value, function_class, statement.internal)
+    if tolerance is not None and len(callout.values) == 1:
+        callout = dimension_callout(callout.kind, callout.value, context.style,
+                                    count=callout.count, tolerance=tolerance)
+    found = context.history_source(statement.faces, [v for _, v in callout.values],
+                                   callout.kind == "diameter")
+    source, reason = found or (Source("feature", statement.feature), _size_reason(statement))
+    prefix = {"diameter": "diameter", "radius": "radius", "angle": "chamfer"}.get(
+        callout.kind, "size")
+    context.add("hole" if statement.leader and statement.feature.startswith("hole") else prefix,
+                DimensionItem("", callout, view.name, statement.faces, measure, source, reason,
+                              function_class, leader=statement.leader))
+
+
+def _size_reason(statement: SizeStatement) -> DecisionRecord:
+    callout = statement.callout
+    if statement.feature.startswith("hole"):
+        return DecisionRecord(Dimensioned.HOLE_NOTE, {"count": callout.count,
+                                                      "code": statement.feature})
+    if statement.feature == "pitch_circle":
+        return DecisionRecord(Dimensioned.PITCH_CIRCLE, {"count": callout.count,
+                                                         "diameter": callout.value})
+    if statement.feature == "chamfer":
+        return DecisionRecord(Dimensioned.CHAMFER, {"count": callout.count,
+                                                    "length": callout.values[0][1],
+                                                    "angle": callout.values[1][1]})
+    if statement.feature in ("turned_diameter", "boss"):
+        return DecisionRecord(Dimensioned.TURNED_DIAMETER, {
+            "diameter": callout.value, "direction": arrow_name(statement.axis)})
+    if callout.kind == "radius":
+        return DecisionRecord(Dimensioned.BLEND_RADIUS, {"count": callout.count,
+                                                         "radius": callout.value})
+    return DecisionRecord(Dimensioned.FEATURE_SIZE, {"name": callout.kind,
+                                                     "feature": statement.feature})
+
+
+def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_sizes,
+                  dormant: set[str]) -> tuple:
+    """The chain along ``d`` closed from its datum; its struts stated as items."""
+    model = context.model
+    record = datum_along(model, d, dict(context.face_classes), 1.0, bores(model))
+    levels = list(levels_along(model, d, dormant))
+    name = arrow_name(d)
+    if not levels:
+        return record, {"direction": name, "levels": 0, "w": None}
+    slack = max(model.tolerances.linear, 1e-6) * 10
+    datum_position = record.parameters.get("position", levels[0].position)
+    datum = min(range(len(levels)), key=lambda k: abs(levels[k].position - datum_position))
+    sizes = (_history_struts(context, d) + _feature_struts(d, linear_sizes)
+             + _pattern_struts(d, found) + _hole_step_struts(model, d, found))
+    chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
+                        lambda group: _location(group, levels[datum].position), slack)
+    datum_text = f"{name}: {', '.join(record.parameters.get('faces') or ()) or 'symmetry'}"
+    home = view_square_to(context.views, d, [tuple(model.face(f).surface.axis)
+                                             for lv in levels for f in lv.axial])
+    for strut, i, j, reference in chain.kept:
+        if strut.what != "implied":
+            _state_strut(context, d, (levels[i], levels[j]), strut, reference, datum_text, home)
+    context.redundant += [f"{name} {s.what} {abs(s.high - s.low):g}" for s in chain.dropped
+                          if s.what != "implied"]
+    context.undetermined += [f"{name} level at {levels[k].position:g} "
+                             f"({', '.join(levels[k].faces) or 'pattern centre'})"
+                             for k in chain.undetermined]
+    return record, {"direction": name, "levels": len(levels), "datum": datum_text,
+                    "scheme": "datum", "w": chain.worst_case}
+
+
+def _history_struts(context: _Context, d: np.ndarray) -> list[Strut]:
+    """A record's length between two planes normal to ``d`` (Pad.Length, Box.Height)."""
+    struts = []
+    for record in context.history:
+        planes = [context.model.face(f) for f in record.faces
+                  if f in _face_ids(context.model) and context.model.face(f).kind.name == "PLANE"
+                  and abs(float(np.dot(context.model.face(f).normal, d))) > _PARALLEL]
+        positions = sorted({round(float(np.dot(p.normal_point, d)), 9) for p in planes})
+        for value in (record.value1, record.value2):
+            if value and len(positions) >= 2 and abs(positions[-1] - positions[0] - value) \
+                    <= _VALUE_SLACK:
+                struts.append(Strut(positions[0], positions[-1], "history", record))
+    return struts
+
+
+def _face_ids(model: BRepModel) -> set[str]:
+    return {f.id for f in model.faces}
+
+
+def _feature_struts(d: np.ndarray, linear_sizes) -> list[Strut]:
+    struts = []
+    for feature, size in linear_sizes:
+        measure = size.measure
+        if isinstance(measure, LinearMeasure) and abs(float(np.dot(unit(measure.axis), d))) \
+                > _PARALLEL:
+            low, high = sorted(float(np.dot(p, d)) for p in measure.points)
+            struts.append(Strut(low, high, "feature", (feature, size)))
+    return struts
+
+
+def _pattern_struts(d: np.ndarray, found: HoleFeatures) -> list[Strut]:
+    """A grid's pitch along ``d`` (fixing its other members), a pitch circle's members
+    fixed by its diameter from its centre, a mirrored pair's spacing."""
+    struts = []
+    for pattern in found.patterns:
+        if abs(float(np.dot(unit(pattern.axis), d))) > 1e-6:
+            continue
+        positions = sorted({round(float(np.dot(h.entry_point, d)), 6) for h in pattern.holes})
+        if pattern.kind == "pitch_circle":
+            centre = float(np.dot(pattern.layout.centre, d))
+            struts.append(Strut(centre, centre, "implied", None, tuple(positions)))
+        elif len(positions) >= 2 and pattern.kind in ("grid", "mirrored_pair"):
+            struts.append(Strut(positions[0], positions[1], "pitch", (pattern, len(positions) - 1),
+                                tuple(positions[2:])))
+    return struts
+
+
+def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures) -> list[Strut]:
+    """A hole along ``d`` fixes the Levels of its own planes (a counterbore's step, a
+    flat bottom) from its entry: its note states them."""
+    struts = []
+    for hole in found.holes:
+        if abs(float(np.dot(unit(hole.axis), d))) < _PARALLEL:
+            continue
+        entry = float(np.dot(hole.entry_point, d))
+        planes = [float(np.dot(model.face(f).normal_point, d)) for f in hole.faces
+                  if model.face(f).kind.name == "PLANE"]
+        if planes:
+            struts.append(Strut(entry, entry, "implied", None, tuple(planes)))
+    return struts
+
+
+def _overall(model: BRepModel, d: np.ndarray, levels: list[Level]) -> Strut | None:
+    """The overall size when the part's extent along ``d`` ends at plane Levels."""
+    extent = np.concatenate([e.points for e in model.edges]) @ d
+    low, high = levels[0], levels[-1]
+    slack = max(model.tolerances.linear, 1e-6) * 10
+    if low.planes and high.planes and abs(low.position - extent.min()) <= slack \
+            and abs(high.position - extent.max()) <= slack and len(levels) > 1:
+        return Strut(low.position, high.position, "overall")
+    return None
+
+
+def _location(group: list[Level], datum_position: float) -> Strut:
+    """The datum dimension to a piece of the chain: to a centre when it has one (a
+    hole's axis is located, its walls follow from its size), else to its nearest Level."""
+    centres = [lv for lv in group if lv.axial]
+    target = min(centres or group, key=lambda lv: abs(lv.position - datum_position))
+    return Strut(datum_position, target.position, "location", target)
+
+
+def _state_strut(context: _Context, d: np.ndarray, ends: tuple[Level, Level], strut: Strut,
+                 reference: bool, datum_text: str, home: ViewSpec | None) -> None:
+    """A kept strut as a linear dimension, on the view that best shows its ends, or the
+    direction's home view (where most of its centres are seen) when its ends are planes,
+    so one direction's dimensions stay together."""
+    model = context.model
+    first, second = ends
+    faces = first.faces + second.faces
+    end_axes = [tuple(model.face(f).surface.axis) for f in first.axial + second.axial]
+    view = view_square_to(context.views, d, end_axes) if end_axes else home
+    name = arrow_name(d)
+    if view is None:
+        context.undetermined.append(f"{name} {strut.what} {abs(strut.high - strut.low):g}: "
+                                    "no view shows it true length")
+        return
+    measure = LinearMeasure(tuple(map(float, d)), (level_point(model, first, view),
+                                                   level_point(model, second, view)))
+    value = abs(second.position - first.position)
+    function_class = context.function_class(faces)
+    count = strut.payload[1] if strut.what == "pitch" and strut.payload[1] > 1 else 1
+    tolerance = None if reference else tolerance_for("linear", value, function_class)
+    callout = dimension_callout("linear", value, context.style, count=count,
+                                tolerance=tolerance, reference=reference)
+    source, reason = _strut_source(context, strut, faces, value, name, datum_text, reference)
+    located = strut.what == "location"
+    context.add(f"{name}.{strut.what}", DimensionItem(
+        "", callout, view.name, faces, measure, source, reason, function_class,
+        datum_text if located else None, name))
+
+
+def _strut_source(context: _Context, strut: Strut, faces, value: float, name: str,
+                  datum_text: str, reference: bool) -> tuple[Source, DecisionRecord]:
+    history = context.history_source(faces, [value])
+    if strut.what == "history":
+        record = strut.payload
+        return (Source("history", f"{record.source_object}.{record.source_property}"),
+                DecisionRecord(Dimensioned.HISTORY_VALUE, {
+                    "operation": record.source_object, "property": record.source_property,
+                    "value": value}))
+    if history:
+        return history
+    if strut.what == "overall":
+        code = Dimensioned.REFERENCE_CLOSES_CHAIN if reference else Dimensioned.OVERALL_SIZE
+        return Source("geometry", "overall_size"), DecisionRecord(code, {"direction": name})
+    if strut.what == "feature":
+        feature, size = strut.payload
+        return (Source("feature", feature.kind),
+                DecisionRecord(Dimensioned.FEATURE_SIZE, {"name": size.name,
+                                                          "feature": feature.kind}))
+    if strut.what == "pitch":
+        pattern, pitches = strut.payload
+        return (Source("feature", f"pattern.{pattern.kind}"),
+                DecisionRecord(Dimensioned.PATTERN_PITCH, {
+                    "count": pattern.count, "pitch": value, "direction": name}))
+    target = strut.payload
+    what = f"the axis of {', '.join(target.axial)}" if target.axial else \
+        ", ".join(target.planes)
+    return (Source("geometry", "location"),
+            DecisionRecord(Dimensioned.LOCATION, {"what": what, "direction": name,
+                                                  "datum": datum_text}))
+
+

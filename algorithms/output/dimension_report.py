@@ -1,0 +1,71 @@
+"""The dimensions and the ``dimensioning`` record of report.json (REPORT-SCHEMA.md), and
+(report.md words them, :mod:`.report`): each annotation with its values, source, datum, tolerance, the
+TechDraw object that carries it, where it is drawn, and why it is there in words."""
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from ..dimensioning.items import DimensionItem, DimensionScheme
+from ..drawing.primitives import Dimension, Drawing
+from ..features.measures import LinearMeasure
+from .wording import sentence, worded
+
+__all__ = ["dimension_entries", "dimensioning_record"]
+
+
+def _rounded(values, digits: int = 3) -> list[float]:
+    return [round(float(v), digits) for v in values]
+
+
+def _measures(item: DimensionItem) -> dict | None:
+    measure = item.measure
+    if not isinstance(measure, LinearMeasure):
+        return None
+    start, end = measure.positions()
+    return {"axis": _rounded(measure.axis, 6), "from": round(start, 6), "to": round(end, 6)}
+
+
+def _drawn(dimension: Dimension | None) -> dict:
+    if dimension is None:
+        return {"text_box": None, "dimension_line": None, "extension_lines": [], "leader": None}
+    return {"text_box": _rounded(dimension.text_box()),
+            "dimension_line": [_rounded(p) for p in dimension.dimension_line],
+            "extension_lines": [[_rounded(p) for p in line]
+                                for line in dimension.extension_lines],
+            "leader": [_rounded(p) for p in dimension.leader] or None}
+
+
+def dimension_entries(scheme: DimensionScheme, drawing: Drawing,
+                      techdraw: Mapping[str, str] | None = None) -> list[dict]:
+    """One entry per item of the scheme, in its order (Hard Interfaces first), with
+    where the sheet draws it (None while it is not placed) and its TechDraw object."""
+    drawn = {d.name: d for d in drawing.dimensions if d.name}
+    techdraw = techdraw or {}
+    entries = []
+    for item in scheme.items:
+        entry = {"name": item.name, **item.callout.as_report(), "view": item.view,
+                 "references": list(item.references), "measures": _measures(item),
+                 "source": item.source.as_report(), "function_class": item.function_class,
+                 "datum": item.datum, **_drawn(drawn.get(item.name)),
+                 "techdraw": techdraw.get(item.name), "reason": sentence(item.reason)}
+        entry["value"] = round(entry["value"], 6)
+        entries.append(entry)
+    return entries
+
+
+def dimensioning_record(scheme: DimensionScheme, timings: Mapping[str, float]) -> dict:
+    """REPORT-SCHEMA's ``dimensioning``: the datum per direction and why, whether the
+    scheme is complete, what is undetermined and what stated twice, Hillyard's W."""
+    return {
+        "datums": [{"direction": r.parameters.get("direction"), "faces":
+                    list(r.parameters.get("faces") or ()), "why": sentence(r),
+                    "scheme": worded(r.parameters.get("scheme")),
+                    "symmetric": r.symmetric} for r in scheme.datums],
+        "complete": scheme.complete,
+        "undetermined": list(scheme.undetermined),
+        "redundant": list(scheme.redundant),
+        "hillyard": [dict(h) for h in scheme.hillyard],
+        "count": len(scheme.items),
+        "timings": {k: round(v, 4) for k, v in timings.items() if k.startswith("dimension")},
+    }
+

@@ -102,25 +102,35 @@ class _ViewFrame:
         return np.array([p @ self.right, p @ self.up]) + self.origin
 
 
-def add_dimension(view, request: DimensionRequest) -> str:
+def add_dimension(view, request: DimensionRequest,
+                  text_at: tuple[float, float] | None = None) -> str:
     """Put the requested dimension on ``view`` (a computed DrawViewPart on a page) and
-    return its object Name.
+    return its object Name. ``text_at`` is the dimension's X/Y: the centre of its text
+    relative to the view's X/Y, page mm, +Y up (see ``techdraw_scheme``); TechDraw's
+    default (0, 0) when None.
 
     Raises :class:`DimensionNotFound` naming the view and the geometry when the view has
     no visible vertex or edge for it, and ``ValueError`` when the view cannot show the
     measure (an axis along the view's direction, a slanting distance); the document is
-    then left as it was.
+    then left as it was, as it is when TechDraw refuses a property of the new dimension.
     """
     page = _page_of(view)
     frame = _view_frame(view)
     dimension_type, references, measured = _resolve(view, frame, request)
     dimension = view.Document.addObject("TechDraw::DrawViewDimension", "Dimension")
-    # Type first: setting it resets FormatSpec to TechDraw's default (with its own ⌀).
-    dimension.Type = dimension_type
-    dimension.MeasureType = "Projected"
-    dimension.References2D = [(view, name) for name in references]
-    _set_text(dimension, request.callout, measured)
-    page.addView(dimension)
+    try:
+        # Type first: setting it resets FormatSpec to TechDraw's default (with its own ⌀).
+        dimension.Type = dimension_type
+        dimension.MeasureType = "Projected"
+        dimension.References2D = [(view, name) for name in references]
+        _set_text(dimension, request.callout, measured)
+        if text_at is not None:
+            dimension.X, dimension.Y = text_at
+        page.addView(dimension)
+    except Exception:
+        # A dimension left half made would sit on the page with wrong text or references.
+        view.Document.removeObject(dimension.Name)
+        raise
     return dimension.Name
 
 

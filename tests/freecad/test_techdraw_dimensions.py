@@ -47,10 +47,11 @@ def dimensioned_plate() -> Part.Shape:
     return solid.makeFillet(FILLET_RADIUS, corner)
 
 
-def make_page(doc):
-    """The plate's first-angle page at 2:1; returns the page and its views by name."""
+def make_page(doc, shape: Part.Shape | None = None):
+    """The first-angle page at 2:1 of ``shape`` (the dimensioned plate when None) as the
+    feature "Plate"; returns the page and its views by name."""
     feature = doc.addObject("Part::Feature", "Plate")
-    feature.Shape = dimensioned_plate()
+    feature.Shape = dimensioned_plate() if shape is None else shape
     doc.recompute()
     specs = standard_views(Projection.FIRST_ANGLE, pictorial=False)
     corners = np.array([tuple(v.Point) for v in feature.Shape.Vertexes])

@@ -803,9 +803,367 @@ def ribbed_bracket():
     return solid, info
 
 
+# --------------------------------------------------------------------------- dimensioning parts
+# Three PartDesign Bodies whose sketches and features carry the sizes a draughtsman states, so
+# the dimensioning can be measured against resources/examples/expected_dimensions.json.
+def _new_body(doc_name, label):
+    import PartDesign  # noqa: F401  (registers the PartDesign types)
+
+    doc = FreeCAD.newDocument(doc_name)
+    body = doc.addObject("PartDesign::Body", "Body")
+    body.Label = label
+    origin = {feat.Role: feat for feat in body.Origin.OriginFeatures}
+    return doc, body, origin
+
+
+def _sketch(body, name, plane, offset=None):
+    sketch = body.newObject("Sketcher::SketchObject", name)
+    sketch.Support = (plane, [""])
+    sketch.MapMode = "FlatFace"
+    if offset is not None:
+        sketch.AttachmentOffset = offset
+    return sketch
+
+
+def _closed_polyline(sketch, points):
+    """A closed polygon of sketch lines, corner to corner coincident; returns the line ids."""
+    import Sketcher
+
+    first = sketch.GeometryCount
+    n = len(points)
+    for i in range(n):
+        sketch.addGeometry(Part.LineSegment(v(*points[i]), v(*points[(i + 1) % n])), False)
+    sketch.addConstraint([Sketcher.Constraint("Coincident", first + i, 2, first + (i + 1) % n, 1)
+                          for i in range(n)])
+    return list(range(first, first + n))
+
+
+def _pattern_2x2(doc, body, feature, name, pitch_x, pitch_y):
+    """A MultiTransform of two LinearPatterns (2 along x, 2 along y) of ``feature``; the
+    sub-patterns join the Body after the MultiTransform refers to them, as in mounting_plate."""
+    pattern = body.newObject("PartDesign::MultiTransform", name)
+    pattern.Originals = [feature]
+    subs = []
+    for axis, pitch in ((0, pitch_x), (1, pitch_y)):
+        sub = doc.addObject("PartDesign::LinearPattern", name + "XY"[axis])
+        sub.Direction = (body.Origin.OriginFeatures[axis], [""])
+        sub.Length = pitch
+        sub.Occurrences = 2
+        subs.append(sub)
+    pattern.Transformations = subs
+    for sub in subs:
+        body.addObject(sub)
+        sub.Visibility = False
+    body.Tip = pattern
+    doc.recompute()
+    return pattern
+
+
+def _finish_body(doc, body, out_dir):
+    """Show only the Tip, check the solid, save; returns (solid copy, feature names)."""
+    for feat in body.Group:
+        feat.Visibility = feat is body.Tip
+    body.Origin.Visibility = False
+    body.Visibility = True
+    doc.recompute()
+    bad = [f.Name for f in body.Group if hasattr(f, "isValid") and not f.isValid()]
+    shape = body.Shape
+    if bad or not shape.isValid() or len(shape.Solids) != 1:
+        raise RuntimeError(f"{doc.Name} did not build: {bad}")
+    save_as(doc, os.path.join(out_dir, doc.Name + ".FCStd"))
+    solid = shape.Solids[0].copy()
+    features = [f.Name for f in body.Group]
+    FreeCAD.closeDocument(doc.Name)
+    return solid, features
+
+
+def counterbored_plate(out_dir):
+    """PartDesign Body: a padded plate, one counterbored Hole patterned 2 x 2, a centre bore."""
+    import Sketcher
+
+    L, W, T = 120.0, 80.0, 20.0
+    pitch_x, pitch_y = 90.0, 50.0
+    d_hole, d_cb, cb_depth = 9.0, 15.0, 9.0
+    d_bore = 20.0
+    doc, body, origin = _new_body("counterbored_plate", "Counterbored plate")
+    xy = origin["XY_Plane"]
+    top = Placement(v(0, 0, T), Rotation())
+
+    plate = _sketch(body, "PlateSketch", xy)
+    hx, hy = L / 2, W / 2
+    lines = _closed_polyline(plate, [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)])
+    plate.addConstraint([Sketcher.Constraint("Horizontal", lines[0]),
+                         Sketcher.Constraint("Horizontal", lines[2]),
+                         Sketcher.Constraint("Vertical", lines[1]),
+                         Sketcher.Constraint("Vertical", lines[3]),
+                         Sketcher.Constraint("Symmetric", lines[0], 1, lines[1], 2, -1, 1),
+                         Sketcher.Constraint("DistanceX", lines[0], 1, lines[0], 2, L),
+                         Sketcher.Constraint("DistanceY", lines[1], 1, lines[1], 2, W)])
+    plate.renameConstraint(plate.ConstraintCount - 2, "Length")
+    plate.renameConstraint(plate.ConstraintCount - 1, "Width")
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = plate
+    pad.Length = T
+    doc.recompute()
+
+    # One counterbored hole at the (-x, -y) grid corner; the pattern makes the other three.
+    hole_sketch = _sketch(body, "CounterboreSketch", xy, top)
+    hole_sketch.addGeometry(Part.Circle(v(-pitch_x / 2, -pitch_y / 2), v(0, 0, 1), d_hole / 2),
+                            False)
+    hole_sketch.addConstraint([Sketcher.Constraint("Diameter", 0, d_hole),
+                               Sketcher.Constraint("DistanceX", -1, 1, 0, 3, -pitch_x / 2),
+                               Sketcher.Constraint("DistanceY", -1, 1, 0, 3, -pitch_y / 2)])
+    doc.recompute()
+    hole = body.newObject("PartDesign::Hole", "CounterboredHole")
+    hole.Profile = hole_sketch
+    doc.recompute()
+    hole.Threaded = False
+    hole.DepthType = "ThroughAll"
+    hole.Diameter = d_hole
+    hole.HoleCutType = "Counterbore"
+    hole.HoleCutDiameter = d_cb
+    hole.HoleCutDepth = cb_depth
+    hole.DrillPoint = "Flat"
+    doc.recompute()
+    _pattern_2x2(doc, body, hole, "CounterboredHolePattern", pitch_x, pitch_y)
+
+    bore_sketch = _sketch(body, "BoreSketch", xy, top)
+    bore_sketch.addGeometry(Part.Circle(v(0, 0), v(0, 0, 1), d_bore / 2), False)
+    bore_sketch.addConstraint([Sketcher.Constraint("Coincident", 0, 3, -1, 1),
+                               Sketcher.Constraint("Diameter", 0, d_bore)])
+    bore = body.newObject("PartDesign::Pocket", "Bore")
+    bore.Profile = bore_sketch
+    bore.Type = "ThroughAll"
+    doc.recompute()
+    body.Tip = bore
+    solid, features = _finish_body(doc, body, out_dir)
+
+    info = {
+        "file": "counterbored_plate.FCStd",
+        "object": "Body",
+        "label": "Counterbored plate",
+        "thesis": {"figure": None, "section": "10 (dimensioning: hole callouts, patterns)"},
+        "description": (
+            "A 120 x 80 x 20 plate for the dimensioning tests, a PartDesign Body: PlateSketch "
+            "(rectangle symmetric about the origin, constraints 'Length' 120 and 'Width' 80) "
+            "padded 20 up from z = 0; CounterboredHole, a PartDesign::Hole dia 9 through all "
+            "with a dia 15 x 9 deep counterbore from the top face, at (-45, -25); "
+            "CounterboredHolePattern, a MultiTransform of two LinearPatterns (90 along x, 50 "
+            "along y, 2 occurrences each) making the 4 holes on a 90 x 50 grid centred on the "
+            "plate; Bore, a dia 20 circle at the centre pocketed through all. A draughtsman "
+            "states the grid's pitches and the callout 4x dia 9 THRU cbore dia 15 depth 9; "
+            "the grid and the bore need no location, being symmetric about the centre lines."
+        ),
+        "key_dimensions": {"length_x": L, "width_y": W, "thickness_z": T,
+                           "hole_pitch_x": pitch_x, "hole_pitch_y": pitch_y,
+                           "hole_dia": d_hole, "counterbore_dia": d_cb,
+                           "counterbore_depth": cb_depth,
+                           "hole_centres": [[s * pitch_x / 2, t * pitch_y / 2]
+                                            for s in (-1, 1) for t in (-1, 1)],
+                           "bore_dia": d_bore},
+        "features": features,
+        "expected": {"hole_diameters": {"9.0": 4, "15.0": 4, "20.0": 1}},
+        "surfaces": {},
+    }
+    return solid, info
+
+
+def stepped_block(out_dir):
+    """PartDesign Body: the stepped side profile (XZ plane) padded 60 deep along +y."""
+    import Sketcher
+
+    L, D = 100.0, 60.0
+    steps = [(40.0, 50.0), (35.0, 30.0), (25.0, 15.0)]   # (length along x, height) per level
+    doc, body, origin = _new_body("stepped_block", "Stepped block")
+    profile = _sketch(body, "StepProfile", origin["XZ_Plane"])
+    # Sketch x is model x, sketch y is model z. Outline: bottom, then down the steps from the
+    # right end back to the top of the first level and the left end.
+    x1, x2 = steps[0][0], steps[0][0] + steps[1][0]
+    h1, h2, h3 = (h for _, h in steps)
+    points = [(0, 0), (L, 0), (L, h3), (x2, h3), (x2, h2), (x1, h2), (x1, h1), (0, h1)]
+    lines = _closed_polyline(profile, points)
+    horizontal = lines[0::2]
+    vertical = lines[1::2]
+    cons = [Sketcher.Constraint("Horizontal", i) for i in horizontal]
+    cons += [Sketcher.Constraint("Vertical", i) for i in vertical]
+    cons.append(Sketcher.Constraint("Coincident", lines[0], 1, -1, 1))
+    # The step lengths and heights as a draughtsman would take them from the sketch.
+    named = [("Length", Sketcher.Constraint("DistanceX", lines[0], 1, lines[0], 2, L)),
+             ("Height", Sketcher.Constraint("DistanceY", lines[7], 2, lines[7], 1, h1)),
+             ("FirstStepLength", Sketcher.Constraint("DistanceX", lines[6], 2, lines[6], 1, x1)),
+             ("MiddleHeight", Sketcher.Constraint("DistanceY", lines[0], 1, lines[5], 1, h2)),
+             ("MiddleStepLength", Sketcher.Constraint("DistanceX", lines[4], 2, lines[4], 1,
+                                                      steps[1][0])),
+             ("LowHeight", Sketcher.Constraint("DistanceY", lines[1], 1, lines[1], 2, h3))]
+    profile.addConstraint(cons + [c for _, c in named])
+    for offset, (label, _) in enumerate(named):
+        profile.renameConstraint(profile.ConstraintCount - len(named) + offset, label)
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = profile
+    pad.Length = D
+    doc.recompute()
+    if pad.Shape.BoundBox.YMin < -1e-9:
+        # The XZ plane's sketch normal is -y: reverse so the block lies in y = 0..60.
+        pad.Reversed = True
+        doc.recompute()
+    body.Tip = pad
+    solid, features = _finish_body(doc, body, out_dir)
+    info = {
+        "file": "stepped_block.FCStd",
+        "object": "Body",
+        "label": "Stepped block",
+        "thesis": {"figure": None, "section": "10 (dimensioning: chains and datums)"},
+        "description": (
+            "A block 100 long (x) and 60 deep (y) stepping down in three levels along x: "
+            "height 50 over x = 0..40, 30 over x = 40..75 and 15 over x = 75..100. A "
+            "PartDesign Body: StepProfile, the closed side outline in the XZ plane with the "
+            "named constraints Length 100, Height 50, FirstStepLength 40, MiddleHeight 30, "
+            "MiddleStepLength 35 and LowHeight 15, padded 60 along +y. Each step face and "
+            "each riser is located once; the last level's length 25 follows from the others."
+        ),
+        "key_dimensions": {"length_x": L, "depth_y": D, "height_z": h1,
+                           "levels": [{"x": [0.0, x1], "height": h1},
+                                      {"x": [x1, x2], "height": h2},
+                                      {"x": [x2, L], "height": h3}]},
+        "features": features,
+        "expected": {"plane_faces_by_outward_normal": {"+Z": 3, "-Z": 1, "+X": 3, "-X": 1,
+                                                       "+Y": 1, "-Y": 1}},
+        "surfaces": {},
+    }
+    return solid, info
+
+
+def turned_shaft(out_dir):
+    """PartDesign Body: a revolved stepped profile, end chamfers, a keyway and a cross hole."""
+    import Sketcher
+
+    sections = [(60.0, 30.0), (40.0, 40.0), (50.0, 25.0)]   # (length along x, diameter)
+    chamfer = 1.0
+    key_width, key_depth, key_length = 8.0, 4.0, 32.0
+    cross_dia, cross_from_end = 6.0, 20.0
+    length = sum(s[0] for s in sections)
+    doc, body, origin = _new_body("turned_shaft", "Turned shaft")
+    xy = origin["XY_Plane"]
+
+    profile = _sketch(body, "ShaftProfile", xy)
+    points = [(0.0, 0.0)]
+    x = 0.0
+    for section_length, dia in sections:
+        points += [(x, dia / 2), (x + section_length, dia / 2)]
+        x += section_length
+    points.append((length, 0.0))
+    lines = _closed_polyline(profile, points)
+    # The last line runs back along the axis: horizontal from the origin, it lies on it.
+    cons = [Sketcher.Constraint("Coincident", lines[0], 1, -1, 1)]
+    cons += [Sketcher.Constraint("Horizontal", i) for i in lines[1::2]]
+    cons += [Sketcher.Constraint("Vertical", i) for i in lines[0::2]]
+    profile.addConstraint(cons)
+    for k, (section_length, dia) in enumerate(sections):
+        line = lines[1 + 2 * k]
+        profile.addConstraint(Sketcher.Constraint("DistanceX", line, 1, line, 2,
+                                                  section_length))
+        profile.addConstraint(Sketcher.Constraint("DistanceY", -1, 1, line, 1, dia / 2))
+        profile.renameConstraint(profile.ConstraintCount - 1, f"Radius{k + 1}")
+    revolution = body.newObject("PartDesign::Revolution", "Revolution")
+    revolution.Profile = profile
+    revolution.ReferenceAxis = (origin["X_Axis"], [""])
+    revolution.Angle = 360.0
+    doc.recompute()
+
+    def end_circle(feature, at_x, radius):
+        for i, edge in enumerate(feature.Shape.Edges):
+            curve = edge.Curve
+            if (isinstance(curve, Part.Circle) and abs(curve.Center.x - at_x) < 1e-6
+                    and abs(curve.Radius - radius) < 1e-6):
+                return f"Edge{i + 1}"
+        raise RuntimeError(f"no end circle r {radius} at x = {at_x}")
+
+    end_chamfer = body.newObject("PartDesign::Chamfer", "EndChamfers")
+    end_chamfer.Base = (revolution, [end_circle(revolution, 0.0, sections[0][1] / 2),
+                                     end_circle(revolution, length, sections[-1][1] / 2)])
+    end_chamfer.Size = chamfer
+    doc.recompute()
+
+    # Keyway: a round-ended slot sketched on the plane touching the top of the dia 30 journal,
+    # centred on it (14 from the end and from the shoulder), pocketed 4 deep.
+    r_journal = sections[0][1] / 2
+    key_start = (sections[0][0] - key_length) / 2
+    key_sketch = _sketch(body, "KeywaySketch", xy, Placement(v(0, 0, r_journal), Rotation()))
+    half, straight0, straight1 = key_width / 2, key_start + key_width / 2, \
+        key_start + key_length - key_width / 2
+    key_sketch.addGeometry([
+        Part.LineSegment(v(straight0, -half), v(straight1, -half)),
+        Part.ArcOfCircle(Part.Circle(v(straight1, 0), v(0, 0, 1), half),
+                         -math.pi / 2, math.pi / 2),
+        Part.LineSegment(v(straight1, half), v(straight0, half)),
+        Part.ArcOfCircle(Part.Circle(v(straight0, 0), v(0, 0, 1), half),
+                         math.pi / 2, 3 * math.pi / 2)], False)
+    key_sketch.addConstraint([
+        Sketcher.Constraint("Tangent", 0, 2, 1, 1), Sketcher.Constraint("Tangent", 1, 2, 2, 1),
+        Sketcher.Constraint("Tangent", 2, 2, 3, 1), Sketcher.Constraint("Tangent", 3, 2, 0, 1),
+        Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Equal", 1, 3),
+        # Equal end arcs tangent to one horizontal line: both centres on the x axis with one.
+        Sketcher.Constraint("PointOnObject", 1, 3, -1),
+        Sketcher.Constraint("Radius", 1, half),
+        Sketcher.Constraint("DistanceX", 3, 3, 1, 3, key_length - key_width),
+        Sketcher.Constraint("DistanceX", -1, 1, 3, 3, straight0)])
+    keyway = body.newObject("PartDesign::Pocket", "Keyway")
+    keyway.Profile = key_sketch
+    keyway.Length = key_depth
+    doc.recompute()
+
+    # Cross hole: vertical (z), on the axis, 20 from the dia 25 end, through both sides.
+    cross_x = length - cross_from_end
+    cross_sketch = _sketch(body, "CrossHoleSketch", xy)
+    cross_sketch.addGeometry(Part.Circle(v(cross_x, 0), v(0, 0, 1), cross_dia / 2), False)
+    cross_sketch.addConstraint([Sketcher.Constraint("Diameter", 0, cross_dia),
+                                Sketcher.Constraint("PointOnObject", 0, 3, -1),
+                                Sketcher.Constraint("DistanceX", -1, 1, 0, 3, cross_x)])
+    cross_hole = body.newObject("PartDesign::Pocket", "CrossHole")
+    cross_hole.Profile = cross_sketch
+    cross_hole.Type = "ThroughAll"
+    cross_hole.Midplane = True
+    doc.recompute()
+    body.Tip = cross_hole
+    solid, features = _finish_body(doc, body, out_dir)
+
+    shoulders = [sum(s[0] for s in sections[:k + 1]) for k in range(len(sections) - 1)]
+    info = {
+        "file": "turned_shaft.FCStd",
+        "object": "Body",
+        "label": "Turned shaft",
+        "thesis": {"figure": None, "section": "10 (dimensioning: turned parts, keyways)"},
+        "description": (
+            "A stepped shaft on the x axis, 150 long: dia 30 x 60 (x = 0..60), dia 40 x 40 "
+            "(x = 60..100), dia 25 x 50 (x = 100..150). A PartDesign Body: ShaftProfile, the "
+            "half outline in the XY plane (lengths and radii constrained), revolved 360 "
+            "degrees about the X axis; EndChamfers 1 x 45 degrees on both end edges; Keyway, a "
+            "round-ended slot 8 wide and 32 long sketched on the plane z = 15 touching the top "
+            "of the dia 30 journal, centred on it (x = 14..46), pocketed 4 deep; CrossHole, a "
+            "dia 6 circle on the axis at x = 130 (20 from the dia 25 end) pocketed through "
+            "along z, both ways from the XY plane."
+        ),
+        "key_dimensions": {"length_x": length,
+                           "sections": [{"length": s[0], "diameter": s[1]} for s in sections],
+                           "shoulders_x": shoulders, "end_chamfer": chamfer,
+                           "chamfer_angle_deg": 45.0, "keyway_width": key_width,
+                           "keyway_depth": key_depth, "keyway_length": key_length,
+                           "keyway_x": [key_start, key_start + key_length],
+                           "cross_hole_dia": cross_dia, "cross_hole_x": cross_x,
+                           "cross_hole_axis": "z"},
+        "features": features,
+        "expected": {"cylinder_diameters": {"25.0": 1, "30.0": 1, "40.0": 1, "6.0": 1,
+                                            "8.0": 2}},
+        "surfaces": {},
+    }
+    return solid, info
+
+
 # --------------------------------------------------------------------------- main
 PART_BUILDERS = [fig6_1_block, fig6_2_bracket, fig6_6_hidden_steps, fig6_7_inclined_lug,
                  fig7_3_section_block, fig10_1_pear_plate, ribbed_bracket]
+#: Builders that save their own PartDesign document (a feature history, not one Part::Feature).
+BODY_BUILDERS = [counterbored_plate, stepped_block, turned_shaft]
 
 FLANGE_INFO = {
     "file": "flange.scad",
@@ -840,6 +1198,11 @@ def build_all(out_dir=HERE):
     info["volume_mm3"] = r(solid.Volume, 3)
     info["faces"] = len(solid.Faces)
     examples.insert(5, info)
+    for body_builder in BODY_BUILDERS:
+        solid, info = body_builder(out_dir)
+        info["volume_mm3"] = r(solid.Volume, 3)
+        info["faces"] = len(solid.Faces)
+        examples.append(info)
     examples.append(FLANGE_INFO)
     manifest = {
         "description": "Example parts bundled with SuperModel; built by build_examples.py.",

@@ -120,7 +120,7 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     decisions = {s.name: view_decision(plan.views.chosen[s.name].decision)
                  for s, _ in plan.sheet.placed}
     evidence = worded(plan.views.selection.evidence)
-    supermodel, page = add_to_document(doc, obj, _page_content(plan, opts),
+    supermodel, page, on_page = add_to_document(doc, obj, _page_content(plan, opts),
                                        _panel_report(plan, decisions, evidence),
                                        supermodel=supermodel)
     timings = {"model": model_seconds, **plan.timings,
@@ -128,8 +128,10 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     timings["total"] = time.perf_counter() - started
     report = drawing_report(obj.Label, _solid_summary(solid, model, plan.model.validation),
                             plan.drawing, decisions, timings,
-                            warnings + list(plan.warnings),
-                            dimension_entries(plan.scheme, plan.drawing))
+                            warnings + list(plan.warnings) + [
+                                f"dimension {name} is not on the TechDraw page: {why}"
+                                for name, why in on_page.not_added.items()],
+                            dimension_entries(plan.scheme, plan.drawing, on_page.added))
     report["dimensioning"] = dimensioning_record(plan.scheme, plan.timings)
     report["view_selection"] = evidence
     report["faces"] = faces
@@ -154,9 +156,11 @@ def _page_content(plan: DrawingPlan, opts: DrawingOptions) -> PageContent:
               if s.spec.name in labels and _drawn_from_solid(s, sectioned)}
     hatching = {s.spec.name: s.geometry.hatching for s in sections}
     junctions = {s.spec.name: s.geometry.junctions for s in sections}
+    placed = {d.name: d for d in plan.drawing.dimensions if d.name}
     return PageContent(plan.layout, list(plan.sheet.placed), plan.drawing.title_block, opts,
                        plan.annotations.centres, plan.annotations.arrows, labels,
-                       (cuts, solids, plan.annotations.planes, hatching, junctions))
+                       (cuts, solids, plan.annotations.planes, hatching, junctions),
+                       (tuple(i for i in plan.scheme.items if i.view in labels), placed))
 
 
 def _drawn_from_solid(section, sectioned: dict) -> bool:

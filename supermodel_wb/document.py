@@ -11,6 +11,7 @@ from typing import NamedTuple
 
 import FreeCAD
 
+from .techdraw_scheme import SchemeDimensions, add_scheme_dimensions
 from .objects import OPTION_PROPERTIES, SuperModel, drawn_values, mark_drawn, show_options
 from .techdraw_page import (
     add_centre_lines,
@@ -26,8 +27,9 @@ __all__ = ["PageContent", "add_to_document"]
 
 class PageContent(NamedTuple):
     """What the page is drawn from: the layout, the placed views, the title block, the
-    options, the centre lines and arrows by view, the view titles, and the sections'
-    (cuts, cut solids, cutting planes, hatching, rib junctions) by section view."""
+    options, the centre lines and arrows by view, the view titles, the sections'
+    (cuts, cut solids, cutting planes, hatching, rib junctions) by section view, and the
+    dimensions: the scheme's items and our placement of them by item name."""
 
     layout: object
     placed: list
@@ -37,18 +39,20 @@ class PageContent(NamedTuple):
     arrows: dict
     labels: dict
     sections: tuple
+    dimensions: tuple = ((), {})
 
 
 def add_to_document(doc, obj, drawing: PageContent, decision_report: str, supermodel=None):
-    """The page and the SuperModel object, in one transaction; nothing left on failure.
+    """The page and the SuperModel object, in one transaction; nothing left on failure:
+    (SuperModel object, page, the dimensions put on the page and those left off).
 
     Given ``supermodel`` (a SuperModel object of ``obj`` with a page), that page is drawn
     again instead, and the object records the drawing's options as those it is drawn with.
     """
     opts = drawing.opts
     if supermodel is not None:
-        _redraw(doc, supermodel, drawing, decision_report)
-        return supermodel, supermodel.Page
+        dimensions = _redraw(doc, supermodel, drawing, decision_report)
+        return supermodel, supermodel.Page, dimensions
     before = {o.Name for o in doc.Objects}
     doc.openTransaction("Make drawing")
     try:
@@ -67,13 +71,13 @@ def add_to_document(doc, obj, drawing: PageContent, decision_report: str, superm
             from .view_providers import ViewProviderSuperModel
 
             ViewProviderSuperModel(supermodel.ViewObject)
-        _annotate(page, views, drawing)
+        dimensions = _annotate(page, views, drawing)
         doc.commitTransaction()
     except Exception:
         doc.abortTransaction()
         _remove_made(doc, before)
         raise
-    return supermodel, page
+    return supermodel, page, dimensions
 
 
 def _build_page(doc, obj, drawing: PageContent):
@@ -83,8 +87,9 @@ def _build_page(doc, obj, drawing: PageContent):
                       sections=cuts, section_solids=section_solids)
 
 
-def _annotate(page, views, drawing: PageContent) -> None:
-    """Centre lines, arrows, cutting planes and hatching: they need the views computed."""
+def _annotate(page, views, drawing: PageContent) -> SchemeDimensions:
+    """Centre lines, arrows, cutting planes, hatching and dimensions: they need the views
+    computed."""
     cuts, _, planes, hatching, junctions = drawing.sections
     specs = [spec for spec, _ in drawing.placed]
     wait_for_views(page)
@@ -92,6 +97,8 @@ def _annotate(page, views, drawing: PageContent) -> None:
     add_viewing_arrows(views, specs, drawing.arrows)
     add_cutting_planes(views, specs, cuts, planes)
     add_section_hatching(views, specs, cuts, hatching, junctions)
+    items, placed = drawing.dimensions
+    return add_scheme_dimensions(views, items, placed, model_origins=drawing.layout.origins)
 
 
 def _record_drawing(supermodel, opts, decision_report: str) -> None:
@@ -100,7 +107,7 @@ def _record_drawing(supermodel, opts, decision_report: str) -> None:
     supermodel.DecisionReport = decision_report
 
 
-def _redraw(doc, supermodel, drawing: PageContent, decision_report: str) -> None:
+def _redraw(doc, supermodel, drawing: PageContent, decision_report: str) -> SchemeDimensions:
     """Draw ``supermodel``'s page again, in the transaction that is open (the edit of the
     option is then undone with it), else in one of its own, "Redraw ...".
 
@@ -121,7 +128,7 @@ def _redraw(doc, supermodel, drawing: PageContent, decision_report: str) -> None
         for item in old:
             item.Label = f"{item.Name} (redrawn)"
         new_page, views = _build_page(doc, supermodel.Source, drawing)
-        _annotate(new_page, views, drawing)
+        dimensions = _annotate(new_page, views, drawing)
         _move_drawing(doc, new_page, page, old)
         _record_drawing(supermodel, drawing.opts, decision_report)
         if own:
@@ -135,6 +142,7 @@ def _redraw(doc, supermodel, drawing: PageContent, decision_report: str) -> None
             if doc.getObject(name) is not None:
                 doc.getObject(name).Label = label
         raise
+    return dimensions
 
 
 def _opens_own_transaction(doc) -> bool:

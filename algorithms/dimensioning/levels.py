@@ -65,10 +65,14 @@ def levels_along(model: BRepModel, direction, dormant: Iterable[str] = ()) -> tu
 
 def level_point(model: BRepModel, level: Level, spec: ViewSpec) -> tuple[float, float, float]:
     """The model point that shows ``level`` in the view ``spec``: the centre of a circular
-    edge of its axial faces (a hole's centre, seen as the centre of its circle), else the
+    edge of its axial faces seen round there (a hole's centre, the centre of its circle:
+    one seen side on has none in the view), else the
     vertex of its plane faces nearest the viewer and, of those, on the view's outline
     (the lowest or leftmost), so the view draws it as a visible vertex."""
-    centres = [model.edge(e).centre for f in level.axial for e in model.face(f).edge_ids()
+    direction = np.asarray(spec.direction, dtype=float)
+    seen_round = [f for f in level.axial
+                  if abs(float(unit(model.face(f).surface.axis) @ direction)) > _COS_TOL]
+    centres = [model.edge(e).centre for f in seen_round for e in model.face(f).edge_ids()
                if model.edge(e).centre is not None and not model.edge(e).degenerate]
     if centres:
         points = np.array(centres, dtype=float)

@@ -250,7 +250,8 @@ def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures) -> l
         if abs(float(np.dot(unit(hole.axis), d))) < _PARALLEL:
             continue
         entry = float(np.dot(hole.entry_point, d))
-        planes = [float(np.dot(model.face(f).normal_point, d)) for f in hole.faces
+        own = hole.faces + sum((t.faces for t in (hole.entry, hole.exit) if t), ())
+        planes = [float(np.dot(model.face(f).normal_point, d)) for f in own
                   if model.face(f).kind.name == "PLANE"]
         if planes:
             struts.append(Strut(entry, entry, "implied", None, tuple(planes)))

@@ -32,14 +32,15 @@ ALONG, ACROSS = "along", "across"
 
 def _score_ends(spec: ViewSpec, axes: Sequence[tuple]) -> float:
     """How well ``spec`` shows the axes at a measure's ends: 2 for each it looks into
-    (the axis points from the viewer into the part), 1 for each it sees from behind."""
+    (the axis points from the viewer into the part; a view's direction points towards
+    the viewer), 1 for each it sees from behind."""
     direction = np.asarray(spec.direction, dtype=float)
     score = 0.0
     for axis in axes:
         cosine = float(direction @ unit(axis))
-        if cosine > _PARALLEL:
+        if cosine < -_PARALLEL:
             score += 2.0
-        elif cosine < -_PARALLEL:
+        elif cosine > _PARALLEL:
             score += 1.0
     return score
 
@@ -68,7 +69,7 @@ def view_along(specs: Sequence[ViewSpec], axis, prefer: Sequence[str] = (ALONG, 
             along = [(i, s) for i, s in enumerate(specs)
                      if abs(float(np.asarray(s.direction, dtype=float) @ a)) > _PARALLEL]
             if along:
-                return max(along, key=lambda c: (float(np.asarray(c[1].direction) @ looks_in),
+                return max(along, key=lambda c: (-float(np.asarray(c[1].direction) @ looks_in),
                                                  -c[0]))[1], ALONG
         else:
             across = view_square_to(specs, a)

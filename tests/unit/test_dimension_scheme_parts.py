@@ -11,8 +11,10 @@ from algorithms.dimensioning.view_choice import view_along, view_square_to
 from algorithms.drawing.primitives import ViewKind
 from algorithms.drawing.views import ViewSpec
 
-FRONT = ViewSpec("Front", ViewKind.EXTERIOR, (0, 1, 0), (1, 0, 0), (0, 0, 1), (0, 0))
-TOP = ViewSpec("Top", ViewKind.EXTERIOR, (0, 0, -1), (1, 0, 0), (0, 1, 0), (0, 1))
+# A view's direction points towards the viewer.
+FRONT = ViewSpec("Front", ViewKind.EXTERIOR, (0, -1, 0), (1, 0, 0), (0, 0, 1), (0, 0))
+TOP = ViewSpec("Top", ViewKind.EXTERIOR, (0, 0, 1), (1, 0, 0), (0, 1, 0), (0, 1))
+BOTTOM = ViewSpec("Bottom", ViewKind.EXTERIOR, (0, 0, -1), (1, 0, 0), (0, -1, 0), (0, -1))
 
 
 def _levels(*positions, axial=()):
@@ -74,7 +76,7 @@ def test_a_length_goes_on_a_view_square_to_it_and_a_hole_on_the_view_along_it():
     assert view_square_to([FRONT, TOP], (0, 0, 1)).name == "Front"
     assert view_square_to([FRONT, TOP], (1, 0, 0), [(0, 0, -1)]).name == "Top"
     assert view_square_to([FRONT, TOP], (0, 1, 0), [(0, 0, -1)]).name == "Top"
-    view, how = view_along([FRONT, TOP], (0, 0, -1))
-    assert (view.name, how) == ("Top", "along")
+    view, how = view_along([FRONT, BOTTOM, TOP], (0, 0, -1))    # a hole drilled down
+    assert (view.name, how) == ("Top", "along")                  # seen from its entry
     view, how = view_along([FRONT, TOP], (0, 0, 1), ("across", "along"))
     assert (view.name, how) == ("Front", "across")

@@ -26,6 +26,7 @@ from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
 from .dimensioning.items import DimensionScheme
 from .dimensioning.scheme import dimension_scheme
+from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
 from .hidden_lines.core import HiddenLineCore
 from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
@@ -210,14 +211,16 @@ def _kernel_drawn_because(view: str, record: dict) -> DecisionRecord | None:
     return DecisionRecord(Lines.CORE_DISAGREES, {"view": view, "percent": 100 * min(shares)})
 
 
-def dimension(stage: ModelStage, views: ViewsStage, options: DrawingOptions) -> DimensionScheme:
-    """Algorithm J's scheme (10.4): what is dimensioned on which view; empty when the
-    drawing is asked without dimensions."""
+def dimension(stage: ModelStage, views: ViewsStage, lines: LinesStage,
+              options: DrawingOptions) -> DimensionScheme:
+    """Algorithm J's scheme (10.4): what is dimensioned on which view, to the points each
+    view's lines show; empty when the drawing is asked without dimensions."""
     if not options.dimensions:
         return DimensionScheme(())
     part = stage.part
+    shown = {name: shown_points(view.curves) for name, view in lines.lines.items()}
     return dimension_scheme(part.model, views.specs, part.face_classes, part.history,
-                            CalloutStyle(options.standard, options.units))
+                            CalloutStyle(options.standard, options.units), shown)
 
 
 def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
@@ -332,7 +335,7 @@ def draw(part: PartToDraw, options: DrawingOptions,
     clock.lap("sectioning")
     lines = project_lines(model, views, options)
     clock.lap("project")
-    scheme = dimension(model, views, options)
+    scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
     layout = lay_out(views, boxes, options)

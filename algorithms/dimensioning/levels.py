@@ -19,6 +19,7 @@ from ..drawing.views import ViewSpec
 from ..features.parallel_surfaces import ANGLE_TOLERANCE_DEG
 from ..geometry import unit
 from ..model.brep import BRepModel, SurfaceKind
+from .shown import ShownPoints
 
 __all__ = ["Level", "levels_along", "level_point"]
 
@@ -63,24 +64,35 @@ def levels_along(model: BRepModel, direction, dormant: Iterable[str] = ()) -> tu
                  for lv in levels)
 
 
-def level_point(model: BRepModel, level: Level, spec: ViewSpec) -> tuple[float, float, float]:
-    """The model point that shows ``level`` in the view ``spec``: the centre of a circular
-    edge of its axial faces seen round there (a hole's centre, the centre of its circle:
-    one seen side on has none in the view), else the
-    vertex of its plane faces nearest the viewer and, of those, on the view's outline
-    (the lowest or leftmost), so the view draws it as a visible vertex."""
+def level_point(model: BRepModel, level: Level, spec: ViewSpec, along,
+                shown: ShownPoints | None = None) -> tuple[tuple[float, float, float], int]:
+    """The model point that shows ``level`` in the view ``spec``, and how (2 a visible
+    point of the view, 1 a hidden one, 0 none, :class:`ShownPoints`): of the centres of
+    its axial faces' circles seen round there (a hole's centre: one seen side on has
+    none in the view) and the vertices of its plane faces, the one the view shows best,
+    then nearest the viewer, then on the view's outline (the lowest, then leftmost)."""
     direction = np.asarray(spec.direction, dtype=float)
     seen_round = [f for f in level.axial
                   if abs(float(unit(model.face(f).surface.axis) @ direction)) > _COS_TOL]
-    centres = [model.edge(e).centre for f in seen_round for e in model.face(f).edge_ids()
-               if model.edge(e).centre is not None and not model.edge(e).degenerate]
-    if centres:
-        points = np.array(centres, dtype=float)
-        return tuple(float(c) for c in points[int(np.argmax(spec.depth(points)))])
     edges = [model.edge(e) for f in level.planes for e in model.face(f).edge_ids()]
-    vertices = np.array([p for e in edges if not e.closed for p in (e.start, e.end)]
-                        or [p for e in edges for p in e.points], dtype=float).reshape(-1, 3)
-    depth = spec.depth(vertices)
-    nearest = vertices[depth >= depth.max() - max(model.tolerances.linear, 1e-6)]
-    projected = spec.project(nearest)
-    return tuple(float(c) for c in nearest[int(np.lexsort((projected[:, 0], projected[:, 1]))[0])])
+    corners = [p for e in edges if not e.closed for p in (e.start, e.end)] or \
+        [p for e in edges for p in e.points]
+    candidates = np.array((_circle_centres(model, seen_round) if seen_round else []) + corners,
+                          dtype=float).reshape(-1, 3)
+    if not len(candidates):   # an axis seen side on, a pitch circle's bare centre
+        centres = _circle_centres(model, level.axial)
+        point = centres[0] if centres else tuple(float(level.position * c) for c in unit(along))
+        return point, 0
+    projected = spec.project(candidates)
+    seen = np.array([shown.visibility(p) if shown else 0 for p in projected])
+    depth = np.round(spec.depth(candidates), 6)
+    best = int(np.lexsort((np.round(projected[:, 0], 6), np.round(projected[:, 1], 6),
+                           -depth, -seen))[0])
+    return tuple(float(c) for c in candidates[best]), int(seen[best])
+
+
+def _circle_centres(model: BRepModel, faces) -> list[tuple[float, float, float]]:
+    return [tuple(map(float, model.edge(e).centre)) for f in faces
+            for e in model.face(f).edge_ids()
+            if model.edge(e).centre is not None and not model.edge(e).degenerate] or \
+        [tuple(map(float, model.face(f).surface.origin)) for f in faces]

@@ -38,6 +38,7 @@ from ..model.history_records import HistoryRecord
 from .items import DimensionItem, DimensionScheme, Source
 from .levels import Level, level_point, levels_along
 from .locations import Strut, close_chain
+from .shown import ShownPoints
 from .sizes import BLEND_KINDS, SizeStatement, arc_statements, form_statements, hole_statements
 from .tolerancing import tolerance_for
 from .view_choice import view_along, view_square_to, view_square_to_lines
@@ -55,6 +56,7 @@ class _Context:
     face_classes: Mapping[str, str]
     history: tuple[HistoryRecord, ...]
     style: CalloutStyle
+    shown: Mapping[str, ShownPoints]
     items: list[DimensionItem] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
     redundant: list[str] = field(default_factory=list)
@@ -90,11 +92,14 @@ class _Context:
 def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
                      face_classes: Mapping[str, str] | None = None,
                      history: Sequence[HistoryRecord] = (),
-                     style: CalloutStyle = DEFAULT_STYLE) -> DimensionScheme:
+                     style: CalloutStyle = DEFAULT_STYLE,
+                     shown: Mapping[str, ShownPoints] | None = None) -> DimensionScheme:
     """The scheme for ``model`` drawn on the views ``specs`` (pictorial ones carry no
-    dimensions), from its face classes and draughting history, written in ``style``."""
+    dimensions), from its face classes and draughting history, written in ``style``;
+    ``shown`` has each view's points (:func:`.shown.shown_points` of its lines), so
+    dimensions end at points a view shows, visible ones first."""
     views = tuple(s for s in specs if s.kind is not ViewKind.PICTORIAL)
-    context = _Context(model, views, face_classes or {}, tuple(history), style)
+    context = _Context(model, views, face_classes or {}, tuple(history), style, shown or {})
     found = hole_features(model)
     forms = form_features(model)
     statements, linear_sizes = form_statements(forms, style)
@@ -177,7 +182,7 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     datum_position = record.parameters.get("position", levels[0].position)
     datum = min(range(len(levels)), key=lambda k: abs(levels[k].position - datum_position))
     sizes = (_history_struts(context, d) + _feature_struts(d, linear_sizes)
-             + _pattern_struts(d, found) + _hole_step_struts(model, d, found))
+             + _pattern_struts(d, found) + _hole_step_struts(model, d, found, levels, slack))
     chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
                         lambda group: _location(group, levels[datum].position), slack)
     datum_text = f"{name}: {', '.join(record.parameters.get('faces') or ()) or 'symmetry'}"
@@ -242,9 +247,11 @@ def _pattern_struts(d: np.ndarray, found: HoleFeatures) -> list[Strut]:
     return struts
 
 
-def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures) -> list[Strut]:
+def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures,
+                      levels: list[Level], slack: float) -> list[Strut]:
     """A hole along ``d`` fixes the Levels of its own planes (a counterbore's step, a
-    flat bottom) from its entry: its note states them."""
+    flat bottom) from its entry, where that is a Level: its note states them."""
+    positions = [lv.position for lv in levels]
     struts = []
     for hole in found.holes:
         if abs(float(np.dot(unit(hole.axis), d))) < _PARALLEL:
@@ -253,7 +260,7 @@ def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures) -> l
         own = hole.faces + sum((t.faces for t in (hole.entry, hole.exit) if t), ())
         planes = [float(np.dot(model.face(f).normal_point, d)) for f in own
                   if model.face(f).kind.name == "PLANE"]
-        if planes:
+        if planes and any(abs(entry - p) <= slack for p in positions):
             struts.append(Strut(entry, entry, "implied", None, tuple(planes)))
     return struts
 
@@ -286,14 +293,14 @@ def _state_strut(context: _Context, d: np.ndarray, ends: tuple[Level, Level], st
     first, second = ends
     faces = first.faces + second.faces
     end_axes = [tuple(model.face(f).surface.axis) for f in first.axial + second.axial]
-    view = view_square_to(context.views, d, end_axes) if end_axes else home
+    preferred = view_square_to(context.views, d, end_axes) if end_axes else home
     name = arrow_name(d)
-    if view is None:
+    if preferred is None:
         context.undetermined.append(f"{name} {strut.what} {abs(strut.high - strut.low):g}: "
                                     "no view shows it true length")
         return
-    measure = LinearMeasure(tuple(map(float, d)), (level_point(model, first, view),
-                                                   level_point(model, second, view)))
+    view, points = _best_shown(context, d, ends, preferred)
+    measure = LinearMeasure(tuple(map(float, d)), points)
     value = abs(second.position - first.position)
     function_class = context.function_class(faces)
     count = strut.payload[1] if strut.what == "pitch" and strut.payload[1] > 1 else 1
@@ -305,6 +312,25 @@ def _state_strut(context: _Context, d: np.ndarray, ends: tuple[Level, Level], st
     context.add(f"{name}.{strut.what}", DimensionItem(
         "", callout, view.name, faces, measure, source, reason, function_class,
         datum_text if located else None, name))
+
+
+def _best_shown(context: _Context, d: np.ndarray, ends: tuple[Level, Level],
+                preferred: ViewSpec) -> tuple[ViewSpec, tuple]:
+    """The view square to ``d`` whose points show both ends best (visible before
+    hidden, 9.3: not to hidden lines where another view shows the feature; an exterior
+    view before a section, whose cut moves the vertices), ``preferred`` on a tie, with
+    the two points."""
+    best = None
+    for index, spec in enumerate(context.views):
+        if abs(float(np.asarray(spec.direction, dtype=float) @ d)) > 1e-6:
+            continue
+        shown = context.shown.get(spec.name)
+        found = [level_point(context.model, level, spec, d, shown) for level in ends]
+        score = (min(f[1] for f in found), spec.kind is not ViewKind.SECTION,
+                 spec.name == preferred.name, -index)
+        if best is None or score > best[0]:
+            best = (score, spec, (found[0][0], found[1][0]))
+    return best[1], best[2]
 
 
 def _strut_source(context: _Context, strut: Strut, faces, value: float, name: str,

@@ -135,8 +135,9 @@ def _circle_statement(feature: FormFeature, size, count: int, style: CalloutStyl
 
 def arc_statements(model: BRepModel, explained: set[str], style: CalloutStyle
                    ) -> list[SizeStatement]:
-    """A diameter for each whole cylinder no feature sized, a radius for each part-turn
-    one, the faces of one surface (a kernel may split it) once."""
+    """A diameter for each whole cylinder no feature sized (a convex one on the view
+    across its axis, as a shaft's), a radius for each part-turn one, the faces of one
+    surface (a kernel may split it) once."""
     whole = {faces: axis for axis, faces in whole_surfaces(model)}
     in_whole = {f for faces in whole for f in faces}
     surfaces: dict[tuple, list] = {faces: list(faces) for faces in whole}
@@ -158,7 +159,8 @@ def arc_statements(model: BRepModel, explained: set[str], style: CalloutStyle
         statements.append(SizeStatement(
             dimension_callout(kind, value, style),
             CircleMeasure(tuple(map(float, centre)), first.surface.axis, first.surface.radius),
-            tuple(sorted(faces)), "arc", ("along", "across"),
+            tuple(sorted(faces)), "arc",
+            ("across", "along") if full and first.convex else ("along", "across"),
             internal=(not first.convex) if full and first.convex is not None else None,
             axis=first.surface.axis))
     return statements

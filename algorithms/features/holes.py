@@ -47,6 +47,7 @@ __all__ = [
     "ThreadInference",
     "hole_features",
     "holes",
+    "neighbouring_faces",
     "thread_for_diameter",
 ]
 
@@ -344,7 +345,7 @@ def _bottom(model: BRepModel, axis: np.ndarray, ids: set, segment: _Segment,
     if segment.kind is SurfaceKind.CONE and radius <= DIAMETER_SLACK:
         return ("drill_point", None)
     square = max(SQUARE_END_ANGLE, model.tolerances.angular)
-    for face_id in sorted(_neighbours(model, segment.faces) - ids):
+    for face_id in sorted(neighbouring_faces(model, segment.faces) - ids):
         face = model.face(face_id)
         if (face.kind is SurfaceKind.PLANE and parallel(face.normal, axis, square)
                 and abs(float(np.dot(face.normal_point, axis)) - end) <= DIAMETER_SLACK
@@ -353,7 +354,8 @@ def _bottom(model: BRepModel, axis: np.ndarray, ids: set, segment: _Segment,
     return None
 
 
-def _neighbours(model: BRepModel, faces) -> set[str]:
+def neighbouring_faces(model: BRepModel, faces) -> set[str]:
+    """The faces across the edges of ``faces`` (by id), theirs included."""
     return {n for f in faces for e in model.face(f).edge_ids() for n in model.faces_of_edge(e)}
 
 
@@ -401,8 +403,8 @@ def _treatment(model: BRepModel, profile: list[_Segment]):
         return EndTreatment("countersink", 2.0 * first.r_low, first.high - first.low, angle,
                             first.faces), profile[1:]
     if first.kind is SurfaceKind.CYLINDER and first.r_low > second.r_low + DIAMETER_SLACK:
-        step = (_neighbours(model, first.faces) & _neighbours(model, second.faces)) - set(
-            first.faces) - set(second.faces)
+        step = (neighbouring_faces(model, first.faces)
+                & neighbouring_faces(model, second.faces)) - set(first.faces) - set(second.faces)
         steps = {f for f in step if model.face(f).kind is SurfaceKind.PLANE}
         if steps:
             return EndTreatment("counterbore", 2.0 * first.r_low, first.high - first.low,

@@ -17,8 +17,8 @@ import numpy as np
 from ..geometry import any_perpendicular, canonical_direction, unit
 from ..model.brep import BRepModel, Face, SurfaceKind
 
-__all__ = ["ANGLE_TOLERANCE_DEG", "plane_faces", "whole_surfaces", "normal_planes",
-           "relative_distances"]
+__all__ = ["ANGLE_TOLERANCE_DEG", "plane_faces", "whole_surfaces", "goes_round",
+           "normal_planes", "relative_distances"]
 
 #: Directions within this angle are one direction; faces within it are normal or parallel.
 #: A draughtsman's angle, not the model's: a face 0.5 degrees off square still reads as
@@ -51,18 +51,22 @@ def whole_surfaces(model: BRepModel) -> list[tuple[np.ndarray, tuple[str, ...]]]
         key = (face.kind, tuple(np.round(axis, 6)), tuple(np.round(foot, 4)),
                round(face.surface.radius, 4), round(face.surface.semi_angle, 6))
         surfaces.setdefault(key, []).append(face)
-    whole = []
-    for (_, axis, _, _, _), faces in surfaces.items():
-        axis = np.asarray(axis)
-        e1 = any_perpendicular(axis)
-        e2 = np.cross(axis, e1)
-        points = np.concatenate([model.edge(e).points for f in faces for e in f.edge_ids()])
-        offsets = points - np.asarray(faces[0].surface.origin, dtype=float)
-        angles = np.arctan2(offsets @ e2, offsets @ e1)
-        turned = np.unique(np.floor((angles + math.pi) / (2 * math.pi) * _TURN_BINS)).size
-        if turned >= _TURN_BINS - 2:
-            whole.append((axis, tuple(f.id for f in faces)))
-    return whole
+    return [(np.asarray(axis), tuple(f.id for f in faces))
+            for (_, axis, _, _, _), faces in surfaces.items()
+            if goes_round(model, faces, np.asarray(axis))]
+
+
+def goes_round(model: BRepModel, faces, axis) -> bool:
+    """Whether the faces of one surface of revolution about ``axis`` (a unit vector) go
+    all the way round it: their edges reach all but two of the :data:`_TURN_BINS`
+    sectors about the axis."""
+    e1 = any_perpendicular(axis)
+    e2 = np.cross(axis, e1)
+    points = np.concatenate([model.edge(e).points for f in faces for e in f.edge_ids()])
+    offsets = points - np.asarray(faces[0].surface.origin, dtype=float)
+    angles = np.arctan2(offsets @ e2, offsets @ e1)
+    turned = np.unique(np.floor((angles + math.pi) / (2 * math.pi) * _TURN_BINS)).size
+    return turned >= _TURN_BINS - 2
 
 
 def relative_distances(model: BRepModel, direction) -> dict[str, float]:

@@ -66,14 +66,16 @@ class _Context:
         named = [c for c in classes if c]
         return min(named, key=precedence) if named else None
 
-    def history_source(self, faces, values, diameter: bool = False
+    def history_source(self, faces, values, diameter: bool = False, length: bool = False
                        ) -> tuple[Source, DecisionRecord] | None:
         """The record that typed one of ``values`` for one of ``faces``, if any; a
-        ``diameter`` is also the double of a typed radius."""
+        ``diameter`` is also the double of a typed radius; a ``length`` is never a typed
+        diameter or radius that happens to be equal."""
         faces = set(faces)
         factors = (1.0, 2.0) if diameter else (1.0,)
         for record in self.history:
-            if not faces.intersection(record.faces):
+            if not faces.intersection(record.faces) or length and any(
+                    word in record.source_property.lower() for word in ("diameter", "radius")):
                 continue
             for typed in (record.value1, record.value2):
                 if typed and any(abs(k * typed - v) <= _VALUE_SLACK
@@ -140,8 +142,8 @@ def _state_size(context: _Context, statement: SizeStatement) -> None:
     found = context.history_source(statement.faces, [v for _, v in callout.values],
                                    callout.kind == "diameter")
     source, reason = found or (Source("feature", statement.feature), _size_reason(statement))
-    prefix = {"diameter": "diameter", "radius": "radius", "angle": "chamfer"}.get(
-        callout.kind, "size")
+    prefix = "chamfer" if statement.feature == "chamfer" else {
+        "diameter": "diameter", "radius": "radius"}.get(callout.kind, "size")
     context.add("hole" if statement.leader and statement.feature.startswith("hole") else prefix,
                 DimensionItem("", callout, view.name, statement.faces, measure, source, reason,
                               function_class, leader=statement.leader))
@@ -163,8 +165,8 @@ def _size_reason(statement: SizeStatement) -> DecisionRecord:
         return DecisionRecord(Dimensioned.TURNED_DIAMETER, {
             "diameter": callout.value, "direction": arrow_name(statement.axis)})
     if callout.kind == "radius":
-        return DecisionRecord(Dimensioned.BLEND_RADIUS, {"count": callout.count,
-                                                         "radius": callout.value})
+        code = Dimensioned.ARC_RADIUS if statement.feature == "arc" else Dimensioned.BLEND_RADIUS
+        return DecisionRecord(code, {"count": callout.count, "radius": callout.value})
     return DecisionRecord(Dimensioned.FEATURE_SIZE, {"name": callout.kind,
                                                      "feature": statement.feature})
 
@@ -183,6 +185,7 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     datum = min(range(len(levels)), key=lambda k: abs(levels[k].position - datum_position))
     sizes = (_history_struts(context, d) + _feature_struts(d, linear_sizes)
              + _pattern_struts(d, found) + _hole_step_struts(model, d, found, levels, slack))
+    sizes += _tangent_struts(model, d, sizes, levels, slack)
     chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
                         lambda group: _location(group, levels[datum].position), slack)
     datum_text = f"{name}: {', '.join(record.parameters.get('faces') or ()) or 'symmetry'}"
@@ -265,6 +268,25 @@ def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures,
     return struts
 
 
+def _tangent_struts(model: BRepModel, d: np.ndarray, sizes: list[Strut], levels: list[Level],
+                    slack: float) -> list[Strut]:
+    """A size ending on no Level but tangent to a cylinder whose axis is one (a keyway's
+    depth to the far side of its shaft, d - t1) ends where that cylinder's diameter puts
+    it: fixed from the axis, not located again."""
+    axes = {f: lv.position for lv in levels for f in lv.axial}
+    positions = [lv.position for lv in levels]
+    struts = []
+    for strut in sizes:
+        for end in (strut.low, strut.high):
+            if any(abs(end - p) <= slack for p in positions):
+                continue
+            for face_id, axis_position in axes.items():
+                if abs(abs(end - axis_position) - model.face(face_id).surface.radius) <= slack:
+                    struts.append(Strut(axis_position, axis_position, "implied", None, (end,)))
+                    break
+    return struts
+
+
 def _overall(model: BRepModel, d: np.ndarray, levels: list[Level]) -> Strut | None:
     """The overall size when the part's extent along ``d`` ends at plane Levels."""
     extent = np.concatenate([e.points for e in model.edges]) @ d
@@ -335,7 +357,7 @@ def _best_shown(context: _Context, d: np.ndarray, ends: tuple[Level, Level],
 
 def _strut_source(context: _Context, strut: Strut, faces, value: float, name: str,
                   datum_text: str, reference: bool) -> tuple[Source, DecisionRecord]:
-    history = context.history_source(faces, [value])
+    history = context.history_source(faces, [value], length=True)
     if strut.what == "history":
         record = strut.payload
         return (Source("history", f"{record.source_object}.{record.source_property}"),

@@ -11,7 +11,8 @@ than hidden where another view shows it.
   on its length, with the symbol Ø), whichever the item asks for first;
 - an angle: a view square to both its lines.
 
-Ties go to the earlier view in drawing order (the front view first).
+An exterior view goes before a section, whose cut may take away what is measured; ties
+go to the earlier view in drawing order (the front view first).
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..drawing.primitives import ViewKind
 from ..drawing.views import ViewSpec
 from ..geometry import unit
 
@@ -69,7 +71,8 @@ def view_along(specs: Sequence[ViewSpec], axis, prefer: Sequence[str] = (ALONG, 
             along = [(i, s) for i, s in enumerate(specs)
                      if abs(float(np.asarray(s.direction, dtype=float) @ a)) > _PARALLEL]
             if along:
-                return max(along, key=lambda c: (-float(np.asarray(c[1].direction) @ looks_in),
+                return max(along, key=lambda c: (c[1].kind is not ViewKind.SECTION,
+                                                 -float(np.asarray(c[1].direction) @ looks_in),
                                                  -c[0]))[1], ALONG
         else:
             across = view_square_to(specs, a)
@@ -79,10 +82,10 @@ def view_along(specs: Sequence[ViewSpec], axis, prefer: Sequence[str] = (ALONG, 
 
 
 def view_square_to_lines(specs: Sequence[ViewSpec], lines) -> ViewSpec | None:
-    """The first view square to both lines (each two model points) of an angle."""
+    """The first view square to both lines (each two model points) of an angle, an
+    exterior one before a section (whose cut may leave the lines out)."""
     directions = [unit(np.subtract(b, a)) for a, b in lines]
-    for spec in specs:
-        d = np.asarray(spec.direction, dtype=float)
-        if all(abs(float(d @ v)) < _SQUARE for v in directions):
-            return spec
-    return None
+    square = [spec for spec in specs
+              if all(abs(float(np.asarray(spec.direction, dtype=float) @ v)) < _SQUARE
+                     for v in directions)]
+    return min(square, key=lambda s: s.kind is ViewKind.SECTION, default=None)

@@ -16,6 +16,7 @@ the sheet and y up, as TechDraw's page X/Y.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from enum import Enum
 from typing import Union
@@ -305,6 +306,9 @@ class Text:
 
 
 _DIMENSION_PREFIX = {DimensionKind.DIAMETER: "\u2300", DimensionKind.RADIUS: "R"}
+#: A text that starts with a bare number ("20", "20 H7") still needs its symbol; one that
+#: starts otherwise already has it or stands for itself ("Ø20", "4× Ø9 THRU", "(R5)", "M10").
+_BARE_NUMBER = re.compile(r"[\d.,]+(\s|$)")
 #: Gap between the dimension line and the foot of its text, sheet mm.
 DIMENSION_TEXT_GAP = 1.0
 DIMENSION_TEXT_HEIGHT = 3.5
@@ -372,12 +376,18 @@ class Dimension:
         return (centre[0] + self.text_height / 2 * math.sin(r),
                 centre[1] - self.text_height / 2 * math.cos(r))
 
-    def display_text(self) -> str:
-        """The text as drawn: the ISO symbol prefix (diameter, R) and the tolerance added."""
+    def main_text(self) -> str:
+        """The text as drawn without its tolerance: the ISO symbol (diameter, R) put
+        before a bare number, the degree sign after an angle."""
         prefix = _DIMENSION_PREFIX.get(self.kind, "")
-        shown = self.text if self.text.startswith(prefix) else prefix + self.text
+        shown = prefix + self.text if _BARE_NUMBER.match(self.text) else self.text
         if self.kind is DimensionKind.ANGLE and not shown.endswith("\u00b0"):
             shown += "\u00b0"
+        return shown
+
+    def display_text(self) -> str:
+        """The text as drawn: :meth:`main_text` and the tolerance after it."""
+        shown = self.main_text()
         return f"{shown} {self.tolerance}" if self.tolerance else shown
 
     def text_box(self) -> Bounds:

@@ -5,14 +5,22 @@ one writes the same views from our drawing model when TechDraw's cannot. One lay
 line meaning (ISO 128: VISIBLE, HIDDEN, CENTRE, ...) with the R12 line types CONTINUOUS,
 DASHED and CENTER, so any CAD program shows the line styles. R12 has no ellipse entity:
 ellipse arcs become polylines, fine enough at the drawing's scale.
+
+The dimensions go on the layer DIMENSIONS as the strokes every writer draws (LINEs, an
+ARC for an angle, SOLID arrowheads) and a TEXT 3.5 mm high along the line, not as R12
+DIMENSION entities (whose block each reader redraws its own way). Texts stay ASCII:
+the diameter, degree and plus-minus signs as AutoCAD's %%c, %%d and %%p, any other
+symbol (×, the hole symbols) as \\U+XXXX, which AutoCAD and ezdxf read.
 """
 from __future__ import annotations
 
 import math
 
-from ..drawing.primitives import Arc, Drawing, Ellipse, Line, LineKind, Polyline, View
+from ..drawing.dimension_strokes import dimension_strokes
+from ..drawing.primitives import (Arc, Dimension, Drawing, Ellipse, Line, LineKind, Polyline,
+                                  View)
 
-__all__ = ["write_dxf", "LAYERS"]
+__all__ = ["write_dxf", "LAYERS", "DIMENSION_LAYER"]
 
 #: Layer per line kind: (layer name, R12 line type, AutoCAD colour number).
 LAYERS = {
@@ -23,6 +31,10 @@ LAYERS = {
     LineKind.HATCH: ("HATCH", "CONTINUOUS", 3),
     LineKind.THIN: ("THIN", "CONTINUOUS", 3),
 }
+#: The dimensions' layer: (name, line type, colour).
+DIMENSION_LAYER = ("DIMENSIONS", "CONTINUOUS", 2)
+_AUTOCAD_SIGNS = {"\u00d8": "%%c", "\u2205": "%%c", "\u2300": "%%c", "\u00b0": "%%d",
+                  "\u00b1": "%%p"}
 _LINE_TYPES = {
     "CONTINUOUS": ("Solid line", []),
     "DASHED": ("Dashed __ __ __", [3.0, -0.75]),
@@ -46,8 +58,9 @@ def _tables() -> list[str]:
                       73, str(len(pattern)), 40, sum(abs(p) for p in pattern))
         for element in pattern:
             out += _pairs(49, element)
-    out += _pairs(0, "ENDTAB", 0, "TABLE", 2, "LAYER", 70, str(len(LAYERS)))
-    for layer, line_type, colour in LAYERS.values():
+    layers = list(LAYERS.values()) + [DIMENSION_LAYER]
+    out += _pairs(0, "ENDTAB", 0, "TABLE", 2, "LAYER", 70, str(len(layers)))
+    for layer, line_type, colour in layers:
         out += _pairs(0, "LAYER", 2, layer, 70, "0", 62, str(colour), 6, line_type)
     return out + _pairs(0, "ENDTAB", 0, "ENDSEC")
 
@@ -81,8 +94,40 @@ def _entity(curve, view: View) -> list[str]:
     raise TypeError(f"cannot write a {type(curve).__name__} to DXF")
 
 
+def _dxf_text(text: str) -> str:
+    """``text`` in ASCII as R12 readers take it."""
+    return "".join(_AUTOCAD_SIGNS.get(c, c if c.isascii() else f"\\U+{ord(c):04X}")
+                   for c in text)
+
+
+def _dimension_entities(dim: Dimension) -> list[str]:
+    """A dimension's strokes and text on the DIMENSIONS layer."""
+    layer = DIMENSION_LAYER[0]
+    strokes = dimension_strokes(dim)
+    segments = [(p, q) for _, p, q in strokes.lines]
+    segments += list(zip(strokes.leader, strokes.leader[1:]))
+    out: list[str] = []
+    for (x0, y0), (x1, y1) in segments:
+        out += _pairs(0, "LINE", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1)
+    if strokes.arc is not None:
+        arc = strokes.arc
+        out += _pairs(0, "ARC", 8, layer, 10, arc.centre[0], 20, arc.centre[1], 40, arc.radius,
+                      50, arc.start_deg % 360, 51, arc.end_deg % 360)
+    for arrow in strokes.arrows:
+        (x0, y0), (x1, y1), (x2, y2) = arrow.outline()
+        # A triangle is a SOLID with its third corner given twice.
+        out += _pairs(0, "SOLID", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1, 12, x2, 22, y2,
+                      13, x2, 23, y2)
+    x, y = dim.text_position
+    # Horizontally centred (72 = 1) on the alignment point (11, 21), as the SVG's text.
+    return out + _pairs(0, "TEXT", 8, layer, 10, x, 20, y, 40, dim.text_height,
+                        1, _dxf_text(dim.display_text()), 50, dim.text_rotation_deg % 360,
+                        72, "1", 11, x, 21, y)
+
+
 def write_dxf(drawing: Drawing) -> str:
-    """The views of ``drawing`` as an R12 DXF document (sheet mm, origin bottom-left)."""
+    """The views and dimensions of ``drawing`` as an R12 DXF document (sheet mm, origin
+    bottom-left)."""
     out = _pairs(0, "SECTION", 2, "HEADER", 9, "$ACADVER", 1, "AC1009", 9, "$INSUNITS", 70, "4",
                  9, "$EXTMIN", 10, 0.0, 20, 0.0, 9, "$EXTMAX", 10, drawing.sheet.width,
                  20, drawing.sheet.height, 0, "ENDSEC")
@@ -91,5 +136,7 @@ def write_dxf(drawing: Drawing) -> str:
     for view in drawing.views:
         for curve in view.curves:
             out += _entity(curve, view)
+    for dimension in drawing.dimensions:
+        out += _dimension_entities(dimension)
     out += _pairs(0, "ENDSEC", 0, "EOF")
     return "\n".join(out) + "\n"

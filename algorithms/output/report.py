@@ -74,6 +74,8 @@ def _dimension_entry(dimension: Dimension) -> dict:
         "text_box": _rounded(dimension.text_box(), 3),
         "dimension_line": [_rounded(p, 3) for p in dimension.dimension_line],
         "extension_lines": [[_rounded(p, 3) for p in line] for line in dimension.extension_lines],
+        "name": dimension.name,
+        "leader": [_rounded(p, 3) for p in dimension.leader] if dimension.leader else None,
     }
 
 

@@ -16,18 +16,18 @@ done with the stroke width instead of the thesis's parallel pen strokes.
 
 Each curve element carries ``class`` (the :class:`~.drawing.LineKind` value) and, when it
 has one, ``data-source``; views are ``<g id="view-NAME">`` groups; dimensions are ``<g
-class="dimension">`` groups with ``data-kind``, ``data-view`` and ``data-references``.
+class="dimension">`` groups with ``data-kind``, ``data-view``, ``data-name`` and
+``data-references``, drawn from :func:`~.drawing.dimension_strokes.dimension_strokes` (a
+note's leader is a ``polyline class="thin leader"`` with a filled arrow on the feature).
 """
 from __future__ import annotations
 
-import math
 from xml.sax.saxutils import escape, quoteattr
 
 from ..drawing.primitives import (
     Arc,
     Curve,
     Dimension,
-    DimensionKind,
     Drawing,
     Ellipse,
     Line,
@@ -39,15 +39,17 @@ from ..drawing.primitives import (
     View,
 )
 from ..annotation.viewing_arrows import cutting_plane_ends
+from ..drawing.dimension_strokes import (ARROW_ANGLE_DEG, ARROW_LENGTH, Arrow,
+                                         dimension_strokes)
 from ..sheet.layout import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
 from .line_types import fitted_dash_array
 from .sheet_svg import FONT_FAMILY, FONT_SIZE_PER_HEIGHT, sheet_svg_fragment, svg_number
 
 __all__ = ["write_svg", "ARROW_LENGTH", "ARROW_ANGLE_DEG"]
 
-#: ISO 129-1 closed filled arrow: 3 mm long, 15 degrees included angle.
-ARROW_LENGTH = 3.0
-ARROW_ANGLE_DEG = 15.0
+#: A tolerance's deviations one text size smaller than the nominal (ISO 3098: 3.5 to 2.5).
+TOLERANCE_HEIGHT_RATIO = 2.5 / 3.5
+
 class _Canvas:
     """Sheet-to-SVG coordinate helper for one drawing."""
 
@@ -136,13 +138,14 @@ def _curve_svg(canvas: _Canvas, curve: Curve, weights: LineWeights) -> str:
 
 
 def _text_svg(canvas: _Canvas, position: Point, text: str, height: float, rotation_deg: float,
-              anchor: str, css_class: str, extra: str = "") -> str:
+              anchor: str, css_class: str, extra: str = "", tail: str = "") -> str:
+    """A text element; ``tail`` is markup after the text inside it (a tspan)."""
     x, y = canvas.xy(position).split(",")
     rotate = f' transform="rotate({svg_number(-rotation_deg)} {x} {y})"' if rotation_deg else ""
     return (f'<text class="{css_class}" x="{x}" y="{y}" '
             f'font-size="{svg_number(height * FONT_SIZE_PER_HEIGHT)}" '
             f'text-anchor="{anchor}" font-family="{FONT_FAMILY}" fill="#000" stroke="none"'
-            f'{rotate}{extra}>{escape(text)}</text>')
+            f'{rotate}{extra}>{escape(text)}{tail}</text>')
 
 
 def _view_svg(canvas: _Canvas, view: View, weights: LineWeights) -> str:
@@ -157,14 +160,8 @@ def _view_svg(canvas: _Canvas, view: View, weights: LineWeights) -> str:
             f"{body}{label}</g>")
 
 
-def _arrow_svg(canvas: _Canvas, tip: Point, direction: tuple[float, float]) -> str:
-    """A closed filled arrow with its tip at ``tip``, pointing along ``direction``."""
-    norm = math.hypot(*direction)
-    ux, uy = direction[0] / norm, direction[1] / norm
-    half = ARROW_LENGTH * math.tan(math.radians(ARROW_ANGLE_DEG / 2))
-    back = (tip[0] - ARROW_LENGTH * ux, tip[1] - ARROW_LENGTH * uy)
-    left = (back[0] - half * uy, back[1] + half * ux)
-    right = (back[0] + half * uy, back[1] - half * ux)
+def _arrow_svg(canvas: _Canvas, arrow: Arrow) -> str:
+    tip, left, right = arrow.outline()
     return (f'<path class="arrow" d="M {canvas.xy(tip)} L {canvas.xy(left)} '
             f'L {canvas.xy(right)} Z" fill="#000" stroke="none"/>')
 
@@ -175,64 +172,35 @@ def _thin_line(canvas: _Canvas, p: Point, q: Point, weights: LineWeights, role: 
             f'stroke-width="{svg_number(weights.thin)}"/>')
 
 
-def _offset(p: Point, u: tuple[float, float], distance: float) -> Point:
-    return (p[0] + distance * u[0], p[1] + distance * u[1])
-
-
-def _straight_dimension_line(canvas: _Canvas, dim: Dimension, weights: LineWeights) -> list[str]:
-    p0, p1 = dim.dimension_line
-    length = math.dist(p0, p1)
-    if length == 0.0:
-        return []
-    u = ((p1[0] - p0[0]) / length, (p1[1] - p0[1]) / length)
-    back = (-u[0], -u[1])
-    both = dim.kind is not DimensionKind.RADIUS
-    if dim.arrows_outside:
-        overrun = 2.0 * ARROW_LENGTH
-        start = _offset(p0, back, overrun) if both else p0
-        parts = [_thin_line(canvas, start, _offset(p1, u, overrun), weights, "dimension-line"),
-                 _arrow_svg(canvas, p1, back)]
-        if both:
-            parts.append(_arrow_svg(canvas, p0, u))
-        return parts
-    # Inside arrows: stop the line inside each arrow so its round cap cannot poke past the tip.
-    start = _offset(p0, u, ARROW_LENGTH / 2) if both else p0
-    end = _offset(p1, back, ARROW_LENGTH / 2)
-    parts = [_thin_line(canvas, start, end, weights, "dimension-line"), _arrow_svg(canvas, p1, u)]
-    if both:
-        parts.append(_arrow_svg(canvas, p0, back))
-    return parts
-
-
-def _angular_dimension_line(canvas: _Canvas, dim: Dimension, weights: LineWeights) -> list[str]:
-    """The arc of an angular dimension about ``arc_centre``, with tangent arrows."""
-    centre = dim.arc_centre
-    assert centre is not None
-    p0, p1 = dim.dimension_line
-    radius = math.dist(centre, p0)
-    a0 = math.degrees(math.atan2(p0[1] - centre[1], p0[0] - centre[0]))
-    a1 = math.degrees(math.atan2(p1[1] - centre[1], p1[0] - centre[0]))
-    arc = Arc(centre, radius, a0, a1, LineKind.THIN)
-    d = _arc_path(canvas, centre, radius, radius, 0.0, arc.point_at, a0, arc.sweep_deg)
-    r0, r1 = math.radians(a0), math.radians(a0 + arc.sweep_deg)
-    # Arrow directions: tangents pointing away from the arc's inside at each end.
-    return [
-        f'<path class="thin dimension-line" d="{d}" stroke-width="{svg_number(weights.thin)}"/>',
-        _arrow_svg(canvas, p0, (math.sin(r0), -math.cos(r0))),
-        _arrow_svg(canvas, arc.point_at(a0 + arc.sweep_deg), (-math.sin(r1), math.cos(r1))),
-    ]
+def _dimension_text_svg(canvas: _Canvas, dim: Dimension) -> str:
+    """The text; a tolerance one size smaller after the nominal (ISO 129-1 allows the
+    deviations a size smaller than the nominal's)."""
+    tolerance = ""
+    if dim.tolerance:
+        size = svg_number(TOLERANCE_HEIGHT_RATIO * dim.text_height * FONT_SIZE_PER_HEIGHT)
+        tolerance = f'<tspan class="tolerance" font-size="{size}"> {escape(dim.tolerance)}</tspan>'
+    return _text_svg(canvas, dim.text_position, dim.main_text(), dim.text_height,
+                     dim.text_rotation_deg, "middle", "dimension-text", tail=tolerance)
 
 
 def _dimension_svg(canvas: _Canvas, dim: Dimension, weights: LineWeights) -> str:
-    parts = [_thin_line(canvas, p, q, weights, "extension-line") for p, q in dim.extension_lines]
-    if dim.kind is DimensionKind.ANGLE and dim.arc_centre is not None:
-        parts += _angular_dimension_line(canvas, dim, weights)
-    else:
-        parts += _straight_dimension_line(canvas, dim, weights)
-    parts.append(_text_svg(canvas, dim.text_position, dim.display_text(), dim.text_height,
-                           dim.text_rotation_deg, "middle", "dimension-text"))
+    strokes = dimension_strokes(dim)
+    parts = [_thin_line(canvas, p, q, weights, role) for role, p, q in strokes.lines]
+    if strokes.arc is not None:
+        arc = strokes.arc
+        d = _arc_path(canvas, arc.centre, arc.radius, arc.radius, 0.0, arc.point_at,
+                      arc.start_deg, arc.sweep_deg)
+        parts.append(f'<path class="thin dimension-line" d="{d}" '
+                     f'stroke-width="{svg_number(weights.thin)}"/>')
+    if strokes.leader:
+        points = _points_svg(canvas, strokes.leader)
+        parts.append(f'<polyline class="thin leader" points="{points}" '
+                     f'stroke-width="{svg_number(weights.thin)}"/>')
+    parts += [_arrow_svg(canvas, arrow) for arrow in strokes.arrows]
+    parts.append(_dimension_text_svg(canvas, dim))
     refs = quoteattr(" ".join(dim.references))
     return (f'<g class="dimension" data-kind="{dim.kind.value}" data-view={quoteattr(dim.view)} '
+            f'data-name={quoteattr(dim.name)} '
             f'data-value="{svg_number(dim.value)}" data-unit={quoteattr(dim.unit)} '
             f'data-references={refs}>{"".join(parts)}</g>')
 

@@ -1,0 +1,287 @@
+"""ISO 129-1 placement of a view's dimensions (algorithms/dimensioning/placement.py), and
+the SVG, DXF and report records of what was placed."""
+from __future__ import annotations
+
+import itertools
+import math
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from algorithms.annotation.callouts import (HoleNote, Tolerance, chamfer_callout,
+                                            dimension_callout, hole_callout)
+from algorithms.decisions.records import DecisionRecord, Dimensioned
+from algorithms.dimensioning.items import DimensionItem, Source
+from algorithms.dimensioning.placement import (EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM,
+                                               FIRST_LINE_MM, LINE_SPACING_MM,
+                                               dimension_room, place_dimensions)
+from algorithms.drawing.dimension_strokes import dimension_bounds
+from algorithms.drawing.primitives import (Arc, Dimension, DimensionKind, Drawing, Line,
+                                           LineKind, Sheet, TitleBlock, View, ViewKind,
+                                           union_bounds)
+from algorithms.drawing.views import view_spec
+from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
+from algorithms.output.dxf_writer import write_dxf
+from algorithms.output.report import ViewDecision, drawing_report
+from algorithms.output.svg_writer import write_svg
+
+SVG = "{http://www.w3.org/2000/svg}"
+TOP = view_spec("Top", ViewKind.EXTERIOR, (0.0, 0.0, 1.0), (0, -1), up_hint=(0.0, 1.0, 0.0))
+FRONT = view_spec("Front", ViewKind.EXTERIOR, (0.0, -1.0, 0.0), (0, 0))
+HOLE_XS = (10.0, 30.0, 50.0, 70.0, 90.0)
+Z = (0.0, 0.0, 1.0)
+
+
+def item(name, callout, measure, view="Top", leader=False):
+    reason = DecisionRecord(Dimensioned.OVERALL_SIZE, {"direction": "x"})
+    return DimensionItem(name, callout, view, (f"Face{name}",), measure,
+                         Source("geometry", "overall_size"), reason, leader=leader)
+
+
+def plate_curves():
+    """A plate 100 x 60 seen from above, its top right corner chamfered 10 x 45°, five
+    holes Ø6 in a row, a bore Ø30 and a small hole Ø4."""
+    corners = [(0, 0), (100, 0), (100, 50), (90, 60), (0, 60), (0, 0)]
+    outline = tuple(Line(p, q, LineKind.VISIBLE) for p, q in zip(corners, corners[1:]))
+    holes = tuple(Arc((x, 45), 3, 0, 360, LineKind.VISIBLE) for x in HOLE_XS)
+    return outline + holes + (Arc((50, 20), 15, 0, 360, LineKind.VISIBLE),
+                              Arc((85, 15), 2, 0, 360, LineKind.VISIBLE))
+
+
+def linear(name, value_axis, a, b, **callout):
+    axis = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0)}[value_axis]
+    measure = LinearMeasure(axis, (a, b))
+    return item(name, dimension_callout("linear", measure.value, **callout), measure)
+
+
+def plate_items():
+    locations = [linear(f"hole{i}_x", "x", (0, 60, 0), (x, 45, 0))
+                 for i, x in enumerate(HOLE_XS)]
+    return locations + [
+        linear("width", "x", (0, 0, 0), (100, 0, 0)),
+        linear("height", "y", (100, 0, 0), (0, 60, 0), tolerance=Tolerance.plus_minus(0.1)),
+        linear("bore_y", "y", (0, 0, 0), (50, 20, 0), reference=True),
+        item("holes", hole_callout(HoleNote(6.0, count=5, through=True)),
+             CircleMeasure((10, 45, 0), Z, 3.0), leader=True),
+        item("bore", dimension_callout("diameter", 30.0), CircleMeasure((50, 20, 0), Z, 15.0)),
+        item("small", dimension_callout("diameter", 4.0), CircleMeasure((85, 15, 0), Z, 2.0)),
+        item("chamfer", chamfer_callout(10.0),
+             LinearMeasure((1.0, 0.0, 0.0), ((90, 60, 0), (100, 50, 0))), leader=True),
+        item("chamfer_angle", dimension_callout("angle", 45.0),
+             AngleMeasure((((100, 0, 0), (100, 50, 0)), ((100, 50, 0), (90, 60, 0))), 45.0)),
+        item("elsewhere", dimension_callout("linear", 5.0),
+             LinearMeasure((1.0, 0.0, 0.0), ((0, 0, 0), (5, 0, 0))), view="Front"),
+    ]
+
+
+def plate_view(scale=1.0, label=None):
+    return View("Top", ViewKind.EXTERIOR, (0, 0, -1), (0, 1, 0), scale, (90.0, 110.0),
+                plate_curves(), label=label)
+
+
+def placed(scale=1.0, label=None):
+    view = plate_view(scale, label)
+    return view, {d.name: d for d in place_dimensions(plate_items(), view, TOP)}
+
+
+def horizontal_rows(dims):
+    return [d for d in dims.values() if d.extension_lines and d.arc_centre is None
+            and d.dimension_line[0][1] == pytest.approx(d.dimension_line[1][1])]
+
+
+def test_only_the_views_items_are_placed_each_by_its_name_and_text():
+    _, dims = placed()
+    assert "elsewhere" not in dims and len(dims) == len(plate_items()) - 1
+    assert dims["holes"].display_text() == "5\u00d7 \u00d86 THRU"
+    assert dims["height"].display_text() == "60 \u00b10.1"
+    assert dims["height"].text == "60" and dims["height"].tolerance == "\u00b10.1"
+    assert dims["bore_y"].display_text() == "(20)"
+
+
+def test_first_line_10_mm_below_then_7_mm_apart_smaller_nearer():
+    view, dims = placed()
+    bottom = view.sheet_bounds()[1]
+    rows = sorted(horizontal_rows(dims), key=lambda d: d.value)
+    depths = [bottom - d.dimension_line[0][1] for d in rows]
+    assert depths[0] == pytest.approx(FIRST_LINE_MM)
+    assert all(b - a >= LINE_SPACING_MM - 1e-9 for a, b in zip(depths, depths[1:]))
+    assert [d.name for d in rows] == [f"hole{i}_x" for i in range(5)] + ["width"]
+
+
+def test_vertical_dimensions_right_of_the_view_text_reading_from_the_right():
+    view, dims = placed()
+    right = view.sheet_bounds()[2]
+    near, far = dims["bore_y"], dims["height"]
+    assert near.dimension_line[0][0] - right == pytest.approx(FIRST_LINE_MM)
+    assert far.dimension_line[0][0] - right == pytest.approx(FIRST_LINE_MM + LINE_SPACING_MM)
+    assert near.text_rotation_deg == pytest.approx(90.0)
+    assert near.text_position[0] < near.dimension_line[0][0]  # above the line, seen from the right
+
+
+def test_extension_lines_start_1_mm_off_the_feature_and_end_2_mm_past_the_line():
+    view, dims = placed()
+    dim = dims["hole2_x"]
+    feature = view.to_sheet((50.0, 45.0))
+    (start, end) = dim.extension_lines[1]
+    assert start == pytest.approx((feature[0], feature[1] - EXTENSION_GAP_MM))
+    assert end[1] == pytest.approx(dim.dimension_line[1][1] - EXTENSION_OVERRUN_MM)
+
+
+def test_texts_of_a_row_of_five_locations_and_of_the_whole_view_do_not_overlap():
+    _, dims = placed()
+    boxes = [d.text_box() for d in dims.values()]
+    for a, b in itertools.combinations(boxes, 2):
+        assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+
+
+def test_small_spaces_put_the_arrows_outside():
+    _, dims = placed()
+    assert dims["hole0_x"].arrows_outside  # 10 mm cannot hold "10" and two arrows
+    assert not dims["width"].arrows_outside
+
+
+def test_leaders_end_outside_the_view_on_shoulders_carrying_their_texts():
+    view, dims = placed()
+    x0, y0, x1, y1 = view.sheet_bounds()
+    for name in ("holes", "chamfer", "small"):
+        dim = dims[name]
+        tip, knee, end = dim.leader
+        assert dim.dimension_line == (tip, knee)
+        assert knee[1] == end[1] > y1 and dim.text_box()[1] > y1
+        assert abs(knee[0] - tip[0]) == pytest.approx(knee[1] - tip[1])  # 45 degrees
+        text_x0, _, text_x1, _ = dim.text_box()
+        assert min(knee[0], end[0]) <= text_x0 and text_x1 <= max(knee[0], end[0])
+    hole_tip = dims["holes"].leader[0]
+    assert math.dist(hole_tip, view.to_sheet((10.0, 45.0))) == pytest.approx(3.0)
+
+
+def test_a_large_circle_takes_its_diameter_across_it_at_45_degrees():
+    view, dims = placed()
+    bore = dims["bore"]
+    (p, q), centre = bore.dimension_line, view.to_sheet((50.0, 20.0))
+    assert math.dist(p, q) == pytest.approx(30.0) and bore.text_rotation_deg == 45.0
+    assert ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2) == pytest.approx(centre)
+    assert bore.display_text() == "\u00d830" and not bore.leader
+
+
+def test_a_concentric_circles_text_turns_to_another_diagonal_when_it_collides():
+    view = plate_view()
+    outer = item("outer", dimension_callout("diameter", 40.0), CircleMeasure((50, 20, 0), Z, 20.0))
+    inner = item("inner", dimension_callout("diameter", 30.0), CircleMeasure((50, 20, 0), Z, 15.0))
+    first, second = place_dimensions([outer, inner], view, TOP)
+    assert first.text_rotation_deg == 45.0 and second.text_rotation_deg == -45.0
+    a, b = first.text_box(), second.text_box()
+    assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+
+
+def test_a_turned_diameter_seen_side_on_is_dimensioned_across_its_silhouette():
+    shaft = item("shaft", dimension_callout("diameter", 20.0),
+                 CircleMeasure((0, 0, 0), (1.0, 0.0, 0.0), 10.0), view="Front")
+    view = View("Front", ViewKind.EXTERIOR, FRONT.direction, FRONT.up, 1.0, (100.0, 100.0),
+                (Line((0, -10), (50, -10), LineKind.VISIBLE),
+                 Line((0, 10), (50, 10), LineKind.VISIBLE)))
+    (dim,) = place_dimensions([shaft], view, FRONT)
+    (p, q) = dim.dimension_line
+    assert p[0] == q[0] == pytest.approx(150.0 + FIRST_LINE_MM)
+    assert sorted((p[1], q[1])) == pytest.approx([90.0, 110.0])
+    assert dim.display_text() == "\u00d820" and dim.kind is DimensionKind.DIAMETER
+
+
+def test_an_angle_is_an_arc_about_the_lines_intersection():
+    view, dims = placed()
+    angle = dims["chamfer_angle"]
+    assert angle.arc_centre == pytest.approx(view.to_sheet((100.0, 50.0)))
+    p, q = angle.dimension_line
+    radius = math.dist(angle.arc_centre, p)
+    assert math.dist(angle.arc_centre, q) == pytest.approx(radius)
+    assert radius == pytest.approx(10 * math.sqrt(2) + FIRST_LINE_MM)
+    # The 45° is the chamfer's to the right edge carried on upwards, not the one below.
+    assert min(p[1], q[1]) > angle.arc_centre[1]
+    assert angle.display_text() == "45\u00b0"
+
+
+def test_an_oblique_distance_is_aligned_on_the_side_its_feature_faces():
+    axis = (-math.sqrt(0.5), math.sqrt(0.5), 0.0)
+    measure = LinearMeasure(axis, ((100, 50, 0), (90, 60, 0)))
+    view = plate_view()
+    (dim,) = place_dimensions([item("chamfer_length", dimension_callout(
+        "linear", measure.value), measure)], view, TOP)
+    (p, q), corner = dim.dimension_line, view.to_sheet((100.0, 60.0))
+    assert math.dist(p, q) == pytest.approx(measure.value)
+    assert (q[0] - p[0]) == pytest.approx(-(q[1] - p[1]))  # parallel to the chamfer
+    outward = math.sqrt(0.5) * ((p[0] - corner[0]) + (p[1] - corner[1]))
+    assert outward == pytest.approx(FIRST_LINE_MM)
+    assert dim.text_rotation_deg == pytest.approx(-45.0)
+
+
+def test_a_titled_view_takes_its_horizontal_dimensions_above_and_leaders_above_them():
+    view, dims = placed(label="SECTION A-A")
+    top = view.sheet_bounds()[3]
+    rows = horizontal_rows(dims)
+    assert min(d.dimension_line[0][1] for d in rows) == pytest.approx(top + FIRST_LINE_MM)
+    highest = max(d.dimension_line[0][1] for d in rows)
+    assert all(dims[n].leader[1][1] >= highest + LINE_SPACING_MM - 1e-9
+               for n in ("holes", "chamfer", "small"))
+
+
+@pytest.mark.parametrize("scale", [1.0, 2.0, 0.5])
+def test_room_is_the_box_of_what_is_placed(scale):
+    view, dims = placed(scale)
+    room = dimension_room(plate_items(), TOP, view.bounds(), scale)
+    drawn = union_bounds([view.sheet_bounds()] + [dimension_bounds(d) for d in dims.values()])
+    assert view.to_sheet(room[:2]) == pytest.approx(drawn[:2])
+    assert view.to_sheet(room[2:]) == pytest.approx(drawn[2:])
+
+
+def test_display_text_adds_a_symbol_only_to_a_bare_number():
+    def shown(kind, text):
+        return Dimension(kind, 1.0, text, "V", ((0, 0), (1, 0))).display_text()
+    assert shown(DimensionKind.DIAMETER, "20") == "\u230020"
+    assert shown(DimensionKind.DIAMETER, "20 H7") == "\u230020 H7"
+    for text in ("\u00d820", "4\u00d7 \u00d89 THRU \u2334\u00d815 \u21a79", "(\u00d820)",
+                 "M10-6H"):
+        assert shown(DimensionKind.DIAMETER, text) == text
+    assert shown(DimensionKind.RADIUS, "4\u00d7 R3") == "4\u00d7 R3"
+
+
+def plate_drawing():
+    view, dims = placed()
+    return Drawing(Sheet("A3"), TitleBlock("Plate"), (view,), tuple(dims.values()))
+
+
+def test_svg_draws_each_dimension_group_with_its_leader_and_smaller_tolerance():
+    root = ET.fromstring(write_svg(plate_drawing()))
+    groups = {g.get("data-name"): g for g in root.iter(f"{SVG}g")
+              if g.get("class") == "dimension"}
+    assert len(groups) == len(plate_items()) - 1
+    holes = groups["holes"]
+    (leader,) = [e for e in holes if "leader" in (e.get("class") or "")]
+    assert len(leader.get("points").split()) == 3
+    assert len([e for e in holes if e.get("class") == "arrow"]) == 1
+    (text,) = [e for e in groups["height"] if "dimension-text" in (e.get("class") or "")]
+    (tolerance,) = list(text)
+    assert text.text == "60" and tolerance.text == " \u00b10.1"
+    assert float(tolerance.get("font-size")) < float(text.get("font-size"))
+
+
+def test_dxf_carries_the_dimensions_on_their_layer():
+    text = write_dxf(plate_drawing())
+    lines = text.splitlines()
+    pairs = list(zip(lines[::2], lines[1::2]))
+    assert pairs[-1] == ("0", "EOF") and text.isascii()
+    layers = [pairs[i + 1][1] for i, pair in enumerate(pairs) if pair == ("0", "LAYER")]
+    assert "DIMENSIONS" in layers
+    on_dimensions = [pairs[i][1] for i in range(len(pairs) - 1)
+                     if pairs[i][0] == "0" and pairs[i + 1] == ("8", "DIMENSIONS")]
+    assert {"LINE", "SOLID", "TEXT", "ARC"} <= set(on_dimensions)
+    assert on_dimensions.count("TEXT") == len(plate_items()) - 1
+    assert ("1", "5\\U+00D7 %%c6 THRU") in pairs and ("1", "60 %%p0.1") in pairs
+
+
+def test_report_entry_names_the_item_and_its_leader():
+    report = drawing_report("plate.step", {"faces": 1, "edges": 1, "volume": 1.0,
+                                           "bbox": [0, 0, 0, 1, 1, 1]},
+                            plate_drawing(), {"Top": ViewDecision("test", "Top", "a test.")},
+                            {}, [])
+    entries = {e["name"]: e for e in report["dimensions"]}
+    assert len(entries["holes"]["leader"]) == 3 and entries["width"]["leader"] is None

@@ -39,9 +39,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN, dimension_bounds
-from ..drawing.primitives import (CHARACTER_WIDTH_RATIO, DIMENSION_TEXT_GAP,
-                                  Bounds, Dimension, DimensionKind,
-                                  Point, View, aligned_text_rotation, union_bounds)
+from ..drawing.primitives import (DIMENSION_TEXT_GAP, Bounds, Dimension, DimensionKind, Point,
+                                  View, aligned_text_rotation, union_bounds)
 from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure, CircleMeasure, LinearMeasure
 from .items import DimensionItem
@@ -111,7 +110,7 @@ class _Linear:
         """What the dimension covers along its direction, text and outside arrows too."""
         lo, hi = sorted(_dot(p, self.along) for p in (self.start, self.end))
         overrun = OUTSIDE_ARROW_OVERRUN if self.arrows_outside else 0.0
-        half = _text_width(self.proto) / 2
+        half = self.proto.text_width() / 2
         middle = (lo + hi) / 2 if self.text_beyond is None else hi + self.text_beyond
         return (min(lo - overrun, middle - half), max(hi + overrun, middle + half))
 
@@ -122,10 +121,6 @@ def _dot(p, q) -> float:
 
 def _along(p: Point, u, distance: float) -> Point:
     return (p[0] + distance * u[0], p[1] + distance * u[1])
-
-
-def _text_width(dim: Dimension) -> float:
-    return CHARACTER_WIDTH_RATIO * dim.text_height * len(dim.display_text())
 
 
 def _text_up(rotation_deg: float) -> tuple[float, float]:
@@ -145,7 +140,7 @@ def _prototype(item: DimensionItem, kind: DimensionKind, view: str) -> Dimension
                      text_position=(0.0, 0.0))
 
 
-def _side_of(start: Point, end: Point, along, frame: _Frame) -> tuple[float, float]:
+def _line_side(start: Point, end: Point, along, frame: _Frame) -> tuple[float, float]:
     """Where a dimension along ``along`` goes: a horizontal one below the view (above
     it, titled), a vertical one right of it, an oblique one on the side its feature
     faces (away from the outline's middle)."""
@@ -166,15 +161,15 @@ def _linear(proto: Dimension, start: Point, end: Point, along, frame: _Frame
     ux, uy = along
     if ux < -_SQUARE or (abs(ux) <= _SQUARE and uy < 0):
         ux, uy = -ux, -uy
-    side = _side_of(start, end, (ux, uy), frame)
     space = abs(_dot(end, (ux, uy)) - _dot(start, (ux, uy)))
     if space < _SQUARE:
         return None
-    width = _text_width(proto)
+    width = proto.text_width()
     arrows_outside = space < width + 2 * ARROW_ROOM_MM
     text_beyond = None if width + 2 * TEXT_CLEARANCE_MM <= space else \
         OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + width / 2
-    return _Linear(proto, start, end, (ux, uy), side, arrows_outside, text_beyond)
+    return _Linear(proto, start, end, (ux, uy), _line_side(start, end, (ux, uy), frame),
+                   arrows_outside, text_beyond)
 
 
 def _placed_linear(plan: _Linear, row: int, frame: _Frame) -> Dimension:
@@ -232,14 +227,14 @@ def _leader(note: _Note, side: int, height: float) -> Dimension:
     ``side`` as long as its text, the text on it."""
     tip = note.tip(side)
     knee = (tip[0] + side * (height - tip[1]), height)
-    width = _text_width(note.proto)
+    width = note.proto.text_width()
     shoulder = (knee[0] + side * (width + 2 * TEXT_CLEARANCE_MM), height)
     text = (knee[0] + side * (TEXT_CLEARANCE_MM + width / 2), height + DIMENSION_TEXT_GAP)
     return replace(note.proto, dimension_line=(tip, knee), leader=(tip, knee, shoulder),
                    text_position=text, text_rotation_deg=0.0)
 
 
-def _side(note: _Note, frame: _Frame) -> int:
+def _leader_side(note: _Note, frame: _Frame) -> int:
     """+1 (up to the right) for a note right of the view's middle whose leader leaves the
     outline through its top, not through its right side where the vertical dimensions
     stand; -1 (up to the left) for the others."""
@@ -249,13 +244,13 @@ def _side(note: _Note, frame: _Frame) -> int:
 
 
 def _leaders(notes: list[_Note], frame: _Frame, first_row: int) -> list[Dimension]:
-    """The notes' leaders, each going up to its :func:`_side`, each side's shoulders
+    """The notes' leaders, each going up to its :func:`_leader_side`, each side's shoulders
     stacked from ``first_row`` above the view. Parallel leaders cannot cross; the one
     whose line lies outermost gets the lowest shoulder, so no leader crosses another's
     shoulder."""
     placed = []
     for side in (1, -1):
-        group = [n for n in notes if _side(n, frame) == side]
+        group = [n for n in notes if _leader_side(n, frame) == side]
         group.sort(key=lambda n: n.tip(side)[1] - side * n.tip(side)[0])
         for row, note in enumerate(group, first_row):
             height = frame.outline[3] + FIRST_LINE_MM + LINE_SPACING_MM * row
@@ -272,7 +267,7 @@ def _on_circle(item: DimensionItem, proto: Dimension, frame: _Frame
     it does not fit."""
     measure = item.measure
     centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
-    if _text_width(proto) + 2 * ARROW_ROOM_MM > radius:
+    if proto.text_width() + 2 * ARROW_ROOM_MM > radius:
         return _Note(proto, centre, radius)
     alternatives = []
     angles = _RADIUS_ANGLES if proto.kind is DimensionKind.RADIUS else _DIAMETER_ANGLES
@@ -396,7 +391,7 @@ def _text_slots(dim: Dimension) -> tuple[Dimension, ...]:
     beyond its first."""
     (p0, p1), up = dim.dimension_line, _text_up(dim.text_rotation_deg)
     u = ((p1[0] - p0[0]) / math.dist(p0, p1), (p1[1] - p0[1]) / math.dist(p0, p1))
-    beyond = OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + _text_width(dim) / 2
+    beyond = OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + dim.text_width() / 2
     return (dim,) + tuple(
         replace(dim, text_position=_along(_along(end, u, sign * beyond), up,
                                           DIMENSION_TEXT_GAP))

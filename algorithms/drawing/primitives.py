@@ -366,7 +366,7 @@ class Dimension:
         a0 = math.degrees(math.atan2(y0 - cy, x0 - cx))
         mid = math.radians(a0 + _ccw_sweep(a0, math.degrees(math.atan2(y1 - cy, x1 - cx))) / 2)
         # Distance from the box centre to its edge towards the arc (support function).
-        half_w = CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text()) / 2
+        half_w = self.text_width() / 2
         r = math.radians(self.text_rotation_deg)
         ux, uy = math.cos(mid), math.sin(mid)
         along, across = ux * math.cos(r) + uy * math.sin(r), -ux * math.sin(r) + uy * math.cos(r)
@@ -390,10 +390,14 @@ class Dimension:
         shown = self.main_text()
         return f"{shown} {self.tolerance}" if self.tolerance else shown
 
+    def text_width(self) -> float:
+        """Length of the displayed text in sheet mm (:data:`CHARACTER_WIDTH_RATIO` h per
+        character)."""
+        return CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text())
+
     def text_box(self) -> Bounds:
-        """Box of the displayed text in sheet mm (0.6 h per character, h above baseline)."""
-        width = CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text())
-        return _text_box(self.text_position, width, self.text_height,
+        """Box of the displayed text in sheet mm (its width, h above the baseline)."""
+        return _text_box(self.text_position, self.text_width(), self.text_height,
                          self.text_rotation_deg, "middle")
 
 

@@ -15,7 +15,7 @@ from algorithms.dimensioning.items import DimensionItem, Source
 from algorithms.dimensioning.placement import (EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM,
                                                FIRST_LINE_MM, LINE_SPACING_MM,
                                                dimension_room, place_dimensions)
-from algorithms.drawing.dimension_strokes import dimension_bounds
+from algorithms.drawing.dimension_strokes import dimension_bounds, dimension_strokes
 from algorithms.drawing.primitives import (Arc, Dimension, DimensionKind, Drawing, Line,
                                            LineKind, Sheet, TitleBlock, View, ViewKind,
                                            union_bounds)
@@ -153,6 +153,11 @@ def test_leaders_end_outside_the_view_on_shoulders_carrying_their_texts():
         assert min(knee[0], end[0]) <= text_x0 and text_x1 <= max(knee[0], end[0])
     hole_tip = dims["holes"].leader[0]
     assert math.dist(hole_tip, view.to_sheet((10.0, 45.0))) == pytest.approx(3.0)
+    (arrow,) = dimension_strokes(dims["holes"]).arrows
+    tip, knee = dims["holes"].leader[:2]
+    assert arrow.tip == hole_tip  # on the feature, pointing at it from the knee
+    assert arrow.direction == pytest.approx(((tip[0] - knee[0]) / math.dist(tip, knee),
+                                             (tip[1] - knee[1]) / math.dist(tip, knee)))
 
 
 def test_a_large_circle_takes_its_diameter_across_it_at_45_degrees():
@@ -162,6 +167,18 @@ def test_a_large_circle_takes_its_diameter_across_it_at_45_degrees():
     assert math.dist(p, q) == pytest.approx(30.0) and bore.text_rotation_deg == 45.0
     assert ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2) == pytest.approx(centre)
     assert bore.display_text() == "\u00d830" and not bore.leader
+
+
+def test_a_radius_runs_from_the_centre_to_the_arc_or_on_a_leader_when_small():
+    view = plate_view()
+    large = item("large", dimension_callout("radius", 15.0), CircleMeasure((50, 20, 0), Z, 15.0))
+    small = item("small", dimension_callout("radius", 2.0), CircleMeasure((85, 15, 0), Z, 2.0))
+    on_arc, on_leader = place_dimensions([large, small], view, TOP)
+    centre = view.to_sheet((50.0, 20.0))
+    assert on_arc.dimension_line[0] == pytest.approx(centre) and not on_arc.leader
+    assert math.dist(*on_arc.dimension_line) == pytest.approx(15.0)
+    assert on_arc.display_text() == "R15" and on_leader.display_text() == "R2"
+    assert math.dist(on_leader.leader[0], view.to_sheet((85.0, 15.0))) == pytest.approx(2.0)
 
 
 def test_a_concentric_circles_text_turns_to_another_diagonal_when_it_collides():

@@ -326,6 +326,7 @@ class Dimension:
     ``arrows_outside`` draws the arrows outside the extension lines, for small spaces.
     ``name`` is the scheme item's it draws; ``leader`` a note's leader polyline from the
     arrow on the feature to the text (a hole callout, a chamfer), empty otherwise.
+    ``tolerance`` is the deviations as printed after the text ("±0.1", "+0.1/-0.2").
     """
 
     kind: DimensionKind

@@ -16,6 +16,7 @@ the sheet and y up, as TechDraw's page X/Y.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from enum import Enum
 from typing import Union
@@ -305,6 +306,9 @@ class Text:
 
 
 _DIMENSION_PREFIX = {DimensionKind.DIAMETER: "\u2300", DimensionKind.RADIUS: "R"}
+#: A text that starts with a bare number ("20", "20 H7") still needs its symbol; one that
+#: starts otherwise already has it or stands for itself ("Ø20", "4× Ø9 THRU", "(R5)", "M10").
+_BARE_NUMBER = re.compile(r"[\d.,]+(\s|$)")
 #: Gap between the dimension line and the foot of its text, sheet mm.
 DIMENSION_TEXT_GAP = 1.0
 DIMENSION_TEXT_HEIGHT = 3.5
@@ -322,6 +326,7 @@ class Dimension:
     ``arrows_outside`` draws the arrows outside the extension lines, for small spaces.
     ``name`` is the scheme item's it draws; ``leader`` a note's leader polyline from the
     arrow on the feature to the text (a hole callout, a chamfer), empty otherwise.
+    ``tolerance`` is the deviations as printed after the text ("±0.1", "+0.1/-0.2").
     """
 
     kind: DimensionKind
@@ -362,7 +367,7 @@ class Dimension:
         a0 = math.degrees(math.atan2(y0 - cy, x0 - cx))
         mid = math.radians(a0 + _ccw_sweep(a0, math.degrees(math.atan2(y1 - cy, x1 - cx))) / 2)
         # Distance from the box centre to its edge towards the arc (support function).
-        half_w = CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text()) / 2
+        half_w = self.text_width() / 2
         r = math.radians(self.text_rotation_deg)
         ux, uy = math.cos(mid), math.sin(mid)
         along, across = ux * math.cos(r) + uy * math.sin(r), -ux * math.sin(r) + uy * math.cos(r)
@@ -372,18 +377,28 @@ class Dimension:
         return (centre[0] + self.text_height / 2 * math.sin(r),
                 centre[1] - self.text_height / 2 * math.cos(r))
 
-    def display_text(self) -> str:
-        """The text as drawn: the ISO symbol prefix (diameter, R) and the tolerance added."""
+    def main_text(self) -> str:
+        """The text as drawn without its tolerance: the ISO symbol (diameter, R) put
+        before a bare number, the degree sign after an angle."""
         prefix = _DIMENSION_PREFIX.get(self.kind, "")
-        shown = self.text if self.text.startswith(prefix) else prefix + self.text
+        shown = prefix + self.text if _BARE_NUMBER.match(self.text) else self.text
         if self.kind is DimensionKind.ANGLE and not shown.endswith("\u00b0"):
             shown += "\u00b0"
+        return shown
+
+    def display_text(self) -> str:
+        """The text as drawn: :meth:`main_text` and the tolerance after it."""
+        shown = self.main_text()
         return f"{shown} {self.tolerance}" if self.tolerance else shown
 
+    def text_width(self) -> float:
+        """Length of the displayed text in sheet mm (:data:`CHARACTER_WIDTH_RATIO` h per
+        character)."""
+        return CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text())
+
     def text_box(self) -> Bounds:
-        """Box of the displayed text in sheet mm (0.6 h per character, h above baseline)."""
-        width = CHARACTER_WIDTH_RATIO * self.text_height * len(self.display_text())
-        return _text_box(self.text_position, width, self.text_height,
+        """Box of the displayed text in sheet mm (its width, h above the baseline)."""
+        return _text_box(self.text_position, self.text_width(), self.text_height,
                          self.text_rotation_deg, "middle")
 
 

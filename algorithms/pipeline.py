@@ -17,6 +17,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from functools import partial
 
 from .annotation.callouts import CalloutStyle
 from .annotation.centre_lines import centre_lines
@@ -25,6 +26,7 @@ from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
 from .dimensioning.items import DimensionScheme
+from .dimensioning.placement import dimension_room, place_dimensions
 from .dimensioning.scheme import dimension_scheme
 from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
@@ -231,10 +233,12 @@ def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
             for s in views.specs]
 
 
-def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float) -> list[ViewBox]:
+def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
+                    scheme: DimensionScheme = DimensionScheme(())) -> list[ViewBox]:
     """``boxes`` widened at ``scale`` by the room beside each parent view for its auxiliary
-    views' arrows and its sections' cutting planes and letters (sheet mm, so it depends on
-    the scale)."""
+    views' arrows and its sections' cutting planes and letters, and around each view for
+    its dimensions (10.2: a view's box is known only with its dimensions; sheet mm, so it
+    depends on the scale)."""
     room = {b.name: b.bounds for b in boxes}
     chosen = views.chosen
     for selected in chosen.values():
@@ -251,6 +255,12 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float) -> li
                 [room[section.parent]] + [c.bounds() for c in curves]
                 + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
                    for x, y in letters])
+    specs = {s.name: s for s in views.specs}
+    for b in boxes:
+        items = scheme.on_view(b.name)
+        if items:
+            room[b.name] = union_bounds([room[b.name], dimension_room(
+                items, specs[b.name], b.bounds, scale, b.label_room_mm > 0)])
     return [ViewBox(b.name, room[b.name], b.cell, b.label_room_mm) for b in boxes]
 
 
@@ -264,8 +274,8 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
     trial = options.scale or 1.0
     layout = plan_layout(room(views, boxes, trial), options.sheet, options.scale)
-    needs_room = any(v.parent for v in views.chosen.values()) or bool(views.sections.sections)
-    if needs_room and layout.scale != trial:
+    # The annotations' room is in sheet mm: planned again at the scale that came out.
+    if layout.scale != trial:
         layout = plan_layout(room(views, boxes, layout.scale), options.sheet, options.scale)
     return layout
 
@@ -284,10 +294,11 @@ def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout) -> An
 
 
 def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layout: Layout,
-                  annotations: Annotations, placed, title: TitleBlock) -> SheetStage:
+                  annotations: Annotations, placed, title: TitleBlock,
+                  scheme: DimensionScheme = DimensionScheme(())) -> SheetStage:
     """The drawing: each placed view's lines after Algorithm F (8.3) at its scale, its
-    annotations, sections' hatching and rib junctions, its title; the letters by arrows
-    and cutting planes; the sheet and title block."""
+    annotations, sections' hatching and rib junctions, its title, its dimensions; the
+    letters by arrows and cutting planes; the sheet and title block."""
     sectioned = views.sectioned
     carried = annotations.on_parent(views.sections)
     clarified_lines = {s.name: clarified(lines.lines[s.name],
@@ -306,7 +317,9 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
     by_name = {v.name: v for v in drawn}
     texts = tuple(Text(by_name[parent].to_sheet(point), letter, LETTER_HEIGHT_MM)
                   for parent, point, letter in annotations.letters if parent in by_name)
-    drawing = Drawing(Sheet(layout.sheet.size), title, drawn, texts=texts)
+    dimensions = tuple(d for s, _ in placed
+                       for d in place_dimensions(scheme.on_view(s.name), by_name[s.name], s))
+    drawing = Drawing(Sheet(layout.sheet.size), title, drawn, dimensions, texts)
     return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
 
 
@@ -338,12 +351,12 @@ def draw(part: PartToDraw, options: DrawingOptions,
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
-    layout = lay_out(views, boxes, options)
+    layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme))
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
     views = replace(views, sections=hatch_alike(views.sections, layout.scale))
     annotations = annotate(model, views, placed, layout)
     sheet = compose_sheet(model, views, lines, layout, annotations, placed,
-                          title_block(layout))
+                          title_block(layout), scheme)
     clock.lap("layout")
     warnings = model.warnings + tuple(
         w if isinstance(w, str) else sentence(w) for w in views.sections.warnings

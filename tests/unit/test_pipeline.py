@@ -3,13 +3,15 @@ kernel that is no CAD system: the core needs nothing but the Kernel interface.""
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import partial
 
 from algorithms.drawing.primitives import TitleBlock, ViewKind
 from algorithms.hidden_lines.core import HiddenLineCore
 from algorithms.kernel import KernelError, KernelProjection
 from algorithms.options import DrawingOptions
-from algorithms.pipeline import (PartToDraw, annotation_room, check_model, choose_views, draw,
-                                 lay_out, plan_view_sections, project_lines, view_boxes)
+from algorithms.pipeline import (PartToDraw, annotation_room, check_model, choose_views, dimension,
+                                 draw, lay_out, plan_view_sections, project_lines, view_boxes)
+
 
 from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
 
@@ -60,8 +62,11 @@ def test_the_stages_run_alone_give_what_the_pipeline_gives():
     model = check_model(part)
     views = plan_view_sections(model, choose_views(model, options), options)
     lines = project_lines(model, views, options)
-    layout = lay_out(views, view_boxes(views, lines), options)
+    scheme = dimension(model, views, lines, options)
+    layout = lay_out(views, view_boxes(views, lines), options,
+                     partial(annotation_room, scheme=scheme))
     whole = draw(block_part(), options, title)
+    assert scheme.items and scheme == whole.scheme
     assert [s.name for s in views.specs] == [v.name for v in whole.drawing.views]
     assert layout.scale == whole.layout.scale and layout.sheet == whole.layout.sheet
     assert layout.origins == whole.layout.origins

@@ -69,15 +69,16 @@ def _axis(entry: dict) -> list[float] | None:
 
 
 def _same_feature(a: dict, b: dict) -> bool:
-    """Whether two annotations may measure the same thing: they share a face or edge, or,
+    """Whether two annotations may measure the same thing: they share a face or edge
+    along one line (a hole's centre located along x and along y is two locations), or,
     lacking references, nothing tells them apart but a linear direction."""
     refs_a, refs_b = set(a.get("references") or ()), set(b.get("references") or ())
-    if refs_a and refs_b:
-        return bool(refs_a & refs_b)
     axis_a, axis_b = _axis(a), _axis(b)
-    if axis_a and axis_b:
-        return abs(sum(p * q for p, q in zip(axis_a, axis_b))) > 0.999
-    return True
+    along_one_line = not (axis_a and axis_b) or \
+        abs(sum(p * q for p, q in zip(axis_a, axis_b))) > 0.999
+    if refs_a and refs_b:
+        return bool(refs_a & refs_b) and along_one_line   # a hole located along x and y
+    return along_one_line
 
 
 def stated_twice(report_dimensions: list[dict]) -> list[dict]:

@@ -186,8 +186,10 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     sizes = (_history_struts(context, d) + _feature_struts(d, linear_sizes)
              + _pattern_struts(d, found) + _hole_step_struts(model, d, found, levels, slack))
     sizes += _tangent_struts(model, d, sizes, levels, slack)
+    owned = {f for hole in found.holes for f in hole.faces + sum(
+        (t.faces for t in (hole.entry, hole.exit) if t), ())}
     chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
-                        lambda group: _location(group, levels[datum].position), slack)
+                        lambda group: _location(group, levels[datum].position, owned), slack)
     datum_text = f"{name}: {', '.join(record.parameters.get('faces') or ()) or 'symmetry'}"
     home = view_square_to(context.views, d, [tuple(model.face(f).surface.axis)
                                              for lv in levels for f in lv.axial])
@@ -298,11 +300,14 @@ def _overall(model: BRepModel, d: np.ndarray, levels: list[Level]) -> Strut | No
     return None
 
 
-def _location(group: list[Level], datum_position: float) -> Strut:
+def _location(group: list[Level], datum_position: float, owned: set[str]) -> Strut:
     """The datum dimension to a piece of the chain: to a centre when it has one (a
-    hole's axis is located, its walls follow from its size), else to its nearest Level."""
+    hole's axis is located, its walls follow from its size), else to a surface of the
+    part rather than a hole's own step (a flange's face, not the counterbore's floor its
+    note already fixes), the nearest the datum."""
     centres = [lv for lv in group if lv.axial]
-    target = min(centres or group, key=lambda lv: abs(lv.position - datum_position))
+    surfaces = [lv for lv in group if any(f not in owned for f in lv.planes)]
+    target = min(centres or surfaces or group, key=lambda lv: abs(lv.position - datum_position))
     return Strut(datum_position, target.position, "location", target)
 
 

@@ -11,6 +11,7 @@ import pytest
 
 import supermodel_wb
 from supermodel_wb.techdraw_page import wait_for_views
+from tests.dimension_expectations import expected_dimensions, missing, stated_twice
 
 from .conftest import REPO
 
@@ -21,11 +22,18 @@ with open(os.path.join(EXAMPLES_DIR, "manifest.json"), encoding="utf-8") as mani
 #: The issue's own test parts and two of the thesis's.
 EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_shaft",
             "fig10_1_pear_plate", "mounting_plate", "fig6_2_bracket")
+#: What TechDraw 0.20 cannot carry yet, and why: the turned shaft's keyway depth ends on
+#: the far side of the shaft, a point of its end circle that is no vertex of the view,
+#: and its end chamfers are measured on the section, whose cut leaves their edge out;
+#: the inclined bracket's cross hole is located on the front view, which sees it side on
+#: (its centre is no vertex there), and its tapped hole's note is on a section.
+NOT_ON_PAGE = {"turned_shaft": {"chamfer.1", "Z.feature.1"},
+               "fig6_2_bracket": {"hole.1", "Z.location.1"}}
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
 def reopened(request, tmp_path_factory):
-    """(report, the reopened document) for an example part drawn, saved and reopened."""
+    """(part, report, the reopened document) for an example part drawn, saved and reopened."""
     doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{request.param}.FCStd"))
     result = supermodel_wb.build_drawing(doc, doc.getObject(OBJECTS[request.param]))
     saved = os.path.join(str(tmp_path_factory.mktemp("dimensions")), f"{request.param}.FCStd")
@@ -35,20 +43,44 @@ def reopened(request, tmp_path_factory):
     doc = FreeCAD.openDocument(saved)
     doc.recompute()
     wait_for_views(doc.getObject(page_name))
-    yield result.report, doc
+    yield request.param, result.report, doc
     FreeCAD.closeDocument(doc.Name)
 
 
-def test_every_dimension_is_on_the_page(reopened):
-    report, _ = reopened
+def test_every_dimension_is_on_the_page_or_said_why(reopened):
+    part, report, _ = reopened
     assert report["dimensions"], "the drawing states no dimension"
-    missing = [d["name"] for d in report["dimensions"] if d["techdraw"] is None]
-    assert missing == []
+    left_off = {d["name"] for d in report["dimensions"] if d["techdraw"] is None}
+    assert left_off == NOT_ON_PAGE.get(part, set())
+    for name in left_off:
+        assert any(f"dimension {name} is not on the TechDraw page" in w
+                   for w in report["warnings"])
 
 
 def test_techdraws_measure_is_the_reports_value_after_reopening(reopened):
-    report, doc = reopened
-    for entry in report["dimensions"]:
+    _, report, doc = reopened
+    for entry in (d for d in report["dimensions"] if d["techdraw"]):
         dimension = doc.getObject(entry["techdraw"])
         assert dimension.TypeId == "TechDraw::DrawViewDimension"
         assert dimension.getRawValue() == pytest.approx(entry["value"], abs=1e-6), entry["name"]
+
+
+@pytest.mark.parametrize("part", (
+    "counterbored_plate", "stepped_block", "turned_shaft",
+    pytest.param("ribbed_bracket", marks=pytest.mark.xfail(strict=True, reason=(
+        "the rib's sloping face: its Nodes (legs 30 and 30) are not Levels of any principal "
+        "direction yet, and its sides are located from the datum (36, 44) where a "
+        "draughtsman states its thickness 8"))),
+    pytest.param("fig10_1_pear_plate", marks=pytest.mark.xfail(strict=True, reason=(
+        "A2's centre is located in x and y (20.981, 15) where the thesis's draughtsman "
+        "states it in polar form from A1's (30 at 30 degrees)")))))
+def test_a_draughtsman_finds_every_size_and_location_once(part):
+    doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{part}.FCStd"))
+    try:
+        report = supermodel_wb.build_drawing(doc, doc.getObject(OBJECTS[part])).report
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+    assert missing(expected_dimensions(part), report["dimensions"]) == []
+    assert stated_twice(report["dimensions"]) == []
+    assert report["dimensioning"]["undetermined"] == []
+    assert report["dimensioning"]["redundant"] == []

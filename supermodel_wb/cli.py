@@ -96,6 +96,9 @@ def _options(args) -> dict:
         "sections": not args.no_sections,
         "section_mode": "off-line" if args.off_line else "on-line",
         "section_strategy": args.section_strategy,
+        "dimensions": not args.no_dimensions,
+        "standard": args.standard,
+        "units": args.units,
     }
 
 
@@ -119,6 +122,12 @@ def _add_drawing_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--section-strategy", choices=("S1", "S2", "S3", "S4", "S5", "S6"),
                         help="ask Algorithm E for a strategy of thesis 7.4 (taken where it "
                              "can be carried out)")
+    parser.add_argument("--no-dimensions", action="store_true",
+                        help="views only, no dimensions (Algorithm J is not run)")
+    parser.add_argument("--standard", choices=("iso", "asme"), default="iso",
+                        help="dimensions written to ISO 129-1 (default) or ASME Y14.5")
+    parser.add_argument("--units", choices=("mm", "inch"), default="mm",
+                        help="units the sheet prints (report.json stays in mm)")
 
 
 def _parser() -> argparse.ArgumentParser:

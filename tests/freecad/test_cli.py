@@ -171,7 +171,8 @@ def test_run_executes_a_user_script_with_freecad_and_supermodel(tmp_path):
         "box = doc.addObject('Part::Box', 'Box')\n"
         "doc.recompute()\n"
         "sm = supermodel_wb.make_drawing(doc, box, projection='third')\n"
-        "print('page', sm.Page.TypeId, len(sm.Page.Views), sys.argv[1])\n"
+        "print('page', sm.Page.TypeId, len([v for v in sm.Page.Views\n"
+        "      if v.isDerivedFrom('TechDraw::DrawViewPart')]), sys.argv[1])\n"
     )
     launcher = os.path.join(REPO, "supermodel")
     run = subprocess.run([launcher, "run", str(script), "hello"], capture_output=True,

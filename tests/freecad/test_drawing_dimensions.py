@@ -84,3 +84,18 @@ def test_a_draughtsman_finds_every_size_and_location_once(part):
     assert stated_twice(report["dimensions"]) == []
     assert report["dimensioning"]["undetermined"] == []
     assert report["dimensioning"]["redundant"] == []
+
+
+def test_dimensions_can_be_left_off_or_written_to_asme_in_inches(doc, plate):
+    assert supermodel_wb.build_drawing(doc, plate, dimensions=False).report["dimensions"] == []
+    report = supermodel_wb.build_drawing(doc, plate, standard="asme", units="inch").report
+    texts = [d["text"] for d in report["dimensions"]]
+    assert "∅.787 THRU" in texts                   # the Ø20 hole, ASME's symbol, inches
+    hole = next(d for d in report["dimensions"] if d["text"] == "∅.787 THRU")
+    assert hole["value"] == 20.0 and hole["unit"] == "inch"   # report values stay in mm
+
+
+def test_a_bad_dimensioning_option_says_what_to_use(doc, plate):
+    with pytest.raises(supermodel_wb.SuperModelError, match="use 'iso'"):
+        supermodel_wb.build_drawing(doc, plate, standard="din")
+    assert doc.Objects == [plate]

@@ -13,7 +13,8 @@ from supermodel_wb.errors import SuperModelError
 
 
 def views_by_label(page):
-    return {v.Label: v for v in page.Views}
+    """The page's views of the part (its dimensions are views of the page too)."""
+    return {v.Label: v for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewPart")}
 
 
 def test_first_angle_page_with_the_chosen_views(doc, plate):
@@ -21,7 +22,8 @@ def test_first_angle_page_with_the_chosen_views(doc, plate):
     sm, page = result.supermodel, result.page
     assert sm.Source is plate and sm.Page is page
     assert page.TypeId == "TechDraw::DrawPage"
-    assert os.path.basename(page.Template.Template) == "A4_Landscape_SuperModel_first.svg"
+    # A3: the views at 1:1 with their dimensions' room (10.2) do not fit A4's frame.
+    assert os.path.basename(page.Template.Template) == "A3_Landscape_SuperModel_first.svg"
     assert page.Template.EditableTexts["Title"] == "Plate"
     assert page.Template.EditableTexts["Scale"] == "1:1"
     views = views_by_label(page)
@@ -198,9 +200,9 @@ def test_a_second_drawing_in_one_document_gets_its_own_page(doc, plate):
     first = supermodel_wb.make_drawing(doc, plate)
     second = supermodel_wb.make_drawing(doc, plate, projection="third")
     assert first.Page != second.Page
-    assert len(first.Page.Views) == len(second.Page.Views) == 3
+    assert len(views_by_label(first.Page)) == len(views_by_label(second.Page)) == 3
     # Plan: a centre cross; front view: the hole axis.
-    assert sum(len(v.CosmeticEdges) for v in second.Page.Views) == 3
+    assert sum(len(v.CosmeticEdges) for v in views_by_label(second.Page).values()) == 3
 
 
 def test_hidden_line_preference_is_set_only_when_the_user_never_chose():

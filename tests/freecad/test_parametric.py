@@ -27,7 +27,7 @@ def edit_as_the_property_editor_does(doc, sm, **values):
 
 
 def by_label(page):
-    return {v.Label: v for v in page.Views}
+    return {v.Label: v for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewPart")}
 
 
 def page_state(sm) -> dict:
@@ -37,7 +37,10 @@ def page_state(sm) -> dict:
             "template": os.path.basename(page.Template.Template),
             "texts": dict(page.Template.EditableTexts),
             "views": sorted((v.Name, v.Label, tuple(v.Direction), v.X.Value, v.Y.Value,
-                             v.HardHidden) for v in page.Views)}
+                             v.HardHidden) for v in page.Views
+                            if v.isDerivedFrom("TechDraw::DrawViewPart")),
+            "dimensions": sum(1 for v in page.Views
+                              if v.isDerivedFrom("TechDraw::DrawViewDimension"))}
 
 
 @pytest.fixture

@@ -65,6 +65,7 @@ QGI_TYPES = {
     2: "path", 3: "rect", 6: "line", 8: "text", 9: "simpletext", 10: "group",
 }
 EDGE, FACE, ARROW, SECTION_LINE = USER + 103, USER + 104, USER + 109, USER + 172
+DIMENSION = USER + 106
 LABEL, CAPTION, BORDER = USER + 135, USER + 180, USER + 136
 TEXT_TYPES = {USER + 130, LABEL, CAPTION, 8}
 VIEW_TYPES = {USER + 101, USER + 102, USER + 108}
@@ -84,6 +85,16 @@ def descendants(item):
     for child in item.childItems():
         yield child
         yield from descendants(child)
+
+
+def own_descendants(item):
+    """A view's own items: its dimensions are children of its item (TechDraw's
+    addDimToParent) but are the page's annotations, not the view's drawing."""
+    for child in item.childItems():
+        if child.type() == DIMENSION:
+            continue
+        yield child
+        yield from own_descendants(child)
 
 
 def item_text(item):
@@ -213,6 +224,12 @@ def open_example(key, file_name):
     return step
 
 
+def part_views(page):
+    """The page's views of the part: its dimensions are views of the page too, drawn by
+    the scene as dimensions, not as views."""
+    return [v for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewPart")]
+
+
 def make_drawing(key):
     """Make drawing as the user does: select the solid, run the toolbar command."""
     def step():
@@ -239,7 +256,7 @@ def make_drawing(key):
         state[key]["page"] = page
         return {"page": page.Name, "label": page.Label,
                 "template": os.path.basename(page.Template.Template),
-                "views": {v.Label: v.TypeId for v in page.Views}}
+                "views": {v.Label: v.TypeId for v in part_views(page)}}
     return step
 
 
@@ -381,7 +398,7 @@ def section_objects(key):
         return {"sections": found,
                 "views": {v.Label: {"type": v.TypeId, "x": v.X.Value, "y": v.Y.Value,
                                     "scale": v.Scale}
-                          for v in page.Views}}
+                          for v in part_views(page)}}
     return step
 
 
@@ -471,7 +488,7 @@ def cosmetic_items(edges, view):
 def view_item_summary(item, view=None):
     """A view as the page window draws it: its edges (the cosmetic ones of ``view`` with
     their formats), texts, hatch and section lines."""
-    parts = list(descendants(item))
+    parts = list(own_descendants(item))
     counts = {}
     for child in parts:
         counts[type_name(child)] = counts.get(type_name(child), 0) + 1
@@ -535,7 +552,7 @@ def scene_views(key):
     """The views of the page's scene, by label (see :func:`view_item_summary`), and where
     each view's item sits from its X, Y."""
     scene = state[key]["graphics"].scene()
-    by_label = {v.Label: v for v in state[key]["page"].Views}
+    by_label = {v.Label: v for v in part_views(state[key]["page"])}
     views, placed = {}, {}
     for item in scene.items():
         if item.type() not in VIEW_TYPES:
@@ -647,8 +664,8 @@ def export_svg(key):
             text = f.read()
         return {"path": path, "bytes": len(text),
                 "counts": {label: text.count(f">{label}<") for label in
-                           sorted({v.Label for v in page.Views}
-                                  | {str(getattr(v, "Caption", "")) for v in page.Views}
+                           sorted({v.Label for v in part_views(page)}
+                                  | {str(getattr(v, "Caption", "")) for v in part_views(page)}
                                   | {"A"}) if label}}
     return step
 

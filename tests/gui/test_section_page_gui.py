@@ -511,11 +511,7 @@ def test_no_title_lies_over_another_view_when_printed(gui_run, key):
     assert not collisions, collisions
 
 
-@pytest.mark.parametrize("key", [
-    pytest.param("plate", marks=pytest.mark.xfail(
-        strict=True, reason="with the page window's frames shown, TechDraw puts a view's "
-        "caption under its label: the plate's SECTION A-A caption falls onto the Top view")),
-    "ribbed"])
+@pytest.mark.parametrize("key", KEYS)
 def test_no_title_lies_over_another_view_in_the_page_window(gui_run, key):
     collisions = scene_of(gui_run, key)["title_collisions"]
     assert not collisions, collisions

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, replace
 from functools import partial
 
 from .annotation.callouts import CalloutStyle
-from .annotation.centre_lines import centre_lines
+from .annotation.centre_lines import centre_lines, with_symmetry_lines
 from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
                                         room_for_arrow, viewing_arrow)
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
@@ -280,14 +280,16 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
     return layout
 
 
-def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout) -> Annotations:
-    """The centre lines, viewing arrows and cutting planes of the placed views at the
-    layout's scales."""
+def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,
+             scheme: DimensionScheme = DimensionScheme(())) -> Annotations:
+    """The centre lines (the scheme's planes of symmetry among them), viewing arrows and
+    cutting planes of the placed views at the layout's scales."""
     sectioned = views.sectioned
-    centres = {s.name: tuple(centre_lines(stage.part.model, s, layout.scales[s.name],
-                                          _cutting_depths(sectioned.get(s.name)),
-                                          _model_of(sectioned.get(s.name), None)))
-               for s, _ in placed}
+    centres = {s.name: with_symmetry_lines(
+        centre_lines(stage.part.model, s, layout.scales[s.name],
+                     _cutting_depths(sectioned.get(s.name)),
+                     _model_of(sectioned.get(s.name), None)),
+        scheme.symmetry, s, b.bounds, layout.scales[s.name]) for s, b in placed}
     arrows, letters = _viewing_arrows(views.chosen, placed, layout)
     planes = _cutting_planes(views.sections, placed, layout, letters)
     return Annotations(centres, arrows, planes, tuple(letters))
@@ -354,7 +356,7 @@ def draw(part: PartToDraw, options: DrawingOptions,
     layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme))
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
     views = replace(views, sections=hatch_alike(views.sections, layout.scale))
-    annotations = annotate(model, views, placed, layout)
+    annotations = annotate(model, views, placed, layout, scheme)
     sheet = compose_sheet(model, views, lines, layout, annotations, placed,
                           title_block(layout), scheme)
     clock.lap("layout")

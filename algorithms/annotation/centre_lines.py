@@ -6,13 +6,15 @@ their length in view coordinates depends on the scale.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..drawing.primitives import Line, LineKind
 from ..drawing.views import ViewSpec
 from ..model.brep import BRepModel, CurveKind, SurfaceKind
 
-__all__ = ["centre_lines", "OVERSHOOT_MM"]
+__all__ = ["with_symmetry_lines", "centre_lines", "OVERSHOOT_MM"]
 
 OVERSHOOT_MM = 3.0
 _PARALLEL = 1e-6
@@ -139,3 +141,44 @@ def _turned_angle(edges, axis: np.ndarray, radius: float) -> float:
             end = int(round(float(np.dot(edge.centre, axis)) * 1e4))
             per_end[end] = per_end.get(end, 0.0) + edge.length / edge.radius
     return max(per_end.values(), default=0.0)
+
+
+def with_symmetry_lines(centres, planes, spec: ViewSpec, bounds, scale: float) -> tuple:
+    """``centres`` with the centre line of each plane of symmetry (direction, position
+    along it) the view sees edge on, across the view's box ``bounds`` (view coordinates)
+    and ``OVERSHOOT_MM`` beyond it: what tells the reader a feature is centred on it (ISO
+    129-1), so the dimensioning states no location from it. A hole's centre line on that
+    line is left out: the symmetry line draws it, longer."""
+    drawn = _symmetry_lines(planes, spec, bounds, scale)
+    kept = tuple(c for c in centres if not any(_collinear(c, line) for line in drawn))
+    return kept + drawn
+
+
+def _collinear(curve, line: Line) -> bool:
+    if not isinstance(curve, Line):
+        return False
+    (ax, ay), (bx, by) = line.start, line.end
+    ux, uy = bx - ax, by - ay
+    length = math.hypot(ux, uy)
+    return all(abs((px - ax) * uy - (py - ay) * ux) / length < 1e-6
+               for px, py in (curve.start, curve.end))
+
+
+def _symmetry_lines(planes, spec: ViewSpec, bounds, scale: float) -> tuple[Line, ...]:
+    if spec.cell is None:
+        return ()
+    x0, y0, x1, y1 = bounds
+    overshoot = OVERSHOOT_MM / scale
+    lines = []
+    for direction, position in planes:
+        d = np.asarray(direction, dtype=float)
+        if abs(float(d @ np.asarray(spec.direction, dtype=float))) > 1e-6:
+            continue
+        across = spec.project((position * d)[None, :])[0]
+        if abs(float(d @ np.asarray(spec.right, dtype=float))) > 1 - 1e-6:
+            lines.append(Line((float(across[0]), y0 - overshoot),
+                              (float(across[0]), y1 + overshoot), LineKind.CENTRE, "symmetry"))
+        elif abs(float(d @ np.asarray(spec.up, dtype=float))) > 1 - 1e-6:
+            lines.append(Line((x0 - overshoot, float(across[1])),
+                              (x1 + overshoot, float(across[1])), LineKind.CENTRE, "symmetry"))
+    return tuple(lines)

@@ -61,7 +61,9 @@ class DimensionScheme:
     """Algorithm J's scheme for the whole model: the items in class order, the datum
     records per principal direction, what is left undetermined and what is stated twice
     (both empty when the scheme is complete and not redundant), Hillyard's W per
-    direction, and the hidden edges dimensions need per view (Algorithm G's input)."""
+    direction, the hidden edges dimensions need per view (Algorithm G's input), and the
+    planes of symmetry the scheme relies on, (direction, position): their centre lines
+    must be drawn."""
 
     items: tuple[DimensionItem, ...]
     datums: tuple = ()
@@ -69,6 +71,7 @@ class DimensionScheme:
     redundant: tuple[str, ...] = ()
     hillyard: tuple[dict, ...] = ()
     needed_hidden: dict = field(default_factory=dict)
+    symmetry: tuple[tuple[tuple[float, float, float], float], ...] = ()
 
     @property
     def complete(self) -> bool:

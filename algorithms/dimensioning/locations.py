@@ -41,12 +41,14 @@ class Strut:
 class Chain:
     """The outcome along one direction: the struts kept (each as a (strut, level index,
     level index) with ``reference`` for an overall size that closes a loop), the dropped
-    ones, the Levels left undetermined, and Hillyard's W of the kept scheme."""
+    ones, the Levels left undetermined, Hillyard's W of the kept scheme, and whether a
+    feature is centred on the mirror plane (then its centre line must be drawn)."""
 
     kept: tuple[tuple[Strut, int, int, bool], ...]
     dropped: tuple[Strut, ...]
     undetermined: tuple[int, ...]
     worst_case: float | None
+    mirror_used: bool = False
 
 
 class _Pieces:
@@ -79,13 +81,23 @@ def level_index(levels: list[Level], position: float, slack: float) -> int:
 
 
 def close_chain(levels: list[Level], datum: int, sizes: list[Strut], overall: Strut | None,
-                locate: Callable[[list[Level]], Strut | None], slack: float) -> Chain:
+                locate: Callable[[list[Level]], Strut | None], slack: float,
+                mirror: float | None = None) -> Chain:
     """Keep ``sizes`` that add no loop, the ``overall`` size unless a size already
-    spans it (as a reference when it closes a loop), then ``locate(piece_levels)`` -> a Strut from the datum for each piece
-    still apart. Positions index ``levels`` (which may grow by bare Levels)."""
-    for strut in sizes + ([overall] if overall else []):
-        for position in (strut.low, strut.high, *strut.unites):
-            level_index(levels, position, slack)
+    spans it (as a reference when it closes a loop), then ``locate(piece_levels)`` -> a
+    Strut from the datum for each piece still apart. Positions index ``levels`` (which
+    may grow by bare Levels).
+
+    ``mirror``: the part is symmetric about the plane there, shown by its centre line
+    (ISO 129-1: a symmetric feature is not located from the centre plane as well). A
+    size between two Levels mirrored about it (the overall size, a rib's thickness, a
+    pattern's pitch across it) then fixes them from that plane, which the overall size
+    fixes in turn; mirrored Levels still apart are sized across the plane ("symmetric")
+    instead of each being located."""
+    positions = [p for strut in sizes + ([overall] if overall else [])
+                 for p in (strut.low, strut.high, *strut.unites)]
+    for position in positions + ([mirror] if mirror is not None else []):
+        level_index(levels, position, slack)
     datum_position = levels[datum].position
     pieces = _Pieces(len(levels))
     kept: list[tuple[Strut, int, int, bool]] = []
@@ -105,6 +117,9 @@ def close_chain(levels: list[Level], datum: int, sizes: list[Strut], overall: St
         i, j = (level_index(levels, p, slack) for p in (overall.low, overall.high))
         if not any({a, b} == {i, j} for _, a, b, _ in kept):
             kept.append((overall, i, j, not pieces.join(i, j)))
+    middle = level_index(levels, mirror, slack) if mirror is not None else None
+    mirror_used = middle is not None and _centre_on_mirror(levels, pieces, kept, implied,
+                                                           middle, slack)
     datum = level_index(levels, datum_position, slack)
     for group in _apart(pieces, len(levels), datum):
         strut = locate([levels[k] for k in group])
@@ -113,9 +128,39 @@ def close_chain(levels: list[Level], datum: int, sizes: list[Strut], overall: St
         i, j = (level_index(levels, p, slack) for p in (strut.low, strut.high))
         if pieces.join(i, j):
             kept.append((strut, i, j, False))
-    undetermined = tuple(k for k in range(len(levels)) if pieces.root(k) != pieces.root(datum))
+    # A mirror plane nothing is centred on is no Node to fix (a plate's mid-thickness).
+    undetermined = tuple(k for k in range(len(levels)) if pieces.root(k) != pieces.root(datum)
+                         and not (k == middle and not mirror_used and not levels[k].faces))
     return Chain(tuple(kept), tuple(dropped), undetermined,
-                 _worst_case(len(levels), kept, implied, datum, undetermined))
+                 _worst_case(len(levels), kept, implied, datum, undetermined), mirror_used)
+
+
+def _centre_on_mirror(levels: list[Level], pieces: _Pieces, kept: list, implied: list,
+                      middle: int, slack: float) -> bool:
+    """Join to the mirror plane's Level every kept strut's mirrored pair, then size the
+    mirrored pairs still apart across the plane, each joined to it likewise; whether
+    anything but the overall size is centred on it (its centre line is then needed)."""
+    centre = levels[middle].position
+    used = bool(levels[middle].faces)
+
+    def mirrored(i: int, j: int) -> bool:
+        return i != j and abs(levels[i].position + levels[j].position - 2 * centre) <= slack
+
+    for strut, i, j, _ in list(kept):
+        if mirrored(i, j) and pieces.join(middle, i):
+            implied.append((middle, i))
+            used = used or strut.what != "overall"
+    for i in range(len(levels)):
+        j = next((k for k in range(len(levels)) if k > i and mirrored(i, k)), None)
+        if j is None or pieces.root(i) == pieces.root(middle) or \
+                pieces.root(j) == pieces.root(middle) or pieces.root(i) == pieces.root(j):
+            continue
+        pieces.join(i, j)
+        kept.append((Strut(levels[i].position, levels[j].position, "symmetric"), i, j, False))
+        pieces.join(middle, i)
+        implied.append((middle, i))
+        used = True
+    return used
 
 
 def _apart(pieces: _Pieces, count: int, datum: int) -> list[list[int]]:

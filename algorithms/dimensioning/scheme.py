@@ -60,6 +60,7 @@ class _Context:
     items: list[DimensionItem] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
     redundant: list[str] = field(default_factory=list)
+    symmetry: list[tuple] = field(default_factory=list)
 
     def function_class(self, faces) -> str | None:
         classes = [self.face_classes.get(f) for f in faces]
@@ -120,7 +121,8 @@ def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
         hillyard.append(w)
     items = sorted(context.items, key=lambda i: precedence(i.function_class))
     return DimensionScheme(tuple(items), tuple(datum_records), tuple(context.undetermined),
-                           tuple(context.redundant), tuple(hillyard))
+                           tuple(context.redundant), tuple(hillyard),
+                           symmetry=tuple(context.symmetry))
 
 
 def _state_size(context: _Context, statement: SizeStatement) -> None:
@@ -188,8 +190,10 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     sizes += _tangent_struts(model, d, sizes, levels, slack)
     owned = {f for hole in found.holes for f in hole.faces + sum(
         (t.faces for t in (hole.entry, hole.exit) if t), ())}
+    mirror = record.evidence.get("symmetry_plane") if record.symmetric else None
     chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
-                        lambda group: _location(group, levels[datum].position, owned), slack)
+                        lambda group: _location(group, levels[datum].position, owned), slack,
+                        mirror)
     datum_text = f"{name}: {', '.join(record.parameters.get('faces') or ()) or 'symmetry'}"
     home = view_square_to(context.views, d, [tuple(model.face(f).surface.axis)
                                              for lv in levels for f in lv.axial])
@@ -201,8 +205,11 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     context.undetermined += [f"{name} level at {levels[k].position:g} "
                              f"({', '.join(levels[k].faces) or 'pattern centre'})"
                              for k in chain.undetermined]
+    if chain.mirror_used:
+        context.symmetry.append((tuple(map(float, d)), float(mirror)))
     return record, {"direction": name, "levels": len(levels), "datum": datum_text,
-                    "scheme": "datum", "w": chain.worst_case}
+                    "scheme": "datum", "symmetric": chain.mirror_used,
+                    "w": chain.worst_case}
 
 
 def _history_struts(context: _Context, d: np.ndarray) -> list[Strut]:
@@ -379,6 +386,9 @@ def _strut_source(context: _Context, strut: Strut, faces, value: float, name: st
         return (Source("feature", feature.kind),
                 DecisionRecord(Dimensioned.FEATURE_SIZE, {"name": size.name,
                                                           "feature": feature.kind}))
+    if strut.what == "symmetric":
+        return (Source("geometry", "symmetric_pair"),
+                DecisionRecord(Dimensioned.SYMMETRIC_PAIR, {"direction": name}))
     if strut.what == "pitch":
         pattern, pitches = strut.payload
         return (Source("feature", f"pattern.{pattern.kind}"),

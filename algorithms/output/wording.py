@@ -246,6 +246,9 @@ ENGLISH_SENTENCES: dict[Code, str] = {
                                         "chain: a reference dimension (ISO 129-1)",
     Dimensioned.BLEND_RADIUS: "{count} blend(s) of radius {radius:g}; their tangent Nodes "
                               "are dormant (9.2)",
+    Dimensioned.SYMMETRIC_PAIR: "two surfaces mirrored about the centre plane along "
+                                "{direction}: sized across it, centred by the centre line "
+                                "(ISO 129-1)",
     Dimensioned.ARC_RADIUS: "{count} arc(s) of radius {radius:g} that no blend explains: "
                             "radius and centre stated (Dormant Node axiom, 9.2)",
     Dimensioned.CHAMFER: "{count} chamfer(s) of {length:g} at {angle:g}°",

@@ -25,10 +25,9 @@ EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_sha
 #: What TechDraw 0.20 cannot carry yet, and why: the turned shaft's keyway depth ends on
 #: the far side of the shaft, a point of its end circle that is no vertex of the view,
 #: and its end chamfers are measured on the section, whose cut leaves their edge out;
-#: the inclined bracket's cross hole is located on the front view, which sees it side on
-#: (its centre is no vertex there), and its tapped hole's note is on a section.
+#: the inclined bracket's tapped hole's note is on a section.
 NOT_ON_PAGE = {"turned_shaft": {"chamfer.1", "Z.feature.1"},
-               "fig6_2_bracket": {"hole.1", "Z.location.1"}}
+               "fig6_2_bracket": {"hole.1"}}
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)

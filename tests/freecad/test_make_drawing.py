@@ -22,8 +22,7 @@ def test_first_angle_page_with_the_chosen_views(doc, plate):
     sm, page = result.supermodel, result.page
     assert sm.Source is plate and sm.Page is page
     assert page.TypeId == "TechDraw::DrawPage"
-    # A3: the views at 1:1 with their dimensions' room (10.2) do not fit A4's frame.
-    assert os.path.basename(page.Template.Template) == "A3_Landscape_SuperModel_first.svg"
+    assert os.path.basename(page.Template.Template) == "A4_Landscape_SuperModel_first.svg"
     assert page.Template.EditableTexts["Title"] == "Plate"
     assert page.Template.EditableTexts["Scale"] == "1:1"
     views = views_by_label(page)
@@ -183,14 +182,16 @@ def test_centre_lines_are_on_the_techdraw_page(doc, plate):
     top_circle = [e for e in views["Top"].getVisibleEdges() if e.Curve.TypeId == "Part::GeomCircle"]
     assert len(top_circle) == 1
     centre = top_circle[0].Curve.Center
-    # The plan's centre cross: two chain lines through the hole's centre, 3 mm past it.
+    # The plan's centre cross: two chain lines through the hole's centre. The plate is
+    # symmetric and its hole centred, so they are its lines of symmetry, across the
+    # whole view and 3 mm past it (the dimensions then locate nothing from them).
     tags = [c.Tag for c in views["Top"].CosmeticEdges] if hasattr(views["Top"], "CosmeticEdges") else []
     lines = [views["Top"].getCosmeticEdge(t) for t in tags]
     assert len(lines) == 2
+    assert sorted(round((line.End - line.Start).Length, 6) for line in lines) == [66, 106]
     for line in lines:
         middle = (line.Start + line.End) * 0.5
         assert (middle - centre).Length < 1e-6
-        assert (line.End - line.Start).Length == pytest.approx(2 * (10 + 3))
     # The front view shows the hole's axis; the pictorial view has no centre lines.
     assert len(views["Front"].CosmeticEdges) == 1
     assert len(views["Isometric"].CosmeticEdges) == 0

@@ -19,13 +19,15 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from functools import partial
 
+import numpy as np
+
 from .annotation.callouts import CalloutStyle
-from .annotation.centre_lines import centre_lines, with_symmetry_lines
+from .annotation.centre_lines import centre_lines, with_centre_marks, with_symmetry_lines
 from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting_plane,
                                         room_for_arrow, viewing_arrow)
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
-from .dimensioning.items import DimensionScheme
+from .dimensioning.items import DimensionScheme, measure_ends
 from .dimensioning.placement import dimension_room, place_dimensions
 from .dimensioning.scheme import dimension_scheme
 from .dimensioning.shown import shown_points
@@ -285,14 +287,30 @@ def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,
     """The centre lines (the scheme's planes of symmetry among them), viewing arrows and
     cutting planes of the placed views at the layout's scales."""
     sectioned = views.sectioned
-    centres = {s.name: with_symmetry_lines(
+    centres = {s.name: with_centre_marks(with_symmetry_lines(
         centre_lines(stage.part.model, s, layout.scales[s.name],
                      _cutting_depths(sectioned.get(s.name)),
                      _model_of(sectioned.get(s.name), None)),
-        scheme.symmetry, s, b.bounds, layout.scales[s.name]) for s, b in placed}
+        scheme.symmetry, s, b.bounds, layout.scales[s.name]),
+        _dimensioned_centres(stage.part.model, scheme, s), layout.scales[s.name])
+        for s, b in placed}
     arrows, letters = _viewing_arrows(views.chosen, placed, layout)
     planes = _cutting_planes(views.sections, placed, layout, letters)
     return Annotations(centres, arrows, planes, tuple(letters))
+
+
+def _dimensioned_centres(model: BRepModel, scheme: DimensionScheme, spec: ViewSpec) -> list:
+    """Where the view's dimensions end at the centre of a circle or arc (view
+    coordinates), each once."""
+    centres = model.centres()
+    if not len(centres):
+        return []
+    slack = max(model.tolerances.linear, 1e-6) * 10
+    ends = [p for item in scheme.on_view(spec.name) for p in measure_ends(item.measure)]
+    found = [p for p in ends
+             if float(np.min(np.linalg.norm(centres - np.asarray(p), axis=1))) <= slack]
+    return list(dict.fromkeys(tuple(np.round(spec.project(np.array([p]))[0], 9))
+                              for p in found))
 
 
 def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layout: Layout,

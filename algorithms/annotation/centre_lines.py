@@ -14,7 +14,7 @@ from ..drawing.primitives import Line, LineKind
 from ..drawing.views import ViewSpec
 from ..model.brep import BRepModel, CurveKind, SurfaceKind
 
-__all__ = ["with_symmetry_lines", "centre_lines", "OVERSHOOT_MM"]
+__all__ = ["with_symmetry_lines", "with_centre_marks", "centre_lines", "OVERSHOOT_MM"]
 
 OVERSHOOT_MM = 3.0
 _PARALLEL = 1e-6
@@ -182,3 +182,32 @@ def _symmetry_lines(planes, spec: ViewSpec, bounds, scale: float) -> tuple[Line,
             lines.append(Line((x0 - overshoot, float(across[1])),
                               (x1 + overshoot, float(across[1])), LineKind.CENTRE, "symmetry"))
     return tuple(lines)
+
+
+def with_centre_marks(centres, points, scale: float) -> tuple:
+    """``centres`` with a centre mark (two short crossing chain lines, ``OVERSHOOT_MM``
+    each way on the sheet) at each of ``points`` (view coordinates) that no two of their
+    lines already cross at: the centre of an arc a dimension ends at must be seen (9.2:
+    the Centre of an arc is a point to dimension)."""
+    reach = OVERSHOOT_MM / scale
+    lines = [c for c in centres if isinstance(c, Line)]
+    marks: list[Line] = []
+    for x, y in points:
+        on = [c for c in lines + marks if _passes(c, (x, y))]
+        if len(on) >= 2:
+            continue
+        marks += [Line((x - reach, y), (x + reach, y), LineKind.CENTRE, "centre mark"),
+                  Line((x, y - reach), (x, y + reach), LineKind.CENTRE, "centre mark")]
+    return tuple(centres) + tuple(marks)
+
+
+def _passes(line: Line, point) -> bool:
+    """Whether ``point`` lies on the segment ``line``."""
+    (ax, ay), (bx, by) = line.start, line.end
+    ux, uy = bx - ax, by - ay
+    length = math.hypot(ux, uy)
+    if length == 0.0:
+        return False
+    t = ((point[0] - ax) * ux + (point[1] - ay) * uy) / length ** 2
+    return -1e-9 <= t <= 1 + 1e-9 and abs((point[0] - ax) * uy - (point[1] - ay) * ux) \
+        / length < 1e-6

@@ -6,9 +6,19 @@ from dataclasses import dataclass, field
 
 from ..annotation.callouts import Callout
 from ..decisions.records import DecisionRecord
-from ..features.measures import Measure
+from ..features.measures import AngleMeasure, LinearMeasure, Measure
 
-__all__ = ["Source", "DimensionItem", "DimensionScheme"]
+__all__ = ["Source", "DimensionItem", "DimensionScheme", "measure_ends"]
+
+
+def measure_ends(measure) -> tuple:
+    """The model points a measure's dimension ends at: a length's two, an angle's apex
+    (where its two lines start), none for a circle (its centre is drawn with it)."""
+    if isinstance(measure, LinearMeasure):
+        return measure.points
+    if isinstance(measure, AngleMeasure):
+        return (measure.lines[0][0],)
+    return ()
 
 
 @dataclass(frozen=True)

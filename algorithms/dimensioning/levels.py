@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing.views import ViewSpec
+from ..features.blends import tangent_edge
 from ..features.parallel_surfaces import ANGLE_TOLERANCE_DEG
 from ..geometry import unit
 from ..model.brep import BRepModel, SurfaceKind
@@ -29,39 +30,62 @@ _AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE)
 
 @dataclass(frozen=True)
 class Level:
-    """A position along the direction and the faces there: ``planes`` normal to it,
-    ``axial`` faces of revolution whose axis crosses it square."""
+    """A position along the direction and what lies there: ``planes`` normal to it,
+    ``axial`` faces of revolution whose axis crosses it square, ``sloping`` faces
+    inclined to it with a corner (a Node, 9.2) there, and ``nodes`` those corners."""
 
     position: float
     planes: tuple[str, ...] = ()
     axial: tuple[str, ...] = ()
+    sloping: tuple[str, ...] = ()
+    nodes: tuple[tuple[float, float, float], ...] = ()
 
     @property
     def faces(self) -> tuple[str, ...]:
-        return self.planes + self.axial
+        return self.planes + self.axial + self.sloping
 
 
-def levels_along(model: BRepModel, direction, dormant: Iterable[str] = ()) -> tuple[Level, ...]:
+def levels_along(model: BRepModel, direction, dormant: Iterable[str] = (),
+                 explained: Iterable[str] = ()) -> tuple[Level, ...]:
     """The distinct Levels along ``direction``, lowest first; positions within the model's
-    linear tolerance are one. Faces in ``dormant`` (blends) give no Level."""
+    linear tolerance are one. Faces in ``dormant`` (blends) give no Level; the corners of
+    a plane inclined to the direction (a rib's slope, a bevelled end) are Nodes to fix,
+    unless a feature in ``explained`` sizes that face (a chamfer by its leg)."""
     d = unit(direction)
-    skip = set(dormant)
-    entries: list[tuple[float, str, str]] = []
+    skip, sized = set(dormant), set(explained)
+    entries: list[tuple[float, str, object]] = []
     for face in model.faces:
         if face.id in skip:
             continue
-        if face.kind is SurfaceKind.PLANE and abs(float(np.dot(face.normal, d))) > _COS_TOL:
+        along = abs(float(np.dot(face.normal, d))) if face.kind is SurfaceKind.PLANE else 0.0
+        if face.kind is SurfaceKind.PLANE and along > _COS_TOL:
             entries.append((float(np.dot(face.normal_point, d)), "plane", face.id))
+        elif face.kind is SurfaceKind.PLANE and along > 1 - _COS_TOL and face.id not in sized:
+            entries += [(float(np.dot(p, d)), "sloping", (face.id, tuple(map(float, p))))
+                        for p in _corners(model, face)]
         elif face.kind in _AXIAL and abs(float(np.dot(unit(face.surface.axis), d))) < 1 - _COS_TOL:
             entries.append((float(np.dot(face.surface.origin, d)), "axial", face.id))
     slack = max(model.tolerances.linear, 1e-6)
     levels: list[dict] = []
-    for position, kind, face_id in sorted(entries):
+    for position, kind, what in sorted(entries, key=lambda e: e[0]):
         if not levels or position - levels[-1]["position"] > slack:
-            levels.append({"position": position, "plane": [], "axial": []})
-        levels[-1][kind].append(face_id)
-    return tuple(Level(round(lv["position"], 9), tuple(lv["plane"]), tuple(lv["axial"]))
-                 for lv in levels)
+            levels.append({"position": position, "plane": [], "axial": [], "sloping": []})
+        levels[-1][kind].append(what)
+    return tuple(Level(round(lv["position"], 9), tuple(lv["plane"]), tuple(lv["axial"]),
+                       tuple(dict.fromkeys(f for f, _ in lv["sloping"])),
+                       tuple(p for _, p in lv["sloping"])) for lv in levels)
+
+
+def _corners(model: BRepModel, face) -> list[np.ndarray]:
+    """The ends of a face's open edges, its corners, but for the dormant ones: on an edge
+    along which the face meets its neighbour tangentially (a flank running into an arc,
+    9.2), where the arc's centre and radius fix them."""
+    edges = [model.edge(e) for e in face.edge_ids()]
+    dormant = [p for e in edges if not e.closed and tangent_edge(model, e.id)
+               for p in (e.start, e.end)]
+    slack = max(model.tolerances.linear, 1e-6) * 10
+    return [p for e in edges if not e.closed for p in (e.start, e.end)
+            if not any(float(np.linalg.norm(p - q)) <= slack for q in dormant)]
 
 
 def level_point(model: BRepModel, level: Level, spec: ViewSpec, along,
@@ -77,8 +101,8 @@ def level_point(model: BRepModel, level: Level, spec: ViewSpec, along,
     edges = [model.edge(e) for f in level.planes for e in model.face(f).edge_ids()]
     corners = [p for e in edges if not e.closed for p in (e.start, e.end)] or \
         [p for e in edges for p in e.points]
-    candidates = np.array((_circle_centres(model, seen_round) if seen_round else []) + corners,
-                          dtype=float).reshape(-1, 3)
+    candidates = np.array((_circle_centres(model, seen_round) if seen_round else []) + corners
+                          + list(level.nodes), dtype=float).reshape(-1, 3)
     if not len(candidates):   # an axis seen side on, a pitch circle's bare centre
         centres = _circle_centres(model, level.axial)
         point = centres[0] if centres else tuple(float(level.position * c) for c in unit(along))

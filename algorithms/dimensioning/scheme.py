@@ -38,6 +38,7 @@ from ..model.history_records import HistoryRecord
 from .items import DimensionItem, DimensionScheme, Source
 from .levels import Level, level_point, levels_along
 from .locations import Strut, close_chain
+from .polar import PolarOffset, polar_offsets
 from .shown import ShownPoints
 from .sizes import BLEND_KINDS, SizeStatement, arc_statements, form_statements, hole_statements
 from .tolerancing import tolerance_for
@@ -61,6 +62,8 @@ class _Context:
     undetermined: list[str] = field(default_factory=list)
     redundant: list[str] = field(default_factory=list)
     symmetry: list[tuple] = field(default_factory=list)
+    explained: set[str] = field(default_factory=set)
+    polar: list[PolarOffset] = field(default_factory=list)
 
     def function_class(self, faces) -> str | None:
         classes = [self.face_classes.get(f) for f in faces]
@@ -110,13 +113,18 @@ def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
     explained = {f for s in statements for f in s.faces} | {
         f for feature in forms for f in feature.faces}
     statements += arc_statements(model, explained, style)
+    context.explained = explained
     for statement in statements:
         _state_size(context, statement)
     dormant = {f for feature in forms if feature.kind in BLEND_KINDS for f in feature.faces}
+    directions = [canonical_direction(unit(d)) for d in principal_directions(model)]
+    in_patterns = {f for pattern in found.patterns for f in pattern.faces}
+    context.polar = polar_offsets(model, directions, dormant | in_patterns)
+    for offset in context.polar:
+        _state_polar(context, offset)
     datum_records, hillyard = [], []
-    for direction in principal_directions(model):
-        record, w = _locate_along(context, canonical_direction(unit(direction)), found,
-                                  linear_sizes, dormant)
+    for direction in directions:
+        record, w = _locate_along(context, direction, found, linear_sizes, dormant)
         datum_records.append(record)
         hillyard.append(w)
     items = sorted(context.items, key=lambda i: precedence(i.function_class))
@@ -151,6 +159,28 @@ def _state_size(context: _Context, statement: SizeStatement) -> None:
                               function_class, leader=statement.leader))
 
 
+def _state_polar(context: _Context, offset: PolarOffset) -> None:
+    """A centre set out from another: the distance along the line of centres and its
+    angle, on the view along their axes."""
+    view, _ = view_along(context.views, offset.axis, ("along",))
+    faces = offset.first_faces + offset.second_faces
+    if view is None:
+        context.undetermined.append(f"polar offset of {', '.join(offset.second_faces)}: "
+                                    "no view along its axis")
+        return
+    function_class = context.function_class(faces)
+    reason = DecisionRecord(Dimensioned.POLAR_OFFSET, {
+        "distance": offset.distance, "angle": offset.angle_deg,
+        "what": ", ".join(offset.second_faces), "datum": ", ".join(offset.first_faces)})
+    source = Source("geometry", "polar_offset")
+    for prefix, callout, measure in (
+            ("polar", dimension_callout("linear", offset.distance, context.style), offset.line),
+            ("polar_angle", dimension_callout("angle", offset.angle_deg, context.style),
+             offset.angle)):
+        context.add(prefix, DimensionItem("", callout, view.name, faces, measure, source,
+                                          reason, function_class, ", ".join(offset.first_faces)))
+
+
 def _size_reason(statement: SizeStatement) -> DecisionRecord:
     callout = statement.callout
     if statement.feature.startswith("hole"):
@@ -178,7 +208,7 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     """The chain along ``d`` closed from its datum; its struts stated as items."""
     model = context.model
     record = datum_along(model, d, dict(context.face_classes), 1.0, bores(model))
-    levels = list(levels_along(model, d, dormant))
+    levels = list(levels_along(model, d, dormant, context.explained))
     name = arrow_name(d)
     if not levels:
         return record, {"direction": name, "levels": 0, "w": None}
@@ -188,6 +218,9 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     sizes = (_history_struts(context, d) + _feature_struts(d, linear_sizes)
              + _pattern_struts(d, found) + _hole_step_struts(model, d, found, levels, slack))
     sizes += _tangent_struts(model, d, sizes, levels, slack)
+    sizes += [Strut(float(np.dot(o.first, d)), float(np.dot(o.first, d)), "implied", None,
+                    (float(np.dot(o.second, d)),))
+              for o in context.polar if abs(float(np.dot(o.axis, d))) < 1e-6]
     owned = {f for hole in found.holes for f in hole.faces + sum(
         (t.faces for t in (hole.entry, hole.exit) if t), ())}
     mirror = record.evidence.get("symmetry_plane") if record.symmetric else None
@@ -396,7 +429,8 @@ def _strut_source(context: _Context, strut: Strut, faces, value: float, name: st
                     "count": pattern.count, "pitch": value, "direction": name}))
     target = strut.payload
     what = f"the axis of {', '.join(target.axial)}" if target.axial else \
-        ", ".join(target.planes)
+        ", ".join(target.planes) if target.planes else \
+        f"the corner of the sloping {', '.join(target.sloping)}"
     return (Source("geometry", "location"),
             DecisionRecord(Dimensioned.LOCATION, {"what": what, "direction": name,
                                                   "datum": datum_text}))

@@ -35,7 +35,7 @@ from .holes import DIAMETER_SLACK, holes
 from .measures import AngleMeasure, CircleMeasure, FormFeature, LinearMeasure, SizeParameter
 from .parallel_surfaces import ANGLE_TOLERANCE_DEG
 
-__all__ = ["TANGENT_ANGLE", "NARROW_RATIO", "CHAMFER_ANGLES_DEG", "blend_features",
+__all__ = ["tangent_edge", "TANGENT_ANGLE", "NARROW_RATIO", "CHAMFER_ANGLES_DEG", "blend_features",
            "surface_pieces", "circle_measure"]
 
 #: Two faces whose normals along their common edge are within this angle (radians) meet
@@ -164,11 +164,23 @@ def _tangent_across(model: BRepModel, faces: list[Face], edge: Edge, slack: floa
     """Whether the run ``faces`` of one surface meets the face across ``edge``
     tangentially all along it: their outward normals agree at every sample of the edge."""
     neighbour = _across(model, {f.id for f in faces}, edge.id)
-    if neighbour is None:
-        return False
-    agreement = np.einsum("ij,ij->i", outward_normals(faces[0], edge.points),
-                          outward_normals(neighbour, edge.points))
+    return neighbour is not None and _normals_agree(faces[0], neighbour, edge.points, slack)
+
+
+def _normals_agree(first: Face, second: Face, points, slack: float) -> bool:
+    agreement = np.einsum("ij,ij->i", outward_normals(first, points),
+                          outward_normals(second, points))
     return bool(np.all(agreement >= math.cos(slack)))
+
+
+def tangent_edge(model: BRepModel, edge_id: str) -> bool:
+    """Whether the two faces an edge bounds meet tangentially all along it (C1): the
+    Nodes at its ends are dormant (the Dormant Node axiom, 9.2)."""
+    faces = set(model.faces_of_edge(edge_id))
+    if len(faces) != 2:
+        return False
+    first, second = (model.face(f) for f in sorted(faces))
+    return _normals_agree(first, second, model.edge(edge_id).points, _angle_slack(model))
 
 
 def _blend(model: BRepModel, faces: list[Face]) -> FormFeature | None:

@@ -25,9 +25,11 @@ EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_sha
 #: What TechDraw 0.20 cannot carry yet, and why: the turned shaft's keyway depth ends on
 #: the far side of the shaft, a point of its end circle that is no vertex of the view,
 #: and its end chamfers are measured on the section, whose cut leaves their edge out;
-#: the inclined bracket's tapped hole's note is on a section.
+#: the inclined bracket's tapped hole's note is on a section; the pear plate's polar
+#: angle is between the line of centres and a direction, and TechDraw measures angles
+#: between edges only.
 NOT_ON_PAGE = {"turned_shaft": {"chamfer.1", "Z.feature.1"},
-               "fig6_2_bracket": {"hole.1"}}
+               "fig6_2_bracket": {"hole.1"}, "fig10_1_pear_plate": {"polar_angle.1"}}
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
@@ -64,15 +66,8 @@ def test_techdraws_measure_is_the_reports_value_after_reopening(reopened):
         assert dimension.getRawValue() == pytest.approx(entry["value"], abs=1e-6), entry["name"]
 
 
-@pytest.mark.parametrize("part", (
-    "counterbored_plate", "stepped_block", "turned_shaft",
-    pytest.param("ribbed_bracket", marks=pytest.mark.xfail(strict=True, reason=(
-        "the rib's sloping face: its Nodes (legs 30 and 30) are not Levels of any principal "
-        "direction yet, and its sides are located from the datum (36, 44) where a "
-        "draughtsman states its thickness 8"))),
-    pytest.param("fig10_1_pear_plate", marks=pytest.mark.xfail(strict=True, reason=(
-        "A2's centre is located in x and y (20.981, 15) where the thesis's draughtsman "
-        "states it in polar form from A1's (30 at 30 degrees)")))))
+@pytest.mark.parametrize("part", ("counterbored_plate", "stepped_block", "ribbed_bracket",
+                                  "turned_shaft", "fig10_1_pear_plate"))
 def test_a_draughtsman_finds_every_size_and_location_once(part):
     doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{part}.FCStd"))
     try:

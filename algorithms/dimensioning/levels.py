@@ -20,7 +20,7 @@ from ..features.blends import tangent_edge
 from ..features.parallel_surfaces import ANGLE_TOLERANCE_DEG
 from ..geometry import unit
 from ..model.brep import BRepModel, SurfaceKind
-from .shown import ShownPoints
+from .shown import MATCH_MM, ShownPoints
 
 __all__ = ["Level", "levels_along", "level_point"]
 
@@ -112,7 +112,29 @@ def level_point(model: BRepModel, level: Level, spec: ViewSpec, along,
     depth = np.round(spec.depth(candidates), 6)
     best = int(np.lexsort((np.round(projected[:, 0], 6), np.round(projected[:, 1], 6),
                            -depth, -seen))[0])
+    if seen[best] < 2 and shown is not None:
+        stand_in = _visible_at_level(level, spec, along, shown, projected[best])
+        if stand_in is not None:
+            return stand_in, 2
     return tuple(float(c) for c in candidates[best]), int(seen[best])
+
+
+def _visible_at_level(level: Level, spec: ViewSpec, along, shown: ShownPoints,
+                      near: np.ndarray) -> tuple[float, float, float] | None:
+    """Where the view shows the Level when none of its own vertices is visible there (a
+    section, whose cut takes them away): the visible point of the view at the Level's
+    position nearest where the feature is, as a model point in the view's plane."""
+    if not len(shown.visible):
+        return None
+    d = unit(along)
+    in_view = np.array([d @ np.asarray(spec.right, dtype=float),
+                        d @ np.asarray(spec.up, dtype=float)])
+    at_level = shown.visible[np.abs(shown.visible @ in_view - level.position) <= MATCH_MM]
+    if not len(at_level):
+        return None
+    u, v = at_level[int(np.argmin(np.linalg.norm(at_level - near, axis=1)))]
+    point = u * np.asarray(spec.right, dtype=float) + v * np.asarray(spec.up, dtype=float)
+    return tuple(float(c) for c in point)
 
 
 def _circle_centres(model: BRepModel, faces) -> list[tuple[float, float, float]]:

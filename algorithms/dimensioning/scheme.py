@@ -90,6 +90,13 @@ class _Context:
                                 "property": record.source_property, "value": typed}))
         return None
 
+    def shows(self, spec: ViewSpec, point) -> int:
+        """How ``spec``'s lines show a model point: 2 visible, 1 hidden, 0 not at all."""
+        shown = self.shown.get(spec.name)
+        if shown is None:
+            return 0
+        return shown.visibility(spec.project(np.asarray([point], dtype=float))[0])
+
     def add(self, prefix: str, item: DimensionItem) -> None:
         number = sum(1 for i in self.items if i.name.startswith(prefix + ".")) + 1
         self.items.append(replace(item, name=f"{prefix}.{number}"))
@@ -139,7 +146,8 @@ def _state_size(context: _Context, statement: SizeStatement) -> None:
     if isinstance(measure, AngleMeasure):
         view = view_square_to_lines(context.views, measure.lines)
     else:
-        view, _ = view_along(context.views, measure.axis, statement.prefer, statement.entry_axis)
+        view, _ = view_along(context.views, measure.axis, statement.prefer, statement.entry_axis,
+                             lambda spec: context.shows(spec, measure.centre))
     if view is None:
         context.undetermined.append(f"{statement.feature} {', '.join(statement.faces)}")
         return

@@ -16,7 +16,7 @@ go to the earlier view in drawing order (the front view first).
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -60,10 +60,12 @@ def view_square_to(specs: Sequence[ViewSpec], direction, end_axes: Sequence[tupl
 
 
 def view_along(specs: Sequence[ViewSpec], axis, prefer: Sequence[str] = (ALONG, ACROSS),
-               entry_axis=None) -> tuple[ViewSpec | None, str | None]:
+               entry_axis=None, shows: Callable[[ViewSpec], int] | None = None
+               ) -> tuple[ViewSpec | None, str | None]:
     """The view for a circle about ``axis``: in the order of ``prefer``, a view looking
-    along it (the one looking into ``entry_axis``, a hole's entry, first) or across it;
-    (None, None) when neither exists."""
+    along it (the one that ``shows`` its centre best, 2 visible, 1 hidden: a section may
+    have cut the circle away; then the one looking into ``entry_axis``, a hole's entry)
+    or across it; (None, None) when neither exists."""
     a = unit(axis)
     looks_in = unit(entry_axis) if entry_axis is not None else a
     for how in prefer:
@@ -71,7 +73,8 @@ def view_along(specs: Sequence[ViewSpec], axis, prefer: Sequence[str] = (ALONG, 
             along = [(i, s) for i, s in enumerate(specs)
                      if abs(float(np.asarray(s.direction, dtype=float) @ a)) > _PARALLEL]
             if along:
-                return max(along, key=lambda c: (c[1].kind is not ViewKind.SECTION,
+                return max(along, key=lambda c: (shows(c[1]) if shows else 0,
+                                                 c[1].kind is not ViewKind.SECTION,
                                                  -float(np.asarray(c[1].direction) @ looks_in),
                                                  -c[0]))[1], ALONG
         else:

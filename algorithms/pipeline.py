@@ -27,11 +27,13 @@ from .annotation.viewing_arrows import (LETTER_GAP_MM, LETTER_HEIGHT_MM, cutting
                                         room_for_arrow, viewing_arrow)
 from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
+from .dimensioning.hidden_detail import select_hidden_detail
 from .dimensioning.items import DimensionScheme, measure_ends
 from .dimensioning.placement import dimension_room, place_dimensions
 from .dimensioning.scheme import dimension_scheme
 from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
+from .features.measures import CircleMeasure
 from .hidden_lines.core import HiddenLineCore
 from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
 from .kernel import Kernel
@@ -299,6 +301,21 @@ def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,
     return Annotations(centres, arrows, planes, tuple(letters))
 
 
+def _hidden_detail(lines: ViewLines, scheme: DimensionScheme, spec: ViewSpec,
+                   scale: float) -> ViewLines:
+    """Algorithm G (8.4) on a dimensioned view: the hidden detail its dimensions need,
+    and the rest that does not crowd it; its record says what was left out."""
+    items = scheme.on_view(spec.name)
+    if not items:
+        return lines
+    points = [p for item in items for p in measure_ends(item.measure)] + [
+        item.measure.centre for item in items if isinstance(item.measure, CircleMeasure)]
+    detail = select_hidden_detail(lines.curves, spec.project(np.array(points, dtype=float)),
+                                  scale)
+    return replace(lines, curves=detail.curves,
+                   record={**lines.record, "hidden_detail": detail.as_dict()})
+
+
 def _dimensioned_centres(model: BRepModel, scheme: DimensionScheme, spec: ViewSpec) -> list:
     """Where the view's dimensions end at the centre of a circle or arc (view
     coordinates), each once."""
@@ -321,10 +338,9 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
     letters by arrows and cutting planes; the sheet and title block."""
     sectioned = views.sectioned
     carried = annotations.on_parent(views.sections)
-    clarified_lines = {s.name: clarified(lines.lines[s.name],
-                                         _model_of(sectioned.get(s.name), stage.part.model), s,
-                                         layout.scales[s.name])
-                       for s, _ in placed}
+    clarified_lines = {s.name: _hidden_detail(clarified(
+        lines.lines[s.name], _model_of(sectioned.get(s.name), stage.part.model), s,
+        layout.scales[s.name]), scheme, s, layout.scales[s.name]) for s, _ in placed}
     drawn = tuple(
         View(s.name, s.kind, s.direction, s.up, layout.scales[s.name], layout.origins[s.name],
              tuple(clarified_lines[s.name].curves) + annotations.centres[s.name]

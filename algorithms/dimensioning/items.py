@@ -73,7 +73,8 @@ class DimensionScheme:
     (both empty when the scheme is complete and not redundant), Hillyard's W per
     direction, the hidden edges dimensions need per view (Algorithm G's input), and the
     planes of symmetry the scheme relies on, (direction, position): their centre lines
-    must be drawn."""
+    must be drawn; ``omitted`` the sizes a feature has that the chain already holds (a
+    second slot's width between Levels already joined), not stated again."""
 
     items: tuple[DimensionItem, ...]
     datums: tuple = ()
@@ -82,6 +83,7 @@ class DimensionScheme:
     hillyard: tuple[dict, ...] = ()
     needed_hidden: dict = field(default_factory=dict)
     symmetry: tuple[tuple[tuple[float, float, float], float], ...] = ()
+    omitted: tuple[str, ...] = ()
 
     @property
     def complete(self) -> bool:

@@ -60,7 +60,7 @@ class _Context:
     shown: Mapping[str, ShownPoints]
     items: list[DimensionItem] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
-    redundant: list[str] = field(default_factory=list)
+    omitted: list[str] = field(default_factory=list)
     symmetry: list[tuple] = field(default_factory=list)
     explained: set[str] = field(default_factory=set)
     polar: list[PolarOffset] = field(default_factory=list)
@@ -136,8 +136,27 @@ def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
         hillyard.append(w)
     items = sorted(context.items, key=lambda i: precedence(i.function_class))
     return DimensionScheme(tuple(items), tuple(datum_records), tuple(context.undetermined),
-                           tuple(context.redundant), tuple(hillyard),
-                           symmetry=tuple(context.symmetry))
+                           stated_twice(items), tuple(hillyard),
+                           symmetry=tuple(context.symmetry), omitted=tuple(context.omitted))
+
+
+def stated_twice(items) -> tuple[str, ...]:
+    """The items that state what another already does: a length between the same two
+    positions along the same direction, or a size of the same faces and value."""
+    seen: dict[tuple, str] = {}
+    twice = []
+    for item in items:
+        measure = item.measure
+        if isinstance(measure, LinearMeasure):
+            low, high = sorted(round(p, 6) for p in measure.positions())
+            key = ("linear", tuple(np.round(np.abs(measure.axis), 6)), low, high)
+        else:
+            key = (item.kind, tuple(item.references), round(item.callout.value, 6))
+        if key in seen:
+            twice.append(f"{item.name} repeats {seen[key]}")
+        else:
+            seen[key] = item.name
+    return tuple(twice)
 
 
 def _state_size(context: _Context, statement: SizeStatement) -> None:
@@ -241,8 +260,8 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     for strut, i, j, reference in chain.kept:
         if strut.what != "implied":
             _state_strut(context, d, (levels[i], levels[j]), strut, reference, datum_text, home)
-    context.redundant += [f"{name} {s.what} {abs(s.high - s.low):g}" for s in chain.dropped
-                          if s.what != "implied"]
+    context.omitted += [f"{name} {s.what} {abs(s.high - s.low):g}" for s in chain.dropped
+                        if s.what != "implied"]
     context.undetermined += [f"{name} level at {levels[k].position:g} "
                              f"({', '.join(levels[k].faces) or 'pattern centre'})"
                              for k in chain.undetermined]

@@ -64,6 +64,7 @@ def dimensioning_record(scheme: DimensionScheme, timings: Mapping[str, float]) -
         "complete": scheme.complete,
         "undetermined": list(scheme.undetermined),
         "redundant": list(scheme.redundant),
+        "omitted": list(scheme.omitted),
         "hillyard": [dict(h) for h in scheme.hillyard],
         "count": len(scheme.items),
         "timings": {k: round(v, 4) for k, v in timings.items() if k.startswith("dimension")},

@@ -308,10 +308,12 @@ def _hidden_detail(lines: ViewLines, scheme: DimensionScheme, spec: ViewSpec,
     items = scheme.on_view(spec.name)
     if not items:
         return lines
-    points = [p for item in items for p in measure_ends(item.measure)] + [
-        item.measure.centre for item in items if isinstance(item.measure, CircleMeasure)]
-    detail = select_hidden_detail(lines.curves, spec.project(np.array(points, dtype=float)),
-                                  scale)
+    points = [p for item in items for p in measure_ends(item.measure)]
+    circles = [(tuple(spec.project(np.array([i.measure.centre], dtype=float))[0]),
+                i.measure.radius) for i in items if isinstance(i.measure, CircleMeasure)]
+    detail = select_hidden_detail(
+        lines.curves, spec.project(np.array(points, dtype=float).reshape(-1, 3)), scale,
+        circles)
     return replace(lines, curves=detail.curves,
                    record={**lines.record, "hidden_detail": detail.as_dict()})
 

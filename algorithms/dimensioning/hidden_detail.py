@@ -51,19 +51,30 @@ class HiddenDetail:
 def _ends(curve) -> list[tuple[float, float]]:
     if isinstance(curve, Line):
         return [curve.start, curve.end]
-    if isinstance(curve, Arc):
-        return [curve.centre] + ([] if curve.is_full else
-                                 [curve.point_at(curve.start_deg), curve.point_at(curve.end_deg)])
+    if isinstance(curve, Arc) and not curve.is_full:
+        return [curve.point_at(curve.start_deg), curve.point_at(curve.end_deg)]
     return []
 
 
-def _needed(curve, points: np.ndarray) -> bool:
-    """Whether a dimension ends on the curve: one of ``points`` is its end or centre."""
-    ends = np.array(_ends(curve), dtype=float).reshape(-1, 2)
-    if not len(points) or not len(ends):
-        return False
-    gaps = np.linalg.norm(ends[:, None, :] - points[None, :, :], axis=2)
-    return bool(gaps.min() <= MATCH_MM)
+def _at(point, points: np.ndarray) -> bool:
+    return bool(len(points)) and float(np.min(np.linalg.norm(points - point, axis=1))) <= MATCH_MM
+
+
+def _needed(hidden: list, points: np.ndarray, circles) -> list:
+    """The hidden curves a dimension needs: one ending where a dimension ends, the
+    circle a diameter or radius measures, and of the arcs about a centre a dimension
+    ends at the largest (the feature's extent; the others are its steps)."""
+    needed = [c for c in hidden if any(_at(p, points) for p in _ends(c))]
+    needed += [c for c in hidden if isinstance(c, Arc) and any(
+        math.dist(c.centre, centre) <= MATCH_MM and abs(c.radius - radius) <= MATCH_MM
+        for centre, radius in circles)]
+    arcs_at: dict[tuple, Arc] = {}
+    for arc in (c for c in hidden if isinstance(c, Arc) and _at(c.centre, points)):
+        key = tuple(np.round(arc.centre, 3))
+        if key not in arcs_at or arc.radius > arcs_at[key].radius:
+            arcs_at[key] = arc
+    chosen = {id(c) for c in needed} | {id(c) for c in arcs_at.values()}
+    return [c for c in hidden if id(c) in chosen]
 
 
 def _line_gap(a: Line, b: Line, close: float) -> bool:
@@ -114,13 +125,14 @@ def _against(curve, kept: list, close: float) -> str | None:
     return None
 
 
-def select_hidden_detail(curves, dimension_points, scale: float) -> HiddenDetail:
+def select_hidden_detail(curves, dimension_points, scale: float, circles=()) -> HiddenDetail:
     """Algorithm G on a view's ``curves`` (view coordinates) at ``scale``, the
-    ``dimension_points`` (view coordinates) being where its dimensions end."""
+    ``dimension_points`` (view coordinates) being where its dimensions end and
+    ``circles`` ((centre, radius), view coordinates) the circles they measure."""
     points = np.array(dimension_points, dtype=float).reshape(-1, 2)
     hidden = [c for c in curves if getattr(c, "kind", None) is LineKind.HIDDEN]
     others = [c for c in curves if getattr(c, "kind", None) is not LineKind.HIDDEN]
-    kept = [c for c in hidden if _needed(c, points)]
+    kept = _needed(hidden, points, circles)
     needed = len(kept)
     close = CLOSE_MM / scale
     left_out: dict[str, int] = {}

@@ -1,0 +1,57 @@
+"""Algorithm J's scheme on hand-built prisms (no CAD kernel): every Level fixed once from
+the datum, what is centred on a plane of symmetry not located from it, the corners of a
+sloping face located, nothing stated twice."""
+from __future__ import annotations
+
+from algorithms.dimensioning.scheme import dimension_scheme
+from algorithms.drawing.primitives import ViewKind
+from algorithms.drawing.views import ViewSpec
+
+from .polyhedra import polyhedron
+
+DEPTH = 60.0
+# A view's direction points towards the viewer.
+VIEWS = (ViewSpec("Front", ViewKind.EXTERIOR, (0, -1, 0), (1, 0, 0), (0, 0, 1), (0, 0)),
+         ViewSpec("Top", ViewKind.EXTERIOR, (0, 0, 1), (1, 0, 0), (0, 1, 0), (0, 1)),
+         ViewSpec("Right", ViewKind.EXTERIOR, (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 0)))
+
+
+def prism(outline):
+    """The outline (x, z), counter-clockwise seen from the front, extruded along y."""
+    n = len(outline)
+    points = [(x, 0.0, z) for x, z in outline] + [(x, DEPTH, z) for x, z in outline]
+    faces = [[list(range(n))], [list(range(2 * n - 1, n - 1, -1))]]
+    faces += [[[i, n + i, n + (i + 1) % n, (i + 1) % n]] for i in range(n)]
+    return polyhedron(points, faces)
+
+
+def linear(scheme, direction):
+    return sorted(round(i.callout.value, 3) for i in scheme.items
+                  if i.direction == direction and i.kind == "linear")
+
+
+def test_a_stepped_block_is_located_once_from_its_datums():
+    scheme = dimension_scheme(prism([(0, 0), (100, 0), (100, 15), (40, 15), (40, 50),
+                                     (0, 50)]), VIEWS)
+    assert (linear(scheme, "X"), linear(scheme, "Z"), linear(scheme, "Y")) == \
+        ([40, 100], [15, 50], [60])
+    assert scheme.complete and scheme.redundant == ()
+    assert {i.view for i in scheme.items if i.direction in ("X", "Z")} == {"Front"}
+
+
+def test_a_channel_symmetric_about_its_middle_is_sized_not_located():
+    scheme = dimension_scheme(prism([(0, 0), (100, 0), (100, 40), (90, 40), (90, 10),
+                                     (10, 10), (10, 40), (0, 40)]), VIEWS)
+    # The channel's width 80 and the part's 100 are both centred on x = 50: neither the
+    # channel nor the walls are located from the side (ISO 129-1, the centre line).
+    assert linear(scheme, "X") == [80, 100]
+    assert linear(scheme, "Z") == [30, 40]       # the channel's depth, a size of it
+    assert scheme.symmetry and scheme.symmetry[0][1] == 50
+    assert scheme.complete and scheme.redundant == ()
+
+
+def test_the_corners_of_a_sloping_face_are_located():
+    scheme = dimension_scheme(prism([(0, 0), (100, 0), (100, 20), (60, 50), (0, 50)]), VIEWS)
+    assert linear(scheme, "X") == [60, 100]      # the slope's top corner
+    assert linear(scheme, "Z") == [20, 50]       # its lower corner
+    assert scheme.complete and scheme.redundant == ()

@@ -116,7 +116,12 @@ def add_dimension(view, request: DimensionRequest,
     """
     page = _page_of(view)
     frame = _view_frame(view)
-    dimension_type, references, measured = _resolve(view, frame, request)
+    made: list[str] = []
+    try:
+        dimension_type, references, measured = _resolve(view, frame, request, made)
+    except Exception:
+        _remove_stand_ins(view, made)
+        raise
     dimension = view.Document.addObject("TechDraw::DrawViewDimension", "Dimension")
     try:
         # Type first: setting it resets FormatSpec to TechDraw's default (with its own ⌀).
@@ -130,8 +135,14 @@ def add_dimension(view, request: DimensionRequest,
     except Exception:
         # A dimension left half made would sit on the page with wrong text or references.
         view.Document.removeObject(dimension.Name)
+        _remove_stand_ins(view, made)
         raise
     return dimension.Name
+
+
+def _remove_stand_ins(view, tags: list[str]) -> None:
+    for tag in tags:
+        view.removeCosmeticVertex(tag)
 
 
 def _page_of(view):
@@ -150,20 +161,39 @@ def _view_frame(view) -> _ViewFrame:
     return _ViewFrame(right, up, direction, np.array(model_origin_in_view(view)))
 
 
-def _resolve(view, frame: _ViewFrame, request: DimensionRequest) -> tuple[str, list[str], float]:
-    """(TechDraw Type, References2D names, the value the references measure)."""
+def _resolve(view, frame: _ViewFrame, request: DimensionRequest,
+             made: list[str]) -> tuple[str, list[str], float]:
+    """(TechDraw Type, References2D names, the value the references measure); the tags
+    of the stand-in vertices made go to ``made``."""
     if request.kind in ("linear", "distance"):
-        return _resolve_distance(view, frame, request)
+        return _resolve_distance(view, frame, request, made)
     if request.kind in ("diameter", "radius"):
         edge = _circle_edge(view, frame, request.centre, request.radius)
         measured = request.radius * (2.0 if request.kind == "diameter" else 1.0)
         return _FIXED_TYPES[request.kind], [edge], measured
-    edges = [_line_edge(view, frame, line) for line in request.lines]
+    try:
+        edges = [_line_edge(view, frame, line) for line in request.lines]
+    except DimensionNotFound:
+        return _three_point_angle(view, frame, request, made)
     return "Angle", edges, _angle_between(view, frame, request.lines)
 
 
-def _resolve_distance(view, frame: _ViewFrame,
-                      request: DimensionRequest) -> tuple[str, list[str], float]:
+def _three_point_angle(view, frame: _ViewFrame, request: DimensionRequest,
+                       made: list[str]) -> tuple[str, list[str], float]:
+    """An angle whose legs are no edges of the view (a line of centres and a direction):
+    TechDraw's three-point angle, at the lines' common start, to their ends."""
+    (apex, first), (start, second) = request.lines
+    if math.dist(apex, start) > MATCH_TOLERANCE_MM:
+        raise DimensionNotFound(f"view {view.Label}: the legs of an angle that are no edges "
+                                "of the view must start at one point")
+    names = [_vertex(view, frame, p, made) for p in (first, apex, second)]
+    legs = [frame.project(p) - frame.project(apex) for p in (first, second)]
+    cosine = legs[0] @ legs[1] / (np.linalg.norm(legs[0]) * np.linalg.norm(legs[1]))
+    return "Angle3Pt", names, math.degrees(math.acos(max(-1.0, min(1.0, cosine))))
+
+
+def _resolve_distance(view, frame: _ViewFrame, request: DimensionRequest,
+                      made: list[str]) -> tuple[str, list[str], float]:
     a, b = (np.asarray(p, dtype=float) for p in request.points)
     if request.kind == "distance":
         if abs((b - a) @ frame.direction) > MATCH_TOLERANCE_MM:
@@ -172,7 +202,7 @@ def _resolve_distance(view, frame: _ViewFrame,
         dimension_type, measured = "Distance", float(np.linalg.norm(b - a))
     else:
         dimension_type, measured = _linear_type(view, frame, request, a, b)
-    return dimension_type, [_vertex(view, frame, p) for p in request.points], measured
+    return dimension_type, [_vertex(view, frame, p, made) for p in request.points], measured
 
 
 def _linear_type(view, frame: _ViewFrame, request: DimensionRequest,
@@ -196,15 +226,37 @@ def _linear_type(view, frame: _ViewFrame, request: DimensionRequest,
     return "Distance", measured
 
 
-def _vertex(view, frame: _ViewFrame, point: Point3) -> str:
-    """The name of the view's vertex at the projection of a model point."""
+def _vertex(view, frame: _ViewFrame, point: Point3, made: list[str] | None = None) -> str:
+    """The name of the view's vertex at the projection of a model point. Where the view
+    has none there (a corner seen hidden, a centre seen side on, a point a section cut
+    away), and ``made`` is given, a stand-in: a cosmetic vertex TechDraw projects from
+    the model point itself, not shown (it is a reference, not a mark on the sheet), its
+    tag added to ``made``; TechDraw lists cosmetic vertices after the geometry's."""
     target = frame.project(point)
+    found = _vertex_at(view, target)
+    if found is not None:
+        return found
+    if made is None:
+        raise DimensionNotFound(f"view {view.Label} has no visible vertex at the model point "
+                                f"{tuple(point)} (projected to {tuple(target.round(4))})")
+    tag = view.makeCosmeticVertex3d(FreeCAD.Vector(*map(float, point)))
+    made.append(tag)
+    stand_in = view.getCosmeticVertex(tag)
+    stand_in.Show = False
+    view.replaceCosmeticVertex(stand_in)
+    found = _vertex_at(view, target)
+    if found is None:
+        raise DimensionNotFound(f"view {view.Label} shows no vertex at the model point "
+                                f"{tuple(point)}, not even one made for it")
+    return found
+
+
+def _vertex_at(view, target: np.ndarray) -> str | None:
     for index in _indices(view.getVertexByIndex):
         found = view.getVertexByIndex(index).Point
         if math.hypot(found.x - target[0], found.y - target[1]) <= MATCH_TOLERANCE_MM:
             return f"Vertex{index}"
-    raise DimensionNotFound(f"view {view.Label} has no visible vertex at the model point "
-                            f"{tuple(point)} (projected to {tuple(target.round(4))})")
+    return None
 
 
 def _indices(getter):

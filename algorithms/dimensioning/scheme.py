@@ -164,6 +164,8 @@ def _state_size(context: _Context, statement: SizeStatement) -> None:
     measure = statement.measure
     if isinstance(measure, AngleMeasure):
         view = view_square_to_lines(context.views, measure.lines)
+    elif isinstance(measure, LinearMeasure):
+        view = _view_square_to_measure(context, measure)
     else:
         view, _ = view_along(context.views, measure.axis, statement.prefer, statement.entry_axis,
                              lambda spec: context.shows(spec, measure.centre))
@@ -184,6 +186,17 @@ def _state_size(context: _Context, statement: SizeStatement) -> None:
     context.add("hole" if statement.leader and statement.feature.startswith("hole") else prefix,
                 DimensionItem("", callout, view.name, statement.faces, measure, source, reason,
                               function_class, leader=statement.leader))
+
+
+def _view_square_to_measure(context: _Context, measure: LinearMeasure) -> ViewSpec | None:
+    """The view a feature's own length (a chamfer's leg) is seen true on: square to it,
+    showing both its ends best (visible first), an exterior view first."""
+    candidates = [s for s in context.views
+                  if abs(float(np.asarray(s.direction, dtype=float) @ np.asarray(measure.axis)))
+                  < 1e-6]
+    return max(candidates, default=None, key=lambda s: (
+        min(context.shows(s, p) for p in measure.points), s.kind is not ViewKind.SECTION,
+        -context.views.index(s)))
 
 
 def _state_polar(context: _Context, offset: PolarOffset) -> None:

@@ -111,9 +111,10 @@ def form_statements(features: tuple[FormFeature, ...], style: CalloutStyle
         faces = tuple(sorted({face for f in members for face in f.faces}))
         if first.kind == "chamfer":
             leg, angle = first.sizes[0], first.sizes[1]
+            # On a dimension line across its leg (ISO 129-1), which TechDraw measures too.
             statements.append(SizeStatement(chamfer_callout(leg.value, angle.value, style,
                                                             count=count),
-                                            angle.measure, faces, "chamfer", leader=True))
+                                            leg.measure, faces, "chamfer"))
             continue
         for size in first.sizes:
             if size.kind in ("radius", "diameter"):

@@ -22,14 +22,10 @@ with open(os.path.join(EXAMPLES_DIR, "manifest.json"), encoding="utf-8") as mani
 #: The issue's own test parts and two of the thesis's.
 EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_shaft",
             "fig10_1_pear_plate", "mounting_plate", "fig6_2_bracket")
-#: What TechDraw 0.20 cannot carry yet, and why: the turned shaft's keyway depth ends on
-#: the far side of the shaft, a point of its end circle that is no vertex of the view,
-#: and its end chamfers are measured on the section, whose cut leaves their edge out;
-#: the inclined bracket's tapped hole's note is on a section; the pear plate's polar
-#: angle is between the line of centres and a direction, and TechDraw measures angles
-#: between edges only.
-NOT_ON_PAGE = {"turned_shaft": {"chamfer.1", "Z.feature.1"},
-               "fig6_2_bracket": {"hole.1"}, "fig10_1_pear_plate": {"polar_angle.1"}}
+#: What TechDraw 0.20 cannot carry, and why: the inclined bracket's tapped hole runs
+#: along y, which no view looks along, so its note is on the section seeing it side on;
+#: its chamfer's leg runs along x, oblique in every view that shows it.
+NOT_ON_PAGE = {"fig6_2_bracket": {"hole.1", "chamfer.1"}}
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)

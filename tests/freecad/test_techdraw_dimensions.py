@@ -215,11 +215,9 @@ def test_format_spec_of_a_counted_callout():
 @pytest.mark.parametrize("view, request_", [
     ("Top", DimensionRequest("diameter", dimension_callout("diameter", 14.0),
                              centre=(50.0, 30.0, 20.0), radius=7.0)),
-    ("Front", DimensionRequest("linear", dimension_callout("linear", 50.0),
-                               points=((0.0, 0.0, 0.0), (50.0, 0.0, 0.0)), axis=X_AXIS)),
     ("Front", DimensionRequest("angle", dimension_callout("angle", 30.0),
                                lines=(((10.0, 0.0, 5.0), (20.0, 0.0, 5.0)), CHAMFER_EDGE))),
-], ids=["no-circle", "no-vertex", "no-edge"])
+], ids=["no-circle", "no-edge"])
 def test_a_request_matching_nothing_raises_and_adds_nothing(reopened, view, request_):
     _, _, doc = reopened
     view_object = doc.getObject(f"Plate_{view}")
@@ -233,6 +231,28 @@ def test_a_request_matching_nothing_raises_and_adds_nothing(reopened, view, requ
     assert [v.Name for v in page.Views] == page_views
     assert view_object.CosmeticVertexes == []
     assert list(view_object.State) == state   # nor is the view left to recompute
+
+
+def test_a_point_the_view_has_no_vertex_at_gets_a_stand_in_not_shown(tmp_path):
+    """A length to a point of an edge (no vertex there): TechDraw projects a cosmetic
+    vertex from the model point, not shown, and measures to it, after reopening too."""
+    doc = FreeCAD.newDocument("SuperModelStandIn")
+    try:
+        page, views = make_page(doc)
+        name = add_dimension(views["Front"], DimensionRequest(
+            "linear", dimension_callout("linear", 50.0),
+            points=((0.0, 0.0, 0.0), (50.0, 0.0, 0.0)), axis=X_AXIS))
+        stand_ins = views["Front"].CosmeticVertexes
+        assert len(stand_ins) == 1 and not stand_ins[0].Show
+        path, page_name = str(tmp_path / "stand_in.FCStd"), page.Name
+        doc.saveAs(path)
+        FreeCAD.closeDocument(doc.Name)
+        doc = FreeCAD.openDocument(path)
+        doc.recompute()
+        wait_for_views(doc.getObject(page_name))
+        assert doc.getObject(name).getRawValue() == pytest.approx(50.0, abs=1e-6)
+    finally:
+        FreeCAD.closeDocument(doc.Name)
 
 
 def test_a_view_that_cannot_show_the_axis_raises(reopened):

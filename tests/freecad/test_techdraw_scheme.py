@@ -9,6 +9,7 @@ document saved, closed, reopened and recomputed: TechDraw's own measure of each
 """
 from __future__ import annotations
 
+import math
 import os
 
 import FreeCAD
@@ -64,6 +65,11 @@ def item(name, view, measure, callout, leader=False) -> DimensionItem:
 
 
 TOP_FACE_CORNER = (0.0, 0.0, THICKNESS)
+
+
+def _angle_to_hole() -> float:
+    """The angle at the top face's corner from the X edge to the hole's centre."""
+    return math.degrees(math.atan2(HOLE_CENTRE[1], HOLE_CENTRE[0]))
 HOLE = CircleMeasure((*HOLE_CENTRE, THICKNESS), Z_AXIS, HOLE_RADIUS)
 BOSS_TOP = CircleMeasure((*BOSS_CENTRE, THICKNESS + BOSS_HEIGHT), Z_AXIS, BOSS_RADIUS)
 #: item, TechDraw Type, FormatSpec, Arbitrary, what TechDraw measures
@@ -91,14 +97,21 @@ ADDED = {
     "corner_angle": (item("corner_angle", "Top", AngleMeasure(
         ((TOP_FACE_CORNER, (LENGTH, 0.0, THICKNESS)), (TOP_FACE_CORNER, (0.0, WIDTH, THICKNESS))),
         90.0), dimension_callout("angle", 90.0)), "Angle", "%.0f", False, 90.0),
+    # A hole's silhouette is hidden in the front view, and hidden lines have no vertices:
+    # the dimension ends at stand-ins, cosmetic vertices TechDraw projects (not shown).
+    "hole_side_on": (item("hole_side_on", "Front", HOLE, dimension_callout("diameter", 20.0)),
+                     "DistanceX", "Ø%.0f", False, 20.0),
+    "no_vertex": (item("no_vertex", "Front", LinearMeasure(X_AXIS, ((0, 0, 0), (50.0, 0, 0))),
+                       dimension_callout("linear", 50.0)), "DistanceX", "%.0f", False, 50.0),
+    # An angle whose leg is no edge of the view: three points, the second its apex.
+    "centre_angle": (item("centre_angle", "Top", AngleMeasure(
+        ((TOP_FACE_CORNER, (LENGTH, 0.0, THICKNESS)),
+         (TOP_FACE_CORNER, (*HOLE_CENTRE, THICKNESS))),
+        _angle_to_hole()), dimension_callout("angle", _angle_to_hole())),
+        "Angle3Pt", "%.2f", False, _angle_to_hole()),
 }
 #: item, what the reason says
 NOT_ADDED = {
-    # a hole's silhouette is hidden in the front view, and hidden lines have no vertices
-    "hole_side_on": (item("hole_side_on", "Front", HOLE, dimension_callout("diameter", 20.0)),
-                     "no visible vertex"),
-    "no_vertex": (item("no_vertex", "Front", LinearMeasure(X_AXIS, ((0, 0, 0), (50.0, 0, 0))),
-                       dimension_callout("linear", 50.0)), "no visible vertex"),
     "no_view": (item("no_view", "Auxiliary A", HOLE, dimension_callout("diameter", 20.0)),
                 "the page has no Auxiliary A view"),
     "radius_side_on": (item("radius_side_on", "Front", BOSS_TOP,
@@ -191,7 +204,8 @@ def test_techdraw_measures_the_item_and_shows_its_callout_after_reopening(reopen
         assert state["raw"] == pytest.approx(measured, abs=1e-6)
         assert state["type"] == dimension_type and state["view"] == scheme_item.view
         assert (state["format"], state["arbitrary"]) == (spec, arbitrary)
-    unit = "°" if dimension_type == "Angle" else ""   # TechDraw writes an angle's ° itself
+    # TechDraw writes an angle's ° itself.
+    unit = "°" if dimension_type in ("Angle", "Angle3Pt") else ""
     shown = spec if arbitrary else spec % measured + unit
     assert shown == scheme_item.callout.main
 
@@ -220,10 +234,11 @@ def _unchanged_after(doc, add) -> None:
     objects, page_views = [o.Name for o in doc.Objects], [v.Name for v in page.Views]
     views = [o for o in doc.Objects if o.isDerivedFrom("TechDraw::DrawViewPart")]
     states = [list(v.State) for v in views]
+    stand_ins = [[c.Tag for c in v.CosmeticVertexes] for v in views]
     add()
     assert [o.Name for o in doc.Objects] == objects
     assert [v.Name for v in page.Views] == page_views
-    assert all(v.CosmeticVertexes == [] for v in views)
+    assert [[c.Tag for c in v.CosmeticVertexes] for v in views] == stand_ins
     assert [list(v.State) for v in views] == states   # nor is a view left to recompute
 
 
@@ -251,8 +266,10 @@ def test_a_dimension_techdraw_refuses_is_removed_and_reported(reopened, monkeypa
     monkeypatch.setattr(techdraw_dimensions, "_set_text", refuse)
 
     def add():
-        result = add_scheme_dimensions(_views(doc), [ADDED["length"][0]])
-        assert result.not_added == {"length": "TechDraw refused the text"}
+        result = add_scheme_dimensions(_views(doc), [ADDED["length"][0],
+                                                     ADDED["no_vertex"][0]])
+        assert result.not_added == {"length": "TechDraw refused the text",
+                                    "no_vertex": "TechDraw refused the text"}
 
     _unchanged_after(doc, add)
 

@@ -44,7 +44,8 @@ from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
 from .output.wording import sentence, worded
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
-from .sheet.layout import LABEL_ROOM_MM, Layout, ViewBox, plan_layout
+from .sheet.layout import LABEL_ROOM_MM, Layout, LayoutError, ViewBox, plan_layout
+from .standards import STANDARD_SCALES, format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
@@ -272,16 +273,24 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
             room: Callable[[ViewsStage, list[ViewBox], float], list[ViewBox]] = annotation_room
             ) -> Layout:
     """10.2: the sheet, the scale and the views' places, each view's box with the room its
-    annotations take. That room is in sheet mm, so it depends on the scale: the views are
-    planned at the asked scale (or 1:1), then again at the scale that came out.
+    annotations take. That room is in sheet mm, so it depends on the scale: planned with
+    the room at 1:1 (the least, in model mm) for a first sheet and scale, then at each
+    standard scale from that one down with the room at that scale, until the views fit.
 
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
-    trial = options.scale or 1.0
-    layout = plan_layout(room(views, boxes, trial), options.sheet, options.scale)
-    # The annotations' room is in sheet mm: planned again at the scale that came out.
-    if layout.scale != trial:
-        layout = plan_layout(room(views, boxes, layout.scale), options.sheet, options.scale)
-    return layout
+    if options.scale:
+        return plan_layout(room(views, boxes, options.scale), options.sheet, options.scale)
+    first = plan_layout(room(views, boxes, 1.0), options.sheet, None)
+    sheet = options.sheet or first.sheet.size
+    for scale in sorted((s for s in STANDARD_SCALES if s <= first.scale), reverse=True):
+        boxed = room(views, boxes, scale)
+        for on in (sheet, None) if options.sheet is None else (sheet,):
+            try:
+                return plan_layout(boxed, on, scale)
+            except LayoutError:
+                continue
+    raise LayoutError(f"the views with their dimensions fit on no sheet up to A0 at a "
+                      f"standard scale up to {format_scale(first.scale)}")
 
 
 def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,

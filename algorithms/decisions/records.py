@@ -218,6 +218,7 @@ class Dimensioned(Code):
     OVERALL_SIZE = auto()         # the part's overall size along {direction}
     REFERENCE_CLOSES_CHAIN = auto()  # the overall size along {direction} closes a chain
     BLEND_RADIUS = auto()         # {count} blend(s) of radius {radius} (Dormant Node, 9.2)
+    SLOPE_ANGLE = auto()          # {what} set out at {angle} (9.2, the dominant angle)
     POLAR_OFFSET = auto()         # {what} set out {distance} at {angle} from {datum} (10.1)
     SYMMETRIC_PAIR = auto()       # mirrored about the centre plane along {direction}
     ARC_RADIUS = auto()           # an arc of radius {radius}, its centre located (9.2)

@@ -22,7 +22,7 @@ from ..geometry import unit
 from ..model.brep import BRepModel, SurfaceKind
 from .shown import MATCH_MM, ShownPoints
 
-__all__ = ["Level", "levels_along", "level_point"]
+__all__ = ["Level", "levels_along", "level_point", "corners"]
 
 _COS_TOL = float(np.cos(np.radians(ANGLE_TOLERANCE_DEG)))
 _AXIAL = (SurfaceKind.CYLINDER, SurfaceKind.CONE)
@@ -62,7 +62,7 @@ def levels_along(model: BRepModel, direction, dormant: Iterable[str] = (),
             entries.append((float(np.dot(face.normal_point, d)), "plane", face.id))
         elif face.kind is SurfaceKind.PLANE and along > 1 - _COS_TOL and face.id not in sized:
             entries += [(float(np.dot(p, d)), "sloping", (face.id, tuple(map(float, p))))
-                        for p in _corners(model, face)]
+                        for p in corners(model, face)]
         elif face.kind in _AXIAL and abs(float(np.dot(unit(face.surface.axis), d))) < 1 - _COS_TOL:
             entries.append((float(np.dot(face.surface.origin, d)), "axial", face.id))
     slack = max(model.tolerances.linear, 1e-6)
@@ -76,7 +76,7 @@ def levels_along(model: BRepModel, direction, dormant: Iterable[str] = (),
                        tuple(p for _, p in lv["sloping"])) for lv in levels)
 
 
-def _corners(model: BRepModel, face) -> list[np.ndarray]:
+def corners(model: BRepModel, face) -> list[np.ndarray]:
     """The ends of a face's open edges, its corners, but for the dormant ones: on an edge
     along which the face meets its neighbour tangentially (a flank running into an arc,
     9.2), where the arc's centre and radius fix them."""

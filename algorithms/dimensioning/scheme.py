@@ -39,6 +39,7 @@ from .items import DimensionItem, DimensionScheme, Source
 from .levels import Level, level_point, levels_along
 from .locations import Strut, close_chain
 from .polar import PolarOffset, polar_offsets
+from .slopes import Slope, sloping_faces, v_pairs
 from .shown import ShownPoints
 from .sizes import BLEND_KINDS, SizeStatement, arc_statements, form_statements, hole_statements
 from .tolerancing import tolerance_for
@@ -64,6 +65,7 @@ class _Context:
     symmetry: list[tuple] = field(default_factory=list)
     explained: set[str] = field(default_factory=set)
     polar: list[PolarOffset] = field(default_factory=list)
+    slopes: list[Slope] = field(default_factory=list)
 
     def function_class(self, faces) -> str | None:
         classes = [self.face_classes.get(f) for f in faces]
@@ -129,6 +131,8 @@ def dimension_scheme(model: BRepModel, specs: Sequence[ViewSpec],
     context.polar = polar_offsets(model, directions, dormant | in_patterns)
     for offset in context.polar:
         _state_polar(context, offset)
+    context.slopes = sloping_faces(model, views, directions, explained | dormant)
+    _state_slopes(context)
     datum_records, hillyard = [], []
     for direction in directions:
         record, w = _locate_along(context, direction, found, linear_sizes, dormant)
@@ -199,6 +203,21 @@ def _view_square_to_measure(context: _Context, measure: LinearMeasure) -> ViewSp
         -context.views.index(s)))
 
 
+def _state_slopes(context: _Context) -> None:
+    """Each sloping face set out by an angle, a V of two as its included angle."""
+    paired = v_pairs(context.slopes)
+    in_pairs = {s.face for a, b, _ in paired for s in (a, b)}
+    statements = [((a.face, b.face), a.view, angle.value, angle) for a, b, angle in paired]
+    statements += [((s.face,), s.view, s.angle_deg, s.measure) for s in context.slopes
+                   if s.face not in in_pairs]
+    for faces, view, angle, measure in statements:
+        reason = DecisionRecord(Dimensioned.SLOPE_ANGLE, {"angle": angle,
+                                                          "what": ", ".join(faces)})
+        context.add("angle", DimensionItem(
+            "", dimension_callout("angle", angle, context.style), view, faces, measure,
+            Source("geometry", "sloping_face"), reason, context.function_class(faces)))
+
+
 def _state_polar(context: _Context, offset: PolarOffset) -> None:
     """A centre set out from another: the distance along the line of centres and its
     angle, on the view along their axes."""
@@ -261,6 +280,9 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     sizes += [Strut(float(np.dot(o.first, d)), float(np.dot(o.first, d)), "implied", None,
                     (float(np.dot(o.second, d)),))
               for o in context.polar if abs(float(np.dot(o.axis, d))) < 1e-6]
+    sizes += [Strut(float(np.dot(s.start, d)), float(np.dot(s.start, d)), "implied", None,
+                    (float(np.dot(s.end, d)),))
+              for s in context.slopes if abs(abs(float(np.dot(s.across, d))) - 1) < 1e-6]
     owned = {f for hole in found.holes for f in hole.faces + sum(
         (t.faces for t in (hole.entry, hole.exit) if t), ())}
     mirror = record.evidence.get("symmetry_plane") if record.symmetric else None

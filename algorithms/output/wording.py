@@ -246,6 +246,8 @@ ENGLISH_SENTENCES: dict[Code, str] = {
                                         "chain: a reference dimension (ISO 129-1)",
     Dimensioned.BLEND_RADIUS: "{count} blend(s) of radius {radius:g}; their tangent Nodes "
                               "are dormant (9.2)",
+    Dimensioned.SLOPE_ANGLE: "{what} set out at {angle:g}°, as designed: its run is no round "
+                             "length (9.2, the dominant angle)",
     Dimensioned.POLAR_OFFSET: "the centre of {what} set out {distance:g} at {angle:g}° from "
                               "the centre of {datum}, as designed (10.1, Fig. 10.1)",
     Dimensioned.SYMMETRIC_PAIR: "two surfaces mirrored about the centre plane along "

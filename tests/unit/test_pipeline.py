@@ -81,8 +81,8 @@ def test_the_layout_keeps_the_room_the_annotations_ask_for():
     boxes = view_boxes(views, project_lines(model, views, options))
 
     def wide_room(views, boxes, scale):
-        return [replace(b, bounds=(b.bounds[0] - 150 / scale, b.bounds[1],
-                                   b.bounds[2] + 150 / scale, b.bounds[3]))
+        return [replace(b, bounds=(b.bounds[0] - 100 / scale, b.bounds[1],
+                                   b.bounds[2] + 100 / scale, b.bounds[3]))
                 for b in annotation_room(views, boxes, scale)]
 
     plain = lay_out(views, boxes, options)

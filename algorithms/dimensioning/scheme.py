@@ -280,9 +280,13 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
     sizes += [Strut(float(np.dot(o.first, d)), float(np.dot(o.first, d)), "implied", None,
                     (float(np.dot(o.second, d)),))
               for o in context.polar if abs(float(np.dot(o.axis, d))) < 1e-6]
-    sizes += [Strut(float(np.dot(s.start, d)), float(np.dot(s.start, d)), "implied", None,
-                    (float(np.dot(s.end, d)),))
-              for s in context.slopes if abs(abs(float(np.dot(s.across, d))) - 1) < 1e-6]
+    # A slope's far corner follows from its near one; a corner at a blend is no Level.
+    at_level = [lv.position for lv in levels]
+    sizes += [Strut(start, start, "implied", None, (end,))
+              for start, end in ((float(np.dot(s.start, d)), float(np.dot(s.end, d)))
+                                 for s in context.slopes
+                                 if abs(abs(float(np.dot(s.across, d))) - 1) < 1e-6)
+              if all(any(abs(p - q) <= slack for q in at_level) for p in (start, end))]
     owned = {f for hole in found.holes for f in hole.faces + sum(
         (t.faces for t in (hole.entry, hole.exit) if t), ())}
     mirror = record.evidence.get("symmetry_plane") if record.symmetric else None
@@ -492,7 +496,8 @@ def _strut_source(context: _Context, strut: Strut, faces, value: float, name: st
     target = strut.payload
     what = f"the axis of {', '.join(target.axial)}" if target.axial else \
         ", ".join(target.planes) if target.planes else \
-        f"the corner of the sloping {', '.join(target.sloping)}"
+        f"the corner of the sloping {', '.join(target.sloping)}" if target.sloping else \
+        f"the point at {target.position:g}"
     return (Source("geometry", "location"),
             DecisionRecord(Dimensioned.LOCATION, {"what": what, "direction": name,
                                                   "datum": datum_text}))

@@ -3,6 +3,8 @@ the datum, what is centred on a plane of symmetry not located from it, the corne
 sloping face located, nothing stated twice."""
 from __future__ import annotations
 
+import math
+
 from algorithms.dimensioning.scheme import dimension_scheme
 from algorithms.drawing.primitives import ViewKind
 from algorithms.drawing.views import ViewSpec
@@ -54,4 +56,17 @@ def test_the_corners_of_a_sloping_face_are_located():
     scheme = dimension_scheme(prism([(0, 0), (100, 0), (100, 20), (60, 50), (0, 50)]), VIEWS)
     assert linear(scheme, "X") == [60, 100]      # the slope's top corner
     assert linear(scheme, "Z") == [20, 50]       # its lower corner
+    assert scheme.complete and scheme.redundant == ()
+
+
+def test_a_v_groove_is_stated_by_its_widths_and_included_angle():
+    depth = 5.0 / math.tan(math.radians(30.0))           # 8.660: no round length
+    scheme = dimension_scheme(prism([(0, 0), (100, 0), (100, 40), (60, 40), (55, 40 - depth),
+                                     (45, 40 - depth), (40, 40), (0, 40)]), VIEWS)
+    angles = [round(i.callout.value, 6) for i in scheme.items if i.kind == "angle"]
+    assert angles == [60.0]
+    # Its widths at the top and the bottom, centred on x = 50; its depth follows from
+    # them and the angle, so the floor is not located.
+    assert linear(scheme, "X") == [10, 20, 100]
+    assert linear(scheme, "Z") == [40]
     assert scheme.complete and scheme.redundant == ()

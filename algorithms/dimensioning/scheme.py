@@ -152,8 +152,9 @@ def stated_twice(items) -> tuple[str, ...]:
     for item in items:
         measure = item.measure
         if isinstance(measure, LinearMeasure):
-            low, high = sorted(round(p, 6) for p in measure.positions())
-            key = ("linear", tuple(np.round(np.abs(measure.axis), 6)), low, high)
+            axis = canonical_direction(unit(measure.axis))
+            low, high = sorted(round(float(np.dot(p, axis)), 6) for p in measure.points)
+            key = ("linear", tuple(np.round(axis, 6)), low, high)
         else:
             key = (item.kind, tuple(item.references), round(item.callout.value, 6))
         if key in seen:

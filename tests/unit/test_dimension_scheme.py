@@ -70,3 +70,24 @@ def test_a_v_groove_is_stated_by_its_widths_and_included_angle():
     assert linear(scheme, "X") == [10, 20, 100]
     assert linear(scheme, "Z") == [40]
     assert scheme.complete and scheme.redundant == ()
+
+
+def test_stated_twice_tells_two_diagonals_apart_and_finds_a_repeat():
+    from algorithms.annotation.callouts import dimension_callout
+    from algorithms.decisions.records import DecisionRecord, Dimensioned
+    from algorithms.dimensioning.items import DimensionItem, Source
+    from algorithms.dimensioning.scheme import stated_twice
+    from algorithms.features.measures import LinearMeasure
+
+    def length(name, axis, a, b):
+        return DimensionItem(name, dimension_callout("linear", 94.0), "Top", (),
+                             LinearMeasure(axis, (a, b)), Source("geometry", "test"),
+                             DecisionRecord(Dimensioned.LOCATION))
+
+    r = 47.0 / math.sqrt(2.0)
+    up = length("up", (0.7071067811865476, 0.7071067811865476, 0.0), (-r, -r, 0), (r, r, 0))
+    down = length("down", (0.7071067811865476, -0.7071067811865476, 0.0), (-r, r, 0), (r, -r, 0))
+    again = length("again", (-0.7071067811865476, -0.7071067811865476, 0.0), (r, r, 0),
+                   (-r, -r, 0))
+    assert stated_twice([up, down]) == ()
+    assert stated_twice([up, down, again]) == ("again repeats up",)

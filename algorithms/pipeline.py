@@ -42,6 +42,7 @@ from .model.history_records import HistoryRecord
 from .model.validation import ValidationReport, validate
 from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
+from .output.legibility import Legibility, measure_legibility
 from .output.wording import sentence, worded
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import LABEL_ROOM_MM, Layout, LayoutError, ViewBox, plan_layout
@@ -144,6 +145,7 @@ class DrawingPlan:
     sheet: SheetStage
     timings: dict[str, float]
     warnings: tuple[str, ...]
+    legibility: Legibility = Legibility()
 
     @property
     def drawing(self) -> Drawing:
@@ -405,12 +407,24 @@ def draw(part: PartToDraw, options: DrawingOptions,
     sheet = compose_sheet(model, views, lines, layout, annotations, placed,
                           title_block(layout), scheme)
     clock.lap("layout")
+    legibility = measure_legibility(sheet.drawing)
+    clock.lap("legibility")
     warnings = model.warnings + tuple(
         w if isinstance(w, str) else sentence(w) for w in views.sections.warnings
         + lines.warnings + tuple(DecisionRecord(SpacePlanning.VIEW_LEFT_OUT, {
-            "view": name, "sheet": layout.sheet.size}) for name in layout.omitted))
+            "view": name, "sheet": layout.sheet.size}) for name in layout.omitted)
+        + _illegible(legibility))
     return DrawingPlan(model, views, lines, scheme, layout, annotations, sheet, clock.timings,
-                       warnings)
+                       warnings, legibility)
+
+
+def _illegible(legibility: Legibility) -> tuple[DecisionRecord, ...]:
+    """The warning a sheet that is not legible gets (issue 14: never shipped silently)."""
+    if legibility.legible:
+        return ()
+    counts = legibility.as_report()
+    return (DecisionRecord(SpacePlanning.NOT_LEGIBLE, {k: counts[k] for k in (
+        "text_overlaps", "text_struck", "line_crossings", "crossing_outlines", "off_frame")}),)
 
 
 def section_records(plan: DrawingPlan, name: str, scale: float) -> dict:

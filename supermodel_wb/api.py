@@ -133,6 +133,7 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
                                 for name, why in on_page.not_added.items()],
                             dimension_entries(plan.scheme, plan.drawing, on_page.added))
     report["dimensioning"] = dimensioning_record(plan.scheme, plan.timings)
+    report["legibility"] = plan.legibility.as_report()
     report["view_selection"] = evidence
     report["faces"] = faces
     report["history"] = [r.as_dict() for r in history]

@@ -190,6 +190,7 @@ class SpacePlanning(Code):
     """The space planning (10.2)."""
 
     VIEW_LEFT_OUT = auto()          # no room for {view} on {sheet}
+    NOT_LEGIBLE = auto()            # {text_overlaps} overlaps, {text_struck} struck, ...
 
 
 class Datum(Code):

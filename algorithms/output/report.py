@@ -131,6 +131,8 @@ def report_markdown(report: dict) -> str:
         lines += [f"- {s['count']} normal to ({', '.join(f'{c:g}' for c in s['direction'])})"
                   f": {', '.join(s['faces'])}" for s in selection["parallel_sets"]]
     lines += ["", "## Dimensions", ""] + _dimension_lines(report)
+    if report.get("legibility"):
+        lines += ["", "## Legibility", "", _legibility_line(report["legibility"])]
     lines += ["", "## Warnings", ""]
     lines += [f"- {w}" for w in report["warnings"]] or ["None."]
     lines += ["", "## Timings", ""]
@@ -191,3 +193,17 @@ def _dimension_lines(report: dict) -> list[str]:
                      "Undetermined: " + ("; ".join(record["undetermined"]) or "nothing")
                      + ". Stated twice: " + ("; ".join(record["redundant"]) or "nothing") + ".")
     return lines
+
+
+def _legibility_line(legibility: dict) -> str:
+    """The sheet's legibility in one sentence."""
+    gap = legibility.get("min_gap_mm")
+    gap_text = f"; the closest parallel dimension lines are {gap:g} mm apart" if gap else ""
+    if legibility["legible"]:
+        return f"No text lies on another or under a line, no dimension line crosses another " \
+               f"or the outline, every text is inside the frame{gap_text}."
+    return (f"{legibility['text_overlaps']} text(s) overlap another, "
+            f"{legibility['text_struck']} are crossed by a line, "
+            f"{legibility['line_crossings']} dimension line(s) cross another, "
+            f"{legibility['crossing_outlines']} cross the outline, "
+            f"{legibility['off_frame']} text(s) are off the frame{gap_text}.")

@@ -213,6 +213,11 @@ ENGLISH_SENTENCES: dict[Code, str] = {
     Lines.CORE_OUT_OF_BUDGET: "our hidden-line core ran out of its {seconds:.0f} s budget; "
                               "TechDraw's projection is drawn for {views}",
     SpacePlanning.VIEW_LEFT_OUT: "no room for the {view} view on {sheet}; it is left out",
+    SpacePlanning.NOT_LEGIBLE: "the sheet is not yet legible: {text_overlaps} text(s) on "
+                               "another, {text_struck} text(s) crossed by a line, "
+                               "{line_crossings} dimension line(s) crossing another, "
+                               "{crossing_outlines} crossing the outline, {off_frame} text(s) "
+                               "off the frame (report.json legibility)",
 
     Datum.HARD_INTERFACE_PLANE: "datum along {direction}: {faces}, a hard interface, at "
                                 "{position:g} (4.5.1); {symmetry}{scheme}",

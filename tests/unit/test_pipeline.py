@@ -52,8 +52,8 @@ def test_the_pipeline_draws_a_block_through_the_kernel_interface():
     assert sorted(part.kernel.projected) == sorted(names)
     assert {plan.sheet.lines[n].record["drawn"] for n in names} == {"ours"}
     assert plan.drawing.title_block.scale == plan.layout.scale
-    assert set(plan.timings) == {"validate", "view_selection", "sectioning", "project", "dimensioning",
-                                 "layout"}
+    assert set(plan.timings) == {"validate", "view_selection", "sectioning", "project",
+                                 "dimensioning", "layout", "legibility"}
 
 
 def test_the_stages_run_alone_give_what_the_pipeline_gives():

@@ -1,0 +1,245 @@
+"""Legibility measured on the finished sheet (issue 14 item 6; REPORT-SCHEMA ``legibility``).
+
+A drawing a reader cannot read at once is no drawing: texts on texts, a line through a
+number, dimension lines crossing each other or the part's outline. This is measured on
+the sheet's geometry alone (the views' curves and the dimensions' strokes and texts, sheet
+mm), independently of how the dimensions were placed, so the placement can be judged by it:
+
+- ``text_overlaps``: two texts whose boxes overlap;
+- ``text_struck``: a text crossed by a line it does not belong to (a view's line, a centre
+  or hatch line, another dimension's line, extension line or leader);
+- ``line_crossings``: two dimensions' dimension lines or leaders crossing;
+- ``crossing_outlines``: a dimension line crossing a visible outline between its ends;
+- ``off_frame``: a text outside the frame or in the title block;
+- ``min_gap_mm``: the smallest distance between two parallel dimension lines side by side.
+
+Touching is not crossing: a box is shrunk by :data:`CLEARANCE_MM` and a line's ends are
+given the same slack, so a dimension line ending on an outline, or an extension line
+starting at its feature, is not counted.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..drawing.dimension_strokes import dimension_strokes
+from ..drawing.primitives import Arc, Drawing, Ellipse, Line, LineKind, Polyline
+
+__all__ = ["CLEARANCE_MM", "Legibility", "measure_legibility"]
+
+CLEARANCE_MM = 0.2
+_ARC_STEP_DEG = 10.0
+
+
+@dataclass(frozen=True)
+class Legibility:
+    """What :func:`measure_legibility` found, each by the names of what is at fault."""
+
+    text_overlaps: tuple[tuple[str, str], ...] = ()
+    text_struck: tuple[tuple[str, str], ...] = ()
+    line_crossings: tuple[tuple[str, str], ...] = ()
+    crossing_outlines: tuple[str, ...] = ()
+    off_frame: tuple[str, ...] = ()
+    min_gap_mm: float | None = None
+
+    @property
+    def legible(self) -> bool:
+        return not (self.text_overlaps or self.text_struck or self.line_crossings
+                    or self.crossing_outlines or self.off_frame)
+
+    def as_report(self) -> dict:
+        """REPORT-SCHEMA's ``legibility``: each count, and what it counts."""
+        return {"text_overlaps": len(self.text_overlaps),
+                "text_struck": len(self.text_struck),
+                "line_crossings": len(self.line_crossings),
+                "crossing_outlines": len(self.crossing_outlines),
+                "off_frame": len(self.off_frame),
+                "min_gap_mm": None if self.min_gap_mm is None else round(self.min_gap_mm, 3),
+                "legible": self.legible,
+                "details": {"text_overlaps": [list(p) for p in self.text_overlaps],
+                            "text_struck": [list(p) for p in self.text_struck],
+                            "line_crossings": [list(p) for p in self.line_crossings],
+                            "crossing_outlines": list(self.crossing_outlines),
+                            "off_frame": list(self.off_frame)}}
+
+
+def _curve_points(curve) -> list[tuple[float, float]]:
+    """A curve as a polyline in its view's coordinates."""
+    if isinstance(curve, Line):
+        return [curve.start, curve.end]
+    if isinstance(curve, Arc):
+        steps = max(2, int(math.ceil(curve.sweep_deg / _ARC_STEP_DEG)))
+        return [curve.point_at(curve.start_deg + curve.sweep_deg * i / steps)
+                for i in range(steps + 1)]
+    if isinstance(curve, Ellipse):
+        steps = max(2, int(math.ceil(curve.sweep_deg / _ARC_STEP_DEG)))
+        return [curve.point_at(curve.start_deg + curve.sweep_deg * i / steps)
+                for i in range(steps + 1)]
+    if isinstance(curve, Polyline):
+        return list(curve.points)
+    return []
+
+
+def _segments(points) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    return [(a, b) for a, b in zip(points, points[1:]) if math.dist(a, b) > 1e-9]
+
+
+@dataclass(frozen=True)
+class _Stroke:
+    owner: str
+    role: str
+    start: tuple[float, float]
+    end: tuple[float, float]
+
+
+def _view_strokes(drawing: Drawing) -> list[_Stroke]:
+    strokes = []
+    for view in drawing.views:
+        for curve in view.curves:
+            kind = getattr(curve, "kind", None)
+            role = kind.value if isinstance(kind, LineKind) else "line"
+            points = [view.to_sheet(p) for p in _curve_points(curve)]
+            strokes += [_Stroke(f"view {view.name}", role, a, b) for a, b in _segments(points)]
+    return strokes
+
+
+def _dimension_strokes(drawing: Drawing) -> list[_Stroke]:
+    strokes = []
+    for dim in drawing.dimensions:
+        drawn = dimension_strokes(dim)
+        strokes += [_Stroke(dim.name, role, a, b) for role, a, b in drawn.lines]
+        strokes += [_Stroke(dim.name, "leader", a, b) for a, b in _segments(list(drawn.leader))]
+        if drawn.arc is not None:
+            strokes += [_Stroke(dim.name, "dimension-line", a, b)
+                        for a, b in _segments(_curve_points(drawn.arc))]
+    return strokes
+
+
+def _texts(drawing: Drawing) -> list[tuple[str, tuple[float, float, float, float]]]:
+    texts = [(d.name, d.text_box()) for d in drawing.dimensions]
+    texts += [(f"text {t.text}", t.text_box()) for t in drawing.texts]
+    return texts
+
+
+def _shrunk(box):
+    x0, y0, x1, y1 = box
+    return (x0 + CLEARANCE_MM, y0 + CLEARANCE_MM, x1 - CLEARANCE_MM, y1 - CLEARANCE_MM)
+
+
+def _boxes_overlap(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _segment_hits_box(a, b, box) -> bool:
+    """Liang-Barsky: whether the segment a-b passes through the inside of ``box``."""
+    x0, y0, x1, y1 = box
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    low, high = 0.0, 1.0
+    for p, q in ((-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])):
+        if p == 0.0:
+            if q < 0.0:
+                return False
+            continue
+        t = q / p
+        if p < 0.0:
+            low = max(low, t)
+        else:
+            high = min(high, t)
+        if low > high:
+            return False
+    return True
+
+
+def _cross(a, b, c, d) -> bool:
+    """Whether segments a-b and c-d cross away from their ends (by the clearance)."""
+    r = (b[0] - a[0], b[1] - a[1])
+    s = (d[0] - c[0], d[1] - c[1])
+    denominator = r[0] * s[1] - r[1] * s[0]
+    if abs(denominator) < 1e-12:
+        return False
+    t = ((c[0] - a[0]) * s[1] - (c[1] - a[1]) * s[0]) / denominator
+    u = ((c[0] - a[0]) * r[1] - (c[1] - a[1]) * r[0]) / denominator
+    slack_t, slack_u = CLEARANCE_MM / math.hypot(*r), CLEARANCE_MM / math.hypot(*s)
+    return slack_t < t < 1 - slack_t and slack_u < u < 1 - slack_u
+
+
+def _candidates(strokes: list[_Stroke], box) -> list[_Stroke]:
+    """The strokes whose own box meets ``box`` (a cheap filter before the exact test)."""
+    if not strokes:
+        return []
+    ends = np.array([[s.start[0], s.start[1], s.end[0], s.end[1]] for s in strokes])
+    low = np.minimum(ends[:, :2], ends[:, 2:])
+    high = np.maximum(ends[:, :2], ends[:, 2:])
+    meets = (low[:, 0] <= box[2]) & (high[:, 0] >= box[0]) & (low[:, 1] <= box[3]) & \
+        (high[:, 1] >= box[1])
+    return [strokes[i] for i in np.flatnonzero(meets)]
+
+
+def _struck(texts, strokes) -> tuple[tuple[str, str], ...]:
+    found = []
+    for name, box in texts:
+        inside = _shrunk(box)
+        hits = {s.owner for s in _candidates(strokes, inside)
+                if s.owner != name and _segment_hits_box(s.start, s.end, inside)}
+        found += [(name, owner) for owner in sorted(hits)]
+    return tuple(found)
+
+
+def _crossings(strokes: list[_Stroke]) -> tuple[tuple[str, str], ...]:
+    lines = [s for s in strokes if s.role in ("dimension-line", "leader")]
+    found = set()
+    for i, a in enumerate(lines):
+        for b in lines[i + 1:]:
+            if a.owner != b.owner and _cross(a.start, a.end, b.start, b.end):
+                found.add(tuple(sorted((a.owner, b.owner))))
+    return tuple(sorted(found))
+
+
+def _through_outlines(dimension_lines: list[_Stroke], outlines: list[_Stroke]) -> tuple[str, ...]:
+    found = set()
+    for line in dimension_lines:
+        box = (min(line.start[0], line.end[0]), min(line.start[1], line.end[1]),
+               max(line.start[0], line.end[0]), max(line.start[1], line.end[1]))
+        if any(_cross(line.start, line.end, o.start, o.end) for o in _candidates(outlines, box)):
+            found.add(line.owner)
+    return tuple(sorted(found))
+
+
+def _min_gap(dimension_lines: list[_Stroke]) -> float | None:
+    """The smallest distance between parallel dimension lines of two dimensions that lie
+    side by side (their lengths overlap)."""
+    best = None
+    straight = [s for s in dimension_lines if math.dist(s.start, s.end) > 1e-6]
+    for i, a in enumerate(straight):
+        u = np.subtract(a.end, a.start) / math.dist(a.start, a.end)
+        for b in straight[i + 1:]:
+            v = np.subtract(b.end, b.start)
+            if a.owner == b.owner or abs(float(u[0] * v[1] - u[1] * v[0])) > \
+                    1e-6 * float(np.linalg.norm(v)):
+                continue
+            along = sorted(float(np.dot(np.subtract(p, a.start), u)) for p in (b.start, b.end))
+            if along[1] <= 0.0 or along[0] >= math.dist(a.start, a.end):
+                continue
+            gap = abs(float(np.cross(u, np.subtract(b.start, a.start))))
+            if gap > 1e-6 and (best is None or gap < best):
+                best = gap
+    return best
+
+
+def measure_legibility(drawing: Drawing) -> Legibility:
+    """The legibility of ``drawing`` as it is on the sheet (module docstring)."""
+    views, dims = _view_strokes(drawing), _dimension_strokes(drawing)
+    texts = _texts(drawing)
+    overlaps = tuple((a, b) for i, (a, box_a) in enumerate(texts) for b, box_b in texts[i + 1:]
+                     if _boxes_overlap(_shrunk(box_a), _shrunk(box_b)))
+    frame, title = drawing.sheet.frame(), drawing.sheet.title_block()
+    off = tuple(name for name, box in texts
+                if box[0] < frame[0] or box[1] < frame[1] or box[2] > frame[2]
+                or box[3] > frame[3] or _boxes_overlap(_shrunk(box), title))
+    dimension_lines = [s for s in dims if s.role == "dimension-line"]
+    outlines = [s for s in views if s.role == LineKind.VISIBLE.value]
+    return Legibility(overlaps, _struck(texts, views + dims), _crossings(dims),
+                      _through_outlines(dimension_lines, outlines), off,
+                      _min_gap(dimension_lines))

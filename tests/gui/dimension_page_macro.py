@@ -9,12 +9,11 @@ and symbol, the deviations), which headless FreeCAD cannot show.
 Driven by ``test_dimension_page_gui.py``; writes ``out/gui/dimension_page.json`` and
 ``dimension_page.svg`` beside it unless the environment says otherwise.
 """
-import os
 import re
 import sys
 
 import FreeCAD as App
-from macro_support import REPO, MacroRun, settle
+from macro_support import REPO, MacroRun, exported_page_svg, show_page
 
 sys.path.insert(0, REPO)
 
@@ -39,19 +38,11 @@ def build():
 
 
 def show():
-    state["page"].ViewObject.show()
-    settle(1.0)
-    return True
+    return show_page(state["page"])
 
 
 def export():
-    import TechDrawGui
-
-    path = os.path.join(os.path.dirname(run.result_path), "dimension_page.svg")
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    TechDrawGui.exportPageAsSvg(state["page"], path)
-    with open(path, encoding="utf-8") as f:
-        svg = f.read()
+    path, svg = exported_page_svg(state["page"], run.result_path, "dimension_page.svg")
     texts = [re.sub(r"<[^>]+>", "", t).strip() for t in re.findall(r"<text[^>]*>(.*?)</text>",
                                                                      svg, re.DOTALL)]
     return {"path": path, "texts": [t for t in texts if t]}

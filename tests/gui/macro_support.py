@@ -50,6 +50,25 @@ def settle(seconds=0.3):
         time.sleep(0.02)
 
 
+def show_page(page):
+    """Open ``page`` in its page window, as double-clicking it does."""
+    page.ViewObject.show()
+    settle(1.0)
+    return True
+
+
+def exported_page_svg(page, result_path, name):
+    """``page`` exported as TechDraw's GUI exports it, beside the run's record:
+    (path, SVG text)."""
+    import TechDrawGui
+
+    path = os.path.join(os.path.dirname(result_path), name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    TechDrawGui.exportPageAsSvg(page, path)
+    with open(path, encoding="utf-8") as f:
+        return path, f.read()
+
+
 class MacroRun:
     """One macro's run: ``record`` holds its steps and the dialogs it closed.
 

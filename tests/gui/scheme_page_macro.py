@@ -9,12 +9,11 @@ and each view's X/Y, so the test sees what TechDraw's GUI does with a dimension'
 Driven by ``test_scheme_page_gui.py``; writes ``out/gui/scheme_page.json`` and
 ``scheme_page.svg`` beside it unless the environment says otherwise.
 """
-import os
 import re
 import sys
 
 import FreeCAD as App
-from macro_support import REPO, MacroRun, settle
+from macro_support import REPO, MacroRun, exported_page_svg, show_page
 
 sys.path.insert(0, REPO)
 
@@ -55,19 +54,11 @@ def build():
 
 
 def show():
-    state["page"].ViewObject.show()
-    settle(1.0)
-    return True
+    return show_page(state["page"])
 
 
 def export():
-    import TechDrawGui
-
-    path = os.path.join(os.path.dirname(run.result_path), "scheme_page.svg")
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    TechDrawGui.exportPageAsSvg(state["page"], path)
-    with open(path, encoding="utf-8") as f:
-        svg = f.read()
+    path, svg = exported_page_svg(state["page"], run.result_path, "scheme_page.svg")
     width = float(re.search(r'viewBox="0 0 ([\d.]+) [\d.]+"', svg).group(1))
     # Each text item is a group translated to the top left corner of its label.
     texts = [[m.group(3), float(m.group(1)), float(m.group(2))] for m in re.finditer(

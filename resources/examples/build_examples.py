@@ -699,17 +699,7 @@ def mounting_plate(out_dir):
     sk3.addConstraint([Sketcher.Constraint("Coincident", 0, 3, -1, 1),
                        Sketcher.Constraint("Diameter", 0, d_bore)])
     doc.recompute()
-    hole = body.newObject("PartDesign::Hole", "CounterboredBore")
-    hole.Profile = sk3
-    doc.recompute()
-    hole.Threaded = False
-    hole.DepthType = "ThroughAll"
-    hole.Diameter = d_bore
-    hole.HoleCutType = "Counterbore"
-    hole.HoleCutDiameter = d_cb
-    hole.HoleCutDepth = cb_depth
-    hole.DrillPoint = "Flat"
-    doc.recompute()
+    hole = _counterbored_hole(doc, body, "CounterboredBore", sk3, d_bore, d_cb, cb_depth)
     body.Tip = hole
     for feat in body.Group:
         feat.Visibility = feat is hole
@@ -838,6 +828,23 @@ def _closed_polyline(sketch, points):
     return list(range(first, first + n))
 
 
+def _counterbored_hole(doc, body, name, profile, diameter, counterbore_diameter,
+                       counterbore_depth):
+    """A PartDesign Hole through all at the profile's circles, counterbored from its face."""
+    hole = body.newObject("PartDesign::Hole", name)
+    hole.Profile = profile
+    doc.recompute()
+    hole.Threaded = False
+    hole.DepthType = "ThroughAll"
+    hole.Diameter = diameter
+    hole.HoleCutType = "Counterbore"
+    hole.HoleCutDiameter = counterbore_diameter
+    hole.HoleCutDepth = counterbore_depth
+    hole.DrillPoint = "Flat"
+    doc.recompute()
+    return hole
+
+
 def _pattern_2x2(doc, body, feature, name, pitch_x, pitch_y):
     """A MultiTransform of two LinearPatterns (2 along x, 2 along y) of ``feature``; the
     sub-patterns join the Body after the MultiTransform refers to them, as in mounting_plate."""
@@ -914,17 +921,7 @@ def counterbored_plate(out_dir):
                                Sketcher.Constraint("DistanceX", -1, 1, 0, 3, -pitch_x / 2),
                                Sketcher.Constraint("DistanceY", -1, 1, 0, 3, -pitch_y / 2)])
     doc.recompute()
-    hole = body.newObject("PartDesign::Hole", "CounterboredHole")
-    hole.Profile = hole_sketch
-    doc.recompute()
-    hole.Threaded = False
-    hole.DepthType = "ThroughAll"
-    hole.Diameter = d_hole
-    hole.HoleCutType = "Counterbore"
-    hole.HoleCutDiameter = d_cb
-    hole.HoleCutDepth = cb_depth
-    hole.DrillPoint = "Flat"
-    doc.recompute()
+    hole = _counterbored_hole(doc, body, "CounterboredHole", hole_sketch, d_hole, d_cb, cb_depth)
     _pattern_2x2(doc, body, hole, "CounterboredHolePattern", pitch_x, pitch_y)
 
     bore_sketch = _sketch(body, "BoreSketch", xy, top)

@@ -35,10 +35,11 @@ _ARC_STEP_DEG = 10.0
 
 @dataclass(frozen=True)
 class Legibility:
-    """What :func:`measure_legibility` found, each by the names of what is at fault."""
+    """What :func:`measure_legibility` found, each by the names of what is at fault (a
+    struck text also by the role of the line that crosses it)."""
 
     text_overlaps: tuple[tuple[str, str], ...] = ()
-    text_struck: tuple[tuple[str, str], ...] = ()
+    text_struck: tuple[tuple[str, str, str], ...] = ()
     line_crossings: tuple[tuple[str, str], ...] = ()
     crossing_outlines: tuple[str, ...] = ()
     off_frame: tuple[str, ...] = ()
@@ -177,13 +178,18 @@ def _candidates(strokes: list[_Stroke], box) -> list[_Stroke]:
     return [strokes[i] for i in np.flatnonzero(meets)]
 
 
-def _struck(texts, strokes) -> tuple[tuple[str, str], ...]:
+def _struck(texts, strokes) -> tuple[tuple[str, str, str], ...]:
+    """(text, what crosses it, the role of its line: extension-line, dimension-line,
+    leader, visible, hidden, centre, hatch ...), each pair once, by its first role."""
     found = []
     for name, box in texts:
         inside = _shrunk(box)
-        hits = {s.owner for s in _candidates(strokes, inside)
-                if s.owner != name and _segment_hits_box(s.start, s.end, inside)}
-        found += [(name, owner) for owner in sorted(hits)]
+        hits: dict[str, str] = {}
+        for s in _candidates(strokes, inside):
+            if s.owner != name and s.owner not in hits and \
+                    _segment_hits_box(s.start, s.end, inside):
+                hits[s.owner] = s.role
+        found += [(name, owner, hits[owner]) for owner in sorted(hits)]
     return tuple(found)
 
 

@@ -37,7 +37,7 @@ def test_texts_on_texts_and_lines_through_texts_are_found():
     measured = measure_legibility(sheet(length("a", 140.0), length("b", 141.5),
                                         texts=[Text((150.0, 144.0), "A", 3.5)]))
     assert ("a", "b") in measured.text_overlaps
-    assert ("a", "b") in measured.text_struck        # b's dimension line runs through a's text
+    assert ("a", "b", "dimension-line") in measured.text_struck   # b's line runs through a's text
     assert not measured.legible
 
 

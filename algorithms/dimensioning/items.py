@@ -2,7 +2,7 @@
 measures in model terms, why it is there, and the scheme's account of itself."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from ..annotation.callouts import Callout
 from ..decisions.records import DecisionRecord
@@ -61,18 +61,13 @@ class DimensionItem:
     def kind(self) -> str:
         return self.callout.kind
 
-    @property
-    def reference(self) -> bool:
-        return self.callout.reference
-
 
 @dataclass(frozen=True)
 class DimensionScheme:
     """Algorithm J's scheme for the whole model: the items in class order, the datum
     records per principal direction, what is left undetermined and what is stated twice
     (both empty when the scheme is complete and not redundant), Hillyard's W per
-    direction, the hidden edges dimensions need per view (Algorithm G's input), and the
-    planes of symmetry the scheme relies on, (direction, position): their centre lines
+    direction, and the planes of symmetry the scheme relies on, (direction, position): their centre lines
     must be drawn; ``omitted`` the sizes a feature has that the chain already holds (a
     second slot's width between Levels already joined), not stated again."""
 
@@ -81,7 +76,6 @@ class DimensionScheme:
     undetermined: tuple[str, ...] = ()
     redundant: tuple[str, ...] = ()
     hillyard: tuple[dict, ...] = ()
-    needed_hidden: dict = field(default_factory=dict)
     symmetry: tuple[tuple[tuple[float, float, float], float], ...] = ()
     omitted: tuple[str, ...] = ()
 

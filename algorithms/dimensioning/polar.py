@@ -16,10 +16,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..features.measures import AngleMeasure, LinearMeasure
-from ..geometry import unit
+from ..geometry import canonical_direction, unit
 from ..model.brep import BRepModel, SurfaceKind
 
-__all__ = ["PolarOffset", "polar_offsets"]
+__all__ = ["PolarOffset", "polar_offsets", "is_round"]
 
 #: A designed distance is a whole hundredth of a mm, a designed angle a whole degree,
 #: each within a rounding of the model's coordinates; an offset that is no whole
@@ -56,7 +56,9 @@ class PolarOffset:
                             self.angle_deg)
 
 
-def _round(value: float, step: float) -> bool:
+def is_round(value: float, step: float) -> bool:
+    """Whether ``value`` is a whole multiple of ``step``, within a rounding of the
+    model's coordinates: what a designer types, not what a construction gives."""
     return abs(value - round(value / step) * step) <= _SLACK
 
 
@@ -68,8 +70,7 @@ def _centres(model: BRepModel, excluded: set[str]) -> list[tuple[np.ndarray, np.
     for face in model.faces:
         if face.kind is not SurfaceKind.CYLINDER or face.id in excluded:
             continue
-        axis = unit(face.surface.axis)
-        axis = axis if axis[np.argmax(np.abs(axis))] > 0 else -axis
+        axis = canonical_direction(unit(face.surface.axis))
         origin = np.asarray(face.surface.origin, dtype=float)
         foot = origin - float(origin @ axis) * axis
         found.setdefault((tuple(np.round(axis, 6)), tuple(np.round(foot, 4))), []).append(face)
@@ -116,14 +117,14 @@ def polar_offsets(model: BRepModel, directions, excluded: set[str]) -> list[Pola
             offset = second - first
             distance = float(np.linalg.norm(offset))
             parts = [float(offset @ d) for d in in_plane]
-            if distance < 1e-6 or len(parts) != 2 or not _round(distance, _DISTANCE_STEP_MM) \
-                    or all(_round(abs(p), _TYPED_STEP_MM) for p in parts):
+            if distance < 1e-6 or len(parts) != 2 or not is_round(distance, _DISTANCE_STEP_MM) \
+                    or all(is_round(abs(p), _TYPED_STEP_MM) for p in parts):
                 continue
             reference = in_plane[0] if abs(parts[0]) >= abs(parts[1]) else in_plane[1]
             reference = reference * math.copysign(1.0, float(offset @ reference))
             angle = math.degrees(math.acos(max(-1.0, min(1.0, float(offset @ reference)
                                                          / distance))))
-            if not _round(angle, _ANGLE_STEP_DEG):
+            if not is_round(angle, _ANGLE_STEP_DEG):
                 continue
             taken.add(second_faces)
             found.append(PolarOffset(tuple(map(float, first)), tuple(map(float, second)),

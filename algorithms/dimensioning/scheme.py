@@ -288,8 +288,7 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
                                  for s in context.slopes
                                  if abs(abs(float(np.dot(s.across, d))) - 1) < 1e-6)
               if all(any(abs(p - q) <= slack for q in at_level) for p in (start, end))]
-    owned = {f for hole in found.holes for f in hole.faces + sum(
-        (t.faces for t in (hole.entry, hole.exit) if t), ())}
+    owned = {f for hole in found.holes for f in _own_faces(hole)}
     mirror = record.evidence.get("symmetry_plane") if record.symmetric else None
     chain = close_chain(levels, datum, sizes, _overall(model, d, levels),
                         lambda group: _location(group, levels[datum].position, owned), slack,
@@ -315,9 +314,10 @@ def _locate_along(context: _Context, d: np.ndarray, found: HoleFeatures, linear_
 def _history_struts(context: _Context, d: np.ndarray) -> list[Strut]:
     """A record's length between two planes normal to ``d`` (Pad.Length, Box.Height)."""
     struts = []
+    face_ids = {f.id for f in context.model.faces}
     for record in context.history:
         planes = [context.model.face(f) for f in record.faces
-                  if f in _face_ids(context.model) and context.model.face(f).kind.name == "PLANE"
+                  if f in face_ids and context.model.face(f).kind.name == "PLANE"
                   and abs(float(np.dot(context.model.face(f).normal, d))) > _PARALLEL]
         positions = sorted({round(float(np.dot(p.normal_point, d)), 9) for p in planes})
         for value in (record.value1, record.value2):
@@ -325,10 +325,6 @@ def _history_struts(context: _Context, d: np.ndarray) -> list[Strut]:
                     <= _VALUE_SLACK:
                 struts.append(Strut(positions[0], positions[-1], "history", record))
     return struts
-
-
-def _face_ids(model: BRepModel) -> set[str]:
-    return {f.id for f in model.faces}
 
 
 def _feature_struts(d: np.ndarray, linear_sizes) -> list[Strut]:
@@ -359,6 +355,11 @@ def _pattern_struts(d: np.ndarray, found: HoleFeatures) -> list[Strut]:
     return struts
 
 
+def _own_faces(hole) -> tuple[str, ...]:
+    """A hole's faces with those of its counterbores and countersinks."""
+    return hole.faces + sum((t.faces for t in (hole.entry, hole.exit) if t), ())
+
+
 def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures,
                       levels: list[Level], slack: float) -> list[Strut]:
     """A hole along ``d`` fixes the Levels of its own planes (a counterbore's step, a
@@ -369,8 +370,7 @@ def _hole_step_struts(model: BRepModel, d: np.ndarray, found: HoleFeatures,
         if abs(float(np.dot(unit(hole.axis), d))) < _PARALLEL:
             continue
         entry = float(np.dot(hole.entry_point, d))
-        own = hole.faces + sum((t.faces for t in (hole.entry, hole.exit) if t), ())
-        planes = [float(np.dot(model.face(f).normal_point, d)) for f in own
+        planes = [float(np.dot(model.face(f).normal_point, d)) for f in _own_faces(hole)
                   if model.face(f).kind.name == "PLANE"]
         if planes and any(abs(entry - p) <= slack for p in positions):
             struts.append(Strut(entry, entry, "implied", None, tuple(planes)))

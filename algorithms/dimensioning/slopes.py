@@ -19,6 +19,7 @@ from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure
 from ..geometry import unit
 from ..model.brep import BRepModel, SurfaceKind
+from .polar import is_round
 
 __all__ = ["Slope", "sloping_faces", "v_pairs", "v_angle"]
 
@@ -46,10 +47,6 @@ class Slope:
         length = float(np.linalg.norm(np.subtract(self.end, self.start)))
         reference = tuple(map(float, np.add(self.start, length * np.asarray(self.along))))
         return AngleMeasure(((self.start, reference), (self.start, self.end)), self.angle_deg)
-
-
-def _round(value: float, step: float) -> bool:
-    return abs(value - round(value / step) * step) <= _SLACK
 
 
 def _ends(model: BRepModel, face, spec: ViewSpec):
@@ -81,8 +78,8 @@ def _slope(model: BRepModel, face, spec: ViewSpec, directions) -> Slope | None:
         if abs(float(run @ along)) < _SLACK:
             continue
         angle = math.degrees(math.atan2(abs(float(run @ across)), float(run @ along)))
-        if 0.5 < angle < 89.5 and _round(angle, _ANGLE_STEP_DEG) and \
-                not _round(abs(float(run @ across)), _TYPED_STEP_MM):
+        if 0.5 < angle < 89.5 and is_round(angle, _ANGLE_STEP_DEG) and \
+                not is_round(abs(float(run @ across)), _TYPED_STEP_MM):
             return Slope(face.id, spec.name, tuple(map(float, start)), tuple(map(float, end)),
                          tuple(map(float, along)), tuple(map(float, across)),
                          round(angle, 6))
@@ -150,7 +147,7 @@ def v_pairs(slopes: list[Slope]) -> list[tuple[Slope, Slope, AngleMeasure]]:
             across_a, across_b = (float(np.dot(_run(s, a.along), a.across)) for s in (a, b))
             angle = v_angle(a, b)
             if across_a * across_b < 0 and angle is not None and \
-                    _round(angle.value, _ANGLE_STEP_DEG):
+                    is_round(angle.value, _ANGLE_STEP_DEG):
                 pairs.append((a, b, angle))
                 used |= {a.face, b.face}
     return pairs

@@ -10,7 +10,8 @@ The dimensions go on the layer DIMENSIONS as the strokes every writer draws (LIN
 ARC for an angle, SOLID arrowheads) and a TEXT 3.5 mm high along the line, not as R12
 DIMENSION entities (whose block each reader redraws its own way). Texts stay ASCII:
 the diameter, degree and plus-minus signs as AutoCAD's %%c, %%d and %%p, any other
-symbol (×, the hole symbols) as \\U+XXXX, which AutoCAD and ezdxf read.
+symbol (×, the hole symbols) as ``\\U+`` and its four hex digits (``\\U+00D7`` for ×),
+which AutoCAD and ezdxf read.
 """
 from __future__ import annotations
 

@@ -49,10 +49,7 @@ def export():
 
 
 def run_steps():
-    for name, function in (("build", build), ("show", show), ("export", export)):
-        if not run.step(name, function):
-            break
-    run.finish()
+    run.steps_in_order((("build", build), ("show", show), ("export", export)))
 
 
 run.start(run_steps)

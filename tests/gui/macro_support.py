@@ -107,6 +107,13 @@ class MacroRun:
             code = 0 if self.record["ok"] else 1
         os._exit(code)
 
+    def steps_in_order(self, steps):
+        """Run ``steps`` ((name, function), ...) until one fails, then finish the run."""
+        for name, function in steps:
+            if not self.step(name, function):
+                break
+        self.finish()
+
     def step(self, name, function):
         """Run one step and record it; a failed step is recorded and the test goes on.
 

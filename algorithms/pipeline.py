@@ -45,7 +45,8 @@ from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDeci
 from .output.legibility import Legibility, measure_legibility
 from .output.wording import sentence, worded
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
-from .sheet.layout import LABEL_ROOM_MM, Layout, LayoutError, ViewBox, plan_layout
+from .sheet.layout import (LABEL_ROOM_MM, VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT, Layout, LayoutError,
+                           ViewBox, plan_layout)
 from .standards import STANDARD_SCALES, format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
@@ -241,11 +242,13 @@ def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
 
 
 def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
-                    scheme: DimensionScheme = DimensionScheme(())) -> list[ViewBox]:
+                    scheme: DimensionScheme = DimensionScheme(()),
+                    lines: LinesStage | None = None) -> list[ViewBox]:
     """``boxes`` widened at ``scale`` by the room beside each parent view for its auxiliary
     views' arrows and its sections' cutting planes and letters, and around each view for
-    its dimensions (10.2: a view's box is known only with its dimensions; sheet mm, so it
-    depends on the scale)."""
+    its dimensions (10.2: a view's box is known only with its dimensions, placed against
+    the view's ``lines``, without which no room is kept for them; sheet mm, so it depends
+    on the scale)."""
     room = {b.name: b.bounds for b in boxes}
     chosen = views.chosen
     for selected in chosen.values():
@@ -264,10 +267,11 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
                    for x, y in letters])
     specs = {s.name: s for s in views.specs}
     for b in boxes:
-        items = scheme.on_view(b.name)
+        items = scheme.on_view(b.name) if lines is not None else ()
         if items:
             room[b.name] = union_bounds([room[b.name], dimension_room(
-                items, specs[b.name], b.bounds, scale, b.label_room_mm > 0)])
+                items, specs[b.name], lines.lines[b.name].curves, b.bounds, scale,
+                b.label_room_mm > 0)])
     return [ViewBox(b.name, room[b.name], b.cell, b.label_room_mm) for b in boxes]
 
 
@@ -366,9 +370,14 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
     by_name = {v.name: v for v in drawn}
     texts = tuple(Text(by_name[parent].to_sheet(point), letter, LETTER_HEIGHT_MM)
                   for parent, point, letter in annotations.letters if parent in by_name)
-    dimensions = tuple(d for s, _ in placed
-                       for d in place_dimensions(scheme.on_view(s.name), by_name[s.name], s))
-    drawing = Drawing(Sheet(layout.sheet.size), title, drawn, dimensions, texts)
+    sheet = Sheet(layout.sheet.size)
+    labels = [Text(((v.sheet_bounds()[0] + v.sheet_bounds()[2]) / 2,
+                    v.sheet_bounds()[1] - VIEW_LABEL_GAP - VIEW_LABEL_HEIGHT), v.label,
+                   VIEW_LABEL_HEIGHT).text_box() for v in drawn if v.label and v.curves]
+    dimensions = place_dimensions(scheme.items, [(by_name[s.name], s) for s, _ in placed],
+                                  [t.text_box() for t in texts] + labels, sheet.frame(),
+                                  [sheet.title_block()])
+    drawing = Drawing(sheet, title, drawn, dimensions, texts)
     return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
 
 
@@ -400,7 +409,7 @@ def draw(part: PartToDraw, options: DrawingOptions,
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
-    layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme))
+    layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme, lines=lines))
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
     views = replace(views, sections=hatch_alike(views.sections, layout.scale))
     annotations = annotate(model, views, placed, layout, scheme)

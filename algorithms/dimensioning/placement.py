@@ -1,39 +1,31 @@
-"""Where a view's dimensions go on the sheet: a simple, correct ISO 129-1 placement.
+"""Where a drawing's dimensions go on the sheet (thesis 10.2-10.4, ISO 129-1).
 
-Rules, so a draughtsman can check them (all distances sheet mm):
+Every dimension is placed against everything already on the sheet (the views' lines,
+their centre and hatch lines, the letters, the dimensions placed before it), held in a
+:class:`~.field.Field`, and judged by :mod:`.weights`: what a reader cannot read
+through is a fault, the rest a cost in mm of projection line. Per view, in the scheme's
+order (class by class, 10.4.1-10.4.9):
 
-- A linear dimension's line is parallel to what it measures, outside the view's outline:
-  horizontal ones below the view (above it when the view has a title under it, "SECTION
-  A-A"), vertical ones right of it, oblique (aligned) ones on the side their feature
-  faces. The first
-  line is 10 mm from the outline, each further parallel one 7 mm farther (twice the
-  3.5 mm text and more); a smaller dimension is nearer the view than a larger one it
-  overlaps, and dimensions that do not overlap share a line. Extension lines start 1 mm
-  off the feature and end 2 mm past the dimension line.
-- Text 3.5 mm high, aligned with its line and above it (ISO 129-1 method 1), centred;
-  the arrows go outside when the space cannot hold the text and two arrows, the text
-  beyond the end when it cannot hold the text alone.
-- A circle seen along its axis: a diameter across it, a radius from its centre, at 45
-  degrees, text on the line when it fits, else on a leader. A circle whose axis lies in
-  the view (a turned diameter seen side-on) is dimensioned across its silhouette.
-- A note on a leader (a hole callout, a chamfer, a circle too small for its text): an
-  arrow on the feature, a leader at 45 degrees up and outward past the top of the view
-  (to the right only when it leaves the outline through the top, clear of the vertical
-  dimensions) and a horizontal shoulder carrying the text; the leaders of one side are
-  stacked 7 mm apart in an order in which they do not cross.
-- An angle: an arc about the lines' intersection between the rays that make the stated
-  angle (the tightest such pair), 10 mm beyond the farther segment's end.
-- A text that collides with one placed before it is staggered: a linear dimension's
-  moved beyond one end of its line, a circle's dimension turned to another diagonal.
+- Linear dimensions are the sliders of 10.3 (:mod:`.sliders`): outside the view on the
+  side nearer their attractors, 10 mm from its Edges and 7 mm from each other, smaller
+  ones nearer the view, inside it when that is clearly better; texts staggered.
+- A circle seen along its axis (Fig. 4.10): a diameter across it or a radius from its
+  centre at an angle that superposes no centre line, its text inside on the line when it
+  fits and is clear, outside beyond the arrows when not, or on a leader.
+- A note on a leader (a hole callout, a chamfer): the leader radial to its circle (or
+  from its edge) at one of a dozen angles, out of the view to a horizontal shoulder that
+  carries the text, as short as keeps it clear.
+- An angle: an arc about the lines' intersection between the rays that make it, the
+  first radius 10 mm beyond the farther segment's end that keeps it clear.
 
 Items a view cannot show (a distance along the viewing direction, a circle seen
 obliquely, parallel lines as an angle) are left out. :func:`dimension_room` runs the same
-placement on a view at the origin, so the layout keeps room for exactly what is drawn.
+placement on a view alone, so the layout keeps room for what is drawn (10.2).
 """
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -43,25 +35,31 @@ from ..drawing.primitives import (DIMENSION_TEXT_GAP, Bounds, Dimension, Dimensi
                                   View, aligned_text_rotation, union_bounds)
 from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure, CircleMeasure, LinearMeasure
+from .field import Field, strokes_of
 from .items import DimensionItem
+from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
+                      LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
+from .weights import PULL, Assessment, assess, pulled_length
 
 __all__ = ["place_dimensions", "dimension_room", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
 
-FIRST_LINE_MM = 10.0
-LINE_SPACING_MM = 7.0
-EXTENSION_GAP_MM = 1.0
-EXTENSION_OVERRUN_MM = 2.0
-#: The room one arrowhead takes on a dimension line.
-ARROW_ROOM_MM = 3.5
-#: Clear space kept around a text: to the extension lines, to another text, at the ends of
-#: a leader's shoulder.
-TEXT_CLEARANCE_MM = 1.0
-_DIAGONAL = math.sqrt(0.5)
-#: The directions a circle's dimension may take, preferred first (degrees): a diameter's
-#: on distinct lines, a radius's on distinct rays.
-_DIAMETER_ANGLES = (45.0, 135.0, 60.0, 120.0, 30.0, 150.0)
-_RADIUS_ANGLES = (45.0, 135.0, 225.0, 315.0)
+#: The directions a circle's dimension may take (degrees), preferred first: a diameter's
+#: lines, a radius's rays; none along a centre line.
+_DIAMETER_ANGLES = (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 15.0, 165.0, 75.0, 105.0)
+_RADIUS_ANGLES = (45.0, 135.0, 315.0, 225.0, 30.0, 150.0, 60.0, 120.0, 330.0, 210.0,
+                  300.0, 240.0)
+#: A leader's directions (degrees from the sheet's x axis), preferred first, and how many
+#: shoulder heights it tries beyond the outline.
+_LEADER_ANGLES = (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 315.0, 225.0, 330.0, 210.0,
+                  300.0, 240.0)
+_LEADER_REACHES = 4
+#: What a strategy costs over the plain one (mm of pull): a circle's text outside it, a
+#: circle dimensioned on a leader rather than on itself.
+_OUTSIDE_TEXT_MM = 4.0
+_LEADER_MM = 8.0
+#: How many further radii an angle's arc may try.
+_ANGLE_RADII = 5
 #: Tolerance on unit vectors: what counts as parallel or square.
 _SQUARE = 1e-6
 
@@ -91,43 +89,6 @@ class _Frame:
         return max(x * normal[0] + y * normal[1] for x in (x0, x1) for y in (y0, y1))
 
 
-@dataclass(frozen=True)
-class _Linear:
-    """A linear dimension before its row is known: its feature points on the sheet, the
-    direction it measures (pointing right, or up), the side its line goes (away from the
-    view), its prototype Dimension (texts, kind) and where its text goes along the line
-    (None: centred)."""
-
-    proto: Dimension
-    start: Point
-    end: Point
-    along: tuple[float, float]
-    side: tuple[float, float]
-    arrows_outside: bool
-    text_beyond: float | None
-
-    def extent(self) -> tuple[float, float]:
-        """What the dimension covers along its direction, text and outside arrows too."""
-        lo, hi = sorted(_dot(p, self.along) for p in (self.start, self.end))
-        overrun = OUTSIDE_ARROW_OVERRUN if self.arrows_outside else 0.0
-        half = self.proto.text_width() / 2
-        middle = (lo + hi) / 2 if self.text_beyond is None else hi + self.text_beyond
-        return (min(lo - overrun, middle - half), max(hi + overrun, middle + half))
-
-
-def _dot(p, q) -> float:
-    return float(p[0] * q[0] + p[1] * q[1])
-
-
-def _along(p: Point, u, distance: float) -> Point:
-    return (p[0] + distance * u[0], p[1] + distance * u[1])
-
-
-def _text_up(rotation_deg: float) -> tuple[float, float]:
-    """The direction a text's letters stand up in (where "above its line" is)."""
-    r = math.radians(rotation_deg)
-    return (-math.sin(r), math.cos(r))
-
 
 def _prototype(item: DimensionItem, kind: DimensionKind, view: str) -> Dimension:
     """The item's Dimension with its texts and no geometry yet: the callout's main text
@@ -140,147 +101,6 @@ def _prototype(item: DimensionItem, kind: DimensionKind, view: str) -> Dimension
                      text_position=(0.0, 0.0))
 
 
-def _line_side(start: Point, end: Point, along, frame: _Frame) -> tuple[float, float]:
-    """Where a dimension along ``along`` goes: a horizontal one below the view (above
-    it, titled), a vertical one right of it, an oblique one on the side its feature
-    faces (away from the outline's middle)."""
-    ux, uy = along
-    if abs(uy) <= _SQUARE:
-        return (0.0, 1.0) if frame.titled else (0.0, -1.0)
-    if abs(ux) <= _SQUARE:
-        return (1.0, 0.0)
-    x0, y0, x1, y1 = frame.outline
-    outward = ((start[0] + end[0] - x0 - x1) / 2, (start[1] + end[1] - y0 - y1) / 2)
-    return (uy, -ux) if _dot(outward, (uy, -ux)) >= 0 else (-uy, ux)
-
-
-def _linear(proto: Dimension, start: Point, end: Point, along, frame: _Frame
-            ) -> _Linear | None:
-    """A linear dimension of the feature points ``start`` and ``end`` along the in-view
-    direction ``along``, or None when they do not lie apart along it."""
-    ux, uy = along
-    if ux < -_SQUARE or (abs(ux) <= _SQUARE and uy < 0):
-        ux, uy = -ux, -uy
-    space = abs(_dot(end, (ux, uy)) - _dot(start, (ux, uy)))
-    if space < _SQUARE:
-        return None
-    width = proto.text_width()
-    arrows_outside = space < width + 2 * ARROW_ROOM_MM
-    text_beyond = None if width + 2 * TEXT_CLEARANCE_MM <= space else \
-        OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + width / 2
-    return _Linear(proto, start, end, (ux, uy), _line_side(start, end, (ux, uy), frame),
-                   arrows_outside, text_beyond)
-
-
-def _placed_linear(plan: _Linear, row: int, frame: _Frame) -> Dimension:
-    """The dimension on its ``row`` (0 nearest the view) beside the outline."""
-    n = plan.side
-    distance = frame.farthest(n) + FIRST_LINE_MM + LINE_SPACING_MM * row
-    ends = sorted((plan.start, plan.end), key=lambda p: _dot(p, plan.along))
-    line = tuple(_along(p, n, distance - _dot(p, n)) for p in ends)
-    extension = tuple((_along(p, n, EXTENSION_GAP_MM), _along(q, n, EXTENSION_OVERRUN_MM))
-                      for p, q in zip(ends, line))
-    rotation = aligned_text_rotation(line[0], line[1])
-    if plan.text_beyond is None:
-        middle = ((line[0][0] + line[1][0]) / 2, (line[0][1] + line[1][1]) / 2)
-    else:
-        middle = _along(line[1], plan.along, plan.text_beyond)
-    return replace(plan.proto, dimension_line=line, extension_lines=extension,
-                   text_rotation_deg=rotation, arrows_outside=plan.arrows_outside,
-                   text_position=_along(middle, _text_up(rotation), DIMENSION_TEXT_GAP))
-
-
-def _rows(plans: list[_Linear]) -> list[int]:
-    """Each plan's row on its side: one past the farthest row of the smaller (earlier)
-    ones it overlaps, so that smaller dimensions lie nearer the view."""
-    order = sorted(range(len(plans)), key=lambda i: (plans[i].proto.value,
-                                                     plans[i].extent()[0]))
-    rows = [0] * len(plans)
-    for done, i in enumerate(order):
-        lo, hi = plans[i].extent()
-        below = [rows[j] for j in order[:done]
-                 if math.dist(plans[j].side, plans[i].side) < _SQUARE
-                 and plans[j].extent()[0] < hi + TEXT_CLEARANCE_MM
-                 and lo - TEXT_CLEARANCE_MM < plans[j].extent()[1]]
-        rows[i] = max(below) + 1 if below else 0
-    return rows
-
-
-@dataclass(frozen=True)
-class _Note:
-    """A note on a leader: its prototype, and the feature it points at (a circle's centre
-    and sheet radius; a point and 0 for an edge)."""
-
-    proto: Dimension
-    anchor: Point
-    radius: float
-
-    def tip(self, side: int) -> Point:
-        """Where its arrow touches the feature, for a leader going up to ``side`` (+1
-        right, -1 left): on a circle, on the line through its centre."""
-        return (self.anchor[0] + side * self.radius * _DIAGONAL,
-                self.anchor[1] + self.radius * _DIAGONAL)
-
-
-def _leader(note: _Note, side: int, height: float) -> Dimension:
-    """The note on a 45-degree leader from its tip up to ``height``, then a shoulder to
-    ``side`` as long as its text, the text on it."""
-    tip = note.tip(side)
-    knee = (tip[0] + side * (height - tip[1]), height)
-    width = note.proto.text_width()
-    shoulder = (knee[0] + side * (width + 2 * TEXT_CLEARANCE_MM), height)
-    text = (knee[0] + side * (TEXT_CLEARANCE_MM + width / 2), height + DIMENSION_TEXT_GAP)
-    return replace(note.proto, dimension_line=(tip, knee), leader=(tip, knee, shoulder),
-                   text_position=text, text_rotation_deg=0.0)
-
-
-def _leader_side(note: _Note, frame: _Frame) -> int:
-    """+1 (up to the right) for a note right of the view's middle whose leader leaves the
-    outline through its top, not through its right side where the vertical dimensions
-    stand; -1 (up to the left) for the others."""
-    x0, _, x1, y1 = frame.outline
-    tip = note.tip(1)
-    return 1 if note.anchor[0] >= (x0 + x1) / 2 and tip[0] + y1 - tip[1] <= x1 else -1
-
-
-def _leaders(notes: list[_Note], frame: _Frame, first_row: int) -> list[Dimension]:
-    """The notes' leaders, each going up to its :func:`_leader_side`, each side's shoulders
-    stacked from ``first_row`` above the view. Parallel leaders cannot cross; the one
-    whose line lies outermost gets the lowest shoulder, so no leader crosses another's
-    shoulder."""
-    placed = []
-    for side in (1, -1):
-        group = [n for n in notes if _leader_side(n, frame) == side]
-        group.sort(key=lambda n: n.tip(side)[1] - side * n.tip(side)[0])
-        for row, note in enumerate(group, first_row):
-            height = frame.outline[3] + FIRST_LINE_MM + LINE_SPACING_MM * row
-            placed.append(_leader(note, side, height))
-    return placed
-
-
-def _on_circle(item: DimensionItem, proto: Dimension, frame: _Frame
-               ) -> tuple[Dimension, ...] | _Note:
-    """A diameter across a circle seen along its axis, or a radius from its centre, at 45
-    degrees, the text on the line's outer half; then, as alternatives for a text that
-    collides, on other lines (a diameter) or rays (a radius) than the ones before it, so
-    that concentric circles' dimensions do not lie on one line. A note on a leader when
-    it does not fit."""
-    measure = item.measure
-    centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
-    if proto.text_width() + 2 * ARROW_ROOM_MM > radius:
-        return _Note(proto, centre, radius)
-    alternatives = []
-    angles = _RADIUS_ANGLES if proto.kind is DimensionKind.RADIUS else _DIAMETER_ANGLES
-    for angle in angles:
-        u = (math.cos(math.radians(angle)), math.sin(math.radians(angle)))
-        start = centre if proto.kind is DimensionKind.RADIUS else _along(centre, u, -radius)
-        end = _along(centre, u, radius)
-        rotation = aligned_text_rotation(start, end)
-        text = _along(_along(centre, u, radius / 2), _text_up(rotation), DIMENSION_TEXT_GAP)
-        alternatives.append(replace(proto, dimension_line=(start, end),
-                                    text_rotation_deg=rotation, text_position=text))
-    return tuple(alternatives)
-
 
 def _silhouette(measure: CircleMeasure, frame: _Frame) -> tuple[Point, Point, np.ndarray]:
     """A circle seen side-on: its silhouette's two sides and the direction across them."""
@@ -288,6 +108,7 @@ def _silhouette(measure: CircleMeasure, frame: _Frame) -> tuple[Point, Point, np
     across = np.array([-axis[1], axis[0]]) / np.linalg.norm(axis)
     centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
     return _along(centre, across, -radius), _along(centre, across, radius), across
+
 
 
 def _rays(vertex: np.ndarray, segments, value: float) -> tuple[list, list[float]]:
@@ -307,138 +128,261 @@ def _rays(vertex: np.ndarray, segments, value: float) -> tuple[list, list[float]
     return list(rays), [reach(r, seg) for r, seg in zip(rays, segments)]
 
 
-def _angle(proto: Dimension, measure: AngleMeasure, frame: _Frame) -> Dimension | None:
-    """An arc about the lines' intersection between the rays making the angle, 10 mm
-    beyond the farther segment's end, with extension lines along the rays out to it;
-    None for parallel lines."""
+
+
+def _dot(p, q) -> float:
+    return float(p[0] * q[0] + p[1] * q[1])
+
+
+def _along(p: Point, u, distance: float) -> Point:
+    return (p[0] + distance * u[0], p[1] + distance * u[1])
+
+
+def _unit(angle_deg: float) -> tuple[float, float]:
+    return (math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg)))
+
+
+def _sides(start: Point, end: Point, along, frame: _Frame) -> tuple[tuple[float, float], ...]:
+    """The sides a linear dimension may go to, the usual one first: a horizontal one
+    below the view (only above it, titled), a vertical one right of it, an oblique one
+    on the side its feature faces (away from the outline's middle)."""
+    ux, uy = along
+    if abs(uy) <= _SQUARE:
+        return ((0.0, 1.0),) if frame.titled else ((0.0, -1.0), (0.0, 1.0))
+    if abs(ux) <= _SQUARE:
+        return ((1.0, 0.0), (-1.0, 0.0))
+    x0, y0, x1, y1 = frame.outline
+    outward = ((start[0] + end[0] - x0 - x1) / 2, (start[1] + end[1] - y0 - y1) / 2)
+    first = (uy, -ux) if _dot(outward, (uy, -ux)) >= 0 else (-uy, ux)
+    return (first, (-first[0], -first[1]))
+
+
+def _slider(owner: int, proto: Dimension, start: Point, end: Point, along, frame: _Frame
+            ) -> Slider | None:
+    """A slider between the feature points ``start`` and ``end`` measuring along the
+    in-view direction ``along`` (turned to point right, or up), or None when they do not
+    lie apart along it."""
+    ux, uy = along
+    if ux < -_SQUARE or (abs(ux) <= _SQUARE and uy < 0):
+        ux, uy = -ux, -uy
+    if abs(_dot(end, (ux, uy)) - _dot(start, (ux, uy))) < _SQUARE:
+        return None
+    return Slider(owner, proto, (start, end), (ux, uy), _sides(start, end, (ux, uy), frame))
+
+
+def _on_circle(proto: Dimension, centre: Point, radius: float) -> list[tuple[Dimension, float]]:
+    """Fig. 4.10 on a circle seen along its axis: a diameter across it or a radius from
+    its centre on each of the angles, its text on the line inside the circle when it fits
+    there, or beyond the arrows outside it; with what each strategy costs."""
+    width, is_radius = proto.text_width(), proto.kind is DimensionKind.RADIUS
+    name = "radius" if is_radius else "diameter"
+    found = []
+    for angle in _RADIUS_ANGLES if is_radius else _DIAMETER_ANGLES:
+        u = _unit(angle)
+        line = (centre if is_radius else _along(centre, u, -radius), _along(centre, u, radius))
+        rotation = aligned_text_rotation(*line)
+        up = text_up(rotation)
+        if width + 2 * ARROW_ROOM_MM <= radius:
+            for at in (radius / 2,) if is_radius else (radius / 2, -radius / 2):
+                text = _along(_along(centre, u, at), up, DIMENSION_TEXT_GAP)
+                found.append((replace(proto, dimension_line=line, text_rotation_deg=rotation,
+                                      text_position=text, strategy=f"{name} inside"), 0.0))
+        beyond = radius + OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + width / 2
+        text = _along(_along(centre, u, beyond), up, DIMENSION_TEXT_GAP)
+        found.append((replace(proto, dimension_line=line, text_rotation_deg=rotation,
+                              arrows_outside=True, text_position=text,
+                              strategy=f"{name} outside"), _OUTSIDE_TEXT_MM))
+    return found
+
+
+def _exit(point: Point, u, box: Bounds) -> float:
+    """How far from ``point`` along ``u`` the ray leaves ``box`` (0 when outside it)."""
+    if not (box[0] <= point[0] <= box[2] and box[1] <= point[1] <= box[3]):
+        return 0.0
+    reach = [((box[2] if c > 0 else box[0]) - point[0]) / c if abs(c) > _SQUARE else math.inf
+             for c in (u[0],)]
+    reach += [((box[3] if c > 0 else box[1]) - point[1]) / c if abs(c) > _SQUARE else math.inf
+              for c in (u[1],)]
+    return min(reach)
+
+
+def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds
+             ) -> list[tuple[Dimension, float]]:
+    """A note on a leader: from an arrow on the feature (on a circle, radial to it) at
+    each of the angles, out of the view's outline to one of several reaches, then a
+    horizontal shoulder as long as its text, the text on it."""
+    width = proto.text_width()
+    found = []
+    for angle in _LEADER_ANGLES:
+        u = _unit(angle)
+        tip = _along(anchor, u, radius)
+        out = _exit(tip, u, outline)
+        side = 1.0 if u[0] > 0 else -1.0
+        for reach in range(_LEADER_REACHES):
+            knee = _along(tip, u, out + FIRST_LINE_MM / 2 + LINE_SPACING_MM * reach)
+            shoulder = (knee[0] + side * (width + 2 * TEXT_CLEARANCE_MM), knee[1])
+            text = (knee[0] + side * (TEXT_CLEARANCE_MM + width / 2), knee[1] + DIMENSION_TEXT_GAP)
+            found.append((replace(proto, dimension_line=(tip, knee),
+                                  leader=(tip, knee, shoulder), text_position=text,
+                                  text_rotation_deg=0.0, strategy="leader"), 0.0))
+    return found
+
+
+def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
+            ) -> list[tuple[Dimension, float]]:
+    """An arc about the lines' intersection between the rays making the angle: between
+    the lines themselves when they are long enough (no projection lines, Fig. 4.4), or
+    10 mm beyond the farther segment's end and further, on projection lines along the
+    rays; none for parallel lines."""
     segments = [tuple(np.asarray(frame.sheet(x)) for x in line) for line in measure.lines]
     (p, q), (r, s) = segments
     d1, d2 = q - p, s - r
     cross = d1[0] * d2[1] - d1[1] * d2[0]
     if abs(cross) < _SQUARE * np.linalg.norm(d1) * np.linalg.norm(d2):
-        return None
+        return []
     vertex = p + d1 * ((r - p)[0] * d2[1] - (r - p)[1] * d2[0]) / cross
     rays, reaches = _rays(vertex, segments, measure.value)
-    radius = max(max(reaches), 0.0) + FIRST_LINE_MM
-    extension = tuple((tuple(vertex + (max(reach, 0.0) + EXTENSION_GAP_MM) * ray),
-                       tuple(vertex + (radius + EXTENSION_OVERRUN_MM) * ray))
-                      for ray, reach in zip(rays, reaches))
     angles = [math.degrees(math.atan2(ray[1], ray[0])) for ray in rays]
     if (angles[1] - angles[0]) % 360.0 > 180.0:
         rays.reverse()
+        reaches.reverse()
         angles.reverse()
     middle = math.radians(angles[0] + (angles[1] - angles[0]) % 360.0 / 2)
     rotation = aligned_text_rotation((0.0, 0.0), (-math.sin(middle), math.cos(middle)))
-    return Dimension(proto.kind, proto.value, proto.text, proto.view,
-                     tuple(tuple(vertex + radius * ray) for ray in rays), extension,
-                     text_rotation_deg=rotation, references=proto.references,
-                     tolerance=proto.tolerance, arc_centre=tuple(vertex), name=proto.name)
+    near = min(reaches) * 0.7
+    radii = [(near, "arc inside")] if near > 2 * proto.text_width() else []
+    radii += [(max(max(reaches), 0.0) + FIRST_LINE_MM + LINE_SPACING_MM * k, "arc")
+              for k in range(_ANGLE_RADII)]
+    found = []
+    for radius, strategy in radii:
+        extension = tuple((tuple(vertex + (max(reach, 0.0) + EXTENSION_GAP_MM) * ray),
+                           tuple(vertex + (radius + EXTENSION_OVERRUN_MM) * ray))
+                          for ray, reach in zip(rays, reaches) if radius > reach)
+        found.append((Dimension(proto.kind, proto.value, proto.text, proto.view,
+                                tuple(tuple(vertex + radius * ray) for ray in rays), extension,
+                                text_rotation_deg=rotation, references=proto.references,
+                                tolerance=proto.tolerance, arc_centre=tuple(vertex),
+                                name=proto.name, strategy=strategy), 0.0))
+    return found
 
 
-def _note_of(item: DimensionItem, proto: Dimension, frame: _Frame) -> _Note:
+def _note_anchor(item: DimensionItem, frame: _Frame) -> tuple[Point, float]:
     """The feature a leader points at: a circle seen along its axis by its centre and
-    radius; a circle seen side-on by its silhouette's upper side; an edge or a distance
-    by the middle of its first two points."""
+    sheet radius; a circle seen side-on by its silhouette's upper side; an edge or a
+    distance by the middle of its first two points (radius 0)."""
     measure = item.measure
     if isinstance(measure, CircleMeasure):
         if abs(float(np.dot(measure.axis, frame.spec.direction))) > 1 - _SQUARE:
-            return _Note(proto, frame.sheet(measure.centre), measure.radius * frame.scale)
-        return _Note(proto, max(_silhouette(measure, frame)[:2], key=lambda p: p[1]), 0.0)
+            return frame.sheet(measure.centre), measure.radius * frame.scale
+        return max(_silhouette(measure, frame)[:2], key=lambda p: p[1]), 0.0
     a, b = measure.points if isinstance(measure, LinearMeasure) else measure.lines[0]
     a, b = frame.sheet(a), frame.sheet(b)
-    return _Note(proto, ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2), 0.0)
+    return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2), 0.0
 
 
-def _classified(items: Sequence[DimensionItem], frame: _Frame, view: str):
-    """The items as linear dimensions to stack, notes to lead out, and the others placed
-    already, each as its alternatives (on circles, angles); the items the view cannot
-    show left out."""
-    linear: list[_Linear] = []
-    notes: list[_Note] = []
-    placed: list[tuple[Dimension, ...]] = []
-    for item in items:
+Candidates = Callable[[], list[tuple[Dimension, float]]]
+
+
+def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
+                ) -> tuple[list[Slider], list[tuple[int, Candidates]], list[tuple[int, Candidates]]]:
+    """The items as sliders, as dimensions placed by their candidates (on circles,
+    angles) and as notes on leaders, each with its owner number; the items the view
+    cannot show left out."""
+    sliders: list[Slider] = []
+    fixed: list[tuple[int, Candidates]] = []
+    notes: list[tuple[int, Candidates]] = []
+    outline = frame.outline
+    for owner, item in enumerate(items, first_owner):
         measure = item.measure
-        proto = _prototype(item, DimensionKind(item.kind), view)
+        proto = _prototype(item, DimensionKind(item.kind), frame.spec.name)
         if item.leader:
-            notes.append(_note_of(item, proto, frame))
+            anchor, radius = _note_anchor(item, frame)
+            notes.append((owner, lambda p=proto, a=anchor, r=radius: _leaders(p, a, r, outline)))
         elif isinstance(measure, LinearMeasure):
             along = frame.in_view(measure.axis)
             if np.linalg.norm(along) > 1 - _SQUARE:
-                plan = _linear(proto, *(frame.sheet(p) for p in measure.points), along, frame)
-                linear += [plan] if plan else []
+                slider = _slider(owner, proto, *(frame.sheet(p) for p in measure.points),
+                                 along, frame)
+                sliders += [slider] if slider else []
         elif isinstance(measure, CircleMeasure):
             seen_along = abs(float(np.dot(measure.axis, frame.spec.direction)))
             if seen_along > 1 - _SQUARE:
-                on_circle = _on_circle(item, proto, frame)
-                if isinstance(on_circle, _Note):
-                    notes.append(on_circle)
-                else:
-                    placed.append(on_circle)
+                centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
+                fixed.append((owner, lambda p=proto, c=centre, r=radius: _on_circle(p, c, r) + [
+                    (d, cost + _LEADER_MM) for d, cost in _leaders(p, c, r, outline)]))
             elif seen_along < _SQUARE:
-                plan = _linear(proto, *_silhouette(measure, frame), frame)
-                linear += [plan] if plan else []
+                start, end, _ = _silhouette(measure, frame)
+                slider = _slider(owner, proto, start, end, _silhouette(measure, frame)[2], frame)
+                sliders += [slider] if slider else []
         elif isinstance(measure, AngleMeasure):
-            placed += [(d,) for d in (_angle(proto, measure, frame),) if d]
-    return linear, notes, placed
+            fixed.append((owner, lambda p=proto, m=measure: _angles(p, m, frame)))
+    return sliders, fixed, notes
 
 
-def _overlap(a: Bounds, b: Bounds) -> bool:
-    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+def _best(candidates: list[tuple[Dimension, float]], field: Field
+          ) -> tuple[Dimension, Assessment] | None:
+    """The candidate with the fewest faults, then the least cost. Its penalty and pull
+    bound a candidate's cost from below, so once a clear one costs no more than the next
+    bound, the rest need not be judged."""
+    bounded = sorted(((penalty + PULL * pulled_length(strokes_of(dim)), index, dim, penalty)
+                      for index, (dim, penalty) in enumerate(candidates)),
+                     key=lambda entry: entry[:2])
+    best: tuple[Dimension, Assessment] | None = None
+    for bound, _, dim, penalty in bounded:
+        if best is not None and not best[1].faults and best[1].cost <= bound:
+            break
+        verdict = assess(strokes_of(dim), field, penalty)
+        if best is None or verdict.key() < best[1].key():
+            best = (dim, verdict)
+    return best
 
 
-def _text_slots(dim: Dimension) -> tuple[Dimension, ...]:
-    """A straight dimension with its text where it is, then beyond its second end, then
-    beyond its first."""
-    (p0, p1), up = dim.dimension_line, _text_up(dim.text_rotation_deg)
-    u = ((p1[0] - p0[0]) / math.dist(p0, p1), (p1[1] - p0[1]) / math.dist(p0, p1))
-    beyond = OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + dim.text_width() / 2
-    return (dim,) + tuple(
-        replace(dim, text_position=_along(_along(end, u, sign * beyond), up,
-                                          DIMENSION_TEXT_GAP))
-        for end, sign in ((p1, 1.0), (p0, -1.0)))
+def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edges: np.ndarray,
+                first_owner: int) -> tuple[Dimension, ...]:
+    """One view's dimensions, in the items' order: its sliders settled first, then the
+    dimensions on circles and the angles, then the notes on leaders, each against all
+    placed before it."""
+    sliders, fixed, notes = _classified(items, frame, first_owner)
+    placed = {owner: replace(dim, strategy=strategy)
+              for owner, (dim, strategy) in settle_sliders(sliders, edges, field).items()}
+    for owner, candidates in fixed + notes:
+        chosen = _best(candidates(), field)
+        if chosen is not None:
+            placed[owner] = chosen[0]
+            field.add(strokes_of(chosen[0]), owner)
+    return tuple(placed[owner] for owner in sorted(placed))
 
 
-def _staggered(choices: list[tuple[Dimension, ...]]) -> list[Dimension]:
-    """Of each dimension's alternatives the first whose text is clear of the texts
-    chosen before it (the first when none is)."""
-    chosen: list[Dimension] = []
-    for alternatives in choices:
-        clear = [d for d in alternatives
-                 if not any(_overlap(d.text_box(), c.text_box()) for c in chosen)]
-        chosen.append((clear or alternatives)[0])
-    return chosen
+def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tuple[View, ViewSpec]],
+                     texts: Sequence[Bounds] = (), area: Bounds | None = None,
+                     keep_out: Sequence[Bounds] = ()) -> tuple[Dimension, ...]:
+    """Every view's dimensions (the items whose ``view`` is its name) in sheet mm, by the
+    rules above, against all the views' lines, the boxes of ``texts`` and of
+    ``keep_out`` (the title block) and, given, inside ``area`` (the frame)."""
+    field = Field(area)
+    edges = {view.name: field.add_curves(view.curves, view.to_sheet) for view, _ in views}
+    for box in list(texts) + list(keep_out):
+        field.add_text(box)
+    placed: list[Dimension] = []
+    for number, (view, spec) in enumerate(views):
+        frame = _Frame(spec, view.position, view.scale, view.sheet_bounds(),
+                       view.label is not None)
+        items = [i for i in scheme_items if i.view == view.name]
+        placed += _place_view(items, frame, field, edges[view.name], number * len(scheme_items))
+    return tuple(placed)
 
 
-def _placed(items: Sequence[DimensionItem], frame: _Frame, view: str
-            ) -> tuple[Dimension, ...]:
-    """The items placed, in their order: the notes' leaders first, which do not move,
-    then the linear dimensions, then those on circles and the angles, each taking the
-    first of its alternatives whose text is clear of those before."""
-    linear, notes, others = _classified(items, frame, view)
-    rows = _rows(linear)
-    top_rows = [row + 1 for plan, row in zip(linear, rows) if plan.side[1] > _SQUARE]
-    choices = [(d,) for d in _leaders(notes, frame, max(top_rows, default=0))]
-    choices += [_text_slots(_placed_linear(plan, row, frame)) for plan, row in zip(linear, rows)]
-    order = {item.name: index for index, item in enumerate(items)}
-    return tuple(sorted(_staggered(choices + others), key=lambda d: order[d.name]))
-
-
-def place_dimensions(items: Sequence[DimensionItem], view: View, spec: ViewSpec
-                     ) -> tuple[Dimension, ...]:
-    """The dimensions of the items on ``view`` (those whose ``view`` is its name) in
-    sheet mm, by the rules above; ``spec`` is the view's projection."""
-    frame = _Frame(spec, view.position, view.scale, view.sheet_bounds(), view.label is not None)
-    return _placed([i for i in items if i.view == view.name], frame, view.name)
-
-
-def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, bounds_1to1: Bounds,
+def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bounds_1to1: Bounds,
                    scale: float, titled: bool = False) -> Bounds:
     """The view's box (view coordinates, 1:1) widened by what its dimensions cover at
-    ``scale``: the same placement as :func:`place_dimensions`, its sheet mm divided by
-    the scale. ``titled`` for a view with a title under it."""
+    ``scale``: the same placement as :func:`place_dimensions` on the view alone (its
+    ``curves``, view coordinates), its sheet mm divided by the scale. ``titled`` for a
+    view with a title under it."""
     x0, y0, x1, y1 = bounds_1to1
     outline = (x0 * scale, y0 * scale, x1 * scale, y1 * scale)
     frame = _Frame(spec, (0.0, 0.0), scale, outline, titled)
-    dims = _placed([i for i in items if i.view == spec.name], frame, spec.name)
+    field = Field()
+    edges = field.add_curves(curves, lambda p: (scale * p[0], scale * p[1]))
+    dims = _place_view([i for i in items if i.view == spec.name], frame, field, edges, 0)
     covered = union_bounds([outline] + [dimension_bounds(d) for d in dims])
     return tuple(c / scale for c in covered)  # type: ignore[return-value]

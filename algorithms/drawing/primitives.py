@@ -27,7 +27,7 @@ __all__ = [
     "LineKind", "ViewKind", "DimensionKind", "Projection", "Point", "Bounds",
     "Line", "Arc", "Ellipse", "Polyline", "Curve", "Text", "Dimension", "View",
     "Sheet", "TitleBlock", "Drawing", "LineWeights",
-    "CHARACTER_WIDTH_RATIO", "aligned_text_rotation", "union_bounds",
+    "CHARACTER_WIDTH_RATIO", "aligned_text_rotation", "union_bounds", "curve_points",
 ]
 
 Point = tuple[float, float]
@@ -256,6 +256,24 @@ Curve = Union[Line, Arc, Ellipse, Polyline]
 CHARACTER_WIDTH_RATIO = 0.65
 
 
+#: The angle between successive points when an arc or ellipse is taken as a polyline.
+CURVE_STEP_DEG = 10.0
+
+
+def curve_points(curve: "Curve") -> list[Point]:
+    """A curve as a polyline through its points (arcs and ellipses every
+    :data:`CURVE_STEP_DEG`), in the curve's own coordinates."""
+    if isinstance(curve, Line):
+        return [curve.start, curve.end]
+    if isinstance(curve, (Arc, Ellipse)):
+        steps = max(2, int(math.ceil(curve.sweep_deg / CURVE_STEP_DEG)))
+        return [curve.point_at(curve.start_deg + curve.sweep_deg * i / steps)
+                for i in range(steps + 1)]
+    if isinstance(curve, Polyline):
+        return list(curve.points)
+    return []
+
+
 def aligned_text_rotation(start: Point, end: Point) -> float:
     """ISO 129-1 method 1: text along ``start``-``end``, readable from the bottom or right.
 
@@ -327,6 +345,8 @@ class Dimension:
     ``name`` is the scheme item's it draws; ``leader`` a note's leader polyline from the
     arrow on the feature to the text (a hole callout, a chamfer), empty otherwise.
     ``tolerance`` is the deviations as printed after the text ("±0.1", "+0.1/-0.2").
+    ``strategy`` says how the placement drew it (Fig. 10.4's S1-S8 for a linear one,
+    Fig. 4.10's for a circle, "leader", "arc"), empty when nothing placed it.
     """
 
     kind: DimensionKind
@@ -345,6 +365,7 @@ class Dimension:
     arrows_outside: bool = False
     name: str = ""
     leader: tuple[Point, ...] = ()
+    strategy: str = ""
 
     def __post_init__(self) -> None:
         if self.text_position is None:

@@ -25,12 +25,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing.dimension_strokes import dimension_strokes
-from ..drawing.primitives import Arc, Drawing, Ellipse, Line, LineKind, Polyline
+from ..drawing.primitives import Drawing, LineKind, curve_points
 
 __all__ = ["CLEARANCE_MM", "Legibility", "measure_legibility"]
 
 CLEARANCE_MM = 0.2
-_ARC_STEP_DEG = 10.0
 
 
 @dataclass(frozen=True)
@@ -66,23 +65,6 @@ class Legibility:
                             "off_frame": list(self.off_frame)}}
 
 
-def _curve_points(curve) -> list[tuple[float, float]]:
-    """A curve as a polyline in its view's coordinates."""
-    if isinstance(curve, Line):
-        return [curve.start, curve.end]
-    if isinstance(curve, Arc):
-        steps = max(2, int(math.ceil(curve.sweep_deg / _ARC_STEP_DEG)))
-        return [curve.point_at(curve.start_deg + curve.sweep_deg * i / steps)
-                for i in range(steps + 1)]
-    if isinstance(curve, Ellipse):
-        steps = max(2, int(math.ceil(curve.sweep_deg / _ARC_STEP_DEG)))
-        return [curve.point_at(curve.start_deg + curve.sweep_deg * i / steps)
-                for i in range(steps + 1)]
-    if isinstance(curve, Polyline):
-        return list(curve.points)
-    return []
-
-
 def _segments(points) -> list[tuple[tuple[float, float], tuple[float, float]]]:
     return [(a, b) for a, b in zip(points, points[1:]) if math.dist(a, b) > 1e-9]
 
@@ -101,7 +83,7 @@ def _view_strokes(drawing: Drawing) -> list[_Stroke]:
         for curve in view.curves:
             kind = getattr(curve, "kind", None)
             role = kind.value if isinstance(kind, LineKind) else "line"
-            points = [view.to_sheet(p) for p in _curve_points(curve)]
+            points = [view.to_sheet(p) for p in curve_points(curve)]
             strokes += [_Stroke(f"view {view.name}", role, a, b) for a, b in _segments(points)]
     return strokes
 
@@ -114,7 +96,7 @@ def _dimension_strokes(drawing: Drawing) -> list[_Stroke]:
         strokes += [_Stroke(dim.name, "leader", a, b) for a, b in _segments(list(drawn.leader))]
         if drawn.arc is not None:
             strokes += [_Stroke(dim.name, "dimension-line", a, b)
-                        for a, b in _segments(_curve_points(drawn.arc))]
+                        for a, b in _segments(curve_points(drawn.arc))]
     return strokes
 
 

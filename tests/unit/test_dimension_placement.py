@@ -2,7 +2,6 @@
 the SVG, DXF and report records of what was placed."""
 from __future__ import annotations
 
-import itertools
 import math
 import xml.etree.ElementTree as ET
 
@@ -22,6 +21,8 @@ from algorithms.drawing.primitives import (Arc, Dimension, DimensionKind, Drawin
 from algorithms.drawing.views import view_spec
 from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
 from algorithms.output.dxf_writer import write_dxf
+from algorithms.output.legibility import measure_legibility
+from algorithms.dimensioning.sliders import strategy_of
 from algorithms.dimensioning.items import DimensionScheme
 from algorithms.output.dimension_report import dimension_entries
 from algorithms.output.svg_writer import write_svg
@@ -80,14 +81,18 @@ def plate_view(scale=1.0, label=None):
                 plate_curves(), label=label)
 
 
-def placed(scale=1.0, label=None):
+def placed(scale=1.0, label=None, items=None):
     view = plate_view(scale, label)
-    return view, {d.name: d for d in place_dimensions(plate_items(), view, TOP)}
+    return view, {d.name: d for d in place_dimensions(items or plate_items(), [(view, TOP)])}
 
 
 def horizontal_rows(dims):
     return [d for d in dims.values() if d.extension_lines and d.arc_centre is None
             and d.dimension_line[0][1] == pytest.approx(d.dimension_line[1][1])]
+
+
+def alone(view, dims):
+    return measure_legibility(Drawing(Sheet("A3"), TitleBlock("Plate"), (view,), tuple(dims)))
 
 
 def test_only_the_views_items_are_placed_each_by_its_name_and_text():
@@ -99,108 +104,173 @@ def test_only_the_views_items_are_placed_each_by_its_name_and_text():
     assert dims["bore_y"].display_text() == "(20)"
 
 
-def test_first_line_10_mm_below_then_7_mm_apart_smaller_nearer():
+def test_the_plate_is_legible_every_dimension_placed_by_a_named_strategy():
     view, dims = placed()
-    bottom = view.sheet_bounds()[1]
-    rows = sorted(horizontal_rows(dims), key=lambda d: d.value)
-    depths = [bottom - d.dimension_line[0][1] for d in rows]
-    assert depths[0] == pytest.approx(FIRST_LINE_MM)
-    assert all(b - a >= LINE_SPACING_MM - 1e-9 for a, b in zip(depths, depths[1:]))
-    assert [d.name for d in rows] == [f"hole{i}_x" for i in range(5)] + ["width"]
+    legibility = alone(view, dims.values())
+    assert legibility.legible, legibility.as_report()["details"]
+    assert {d.strategy for d in dims.values()} <= {"S1", "S2", "S3", "S4", "S5", "S6", "S7",
+                                                   "S8", "diameter inside", "diameter outside",
+                                                   "radius inside", "radius outside", "leader",
+                                                   "arc", "arc inside"}
 
 
-def test_vertical_dimensions_right_of_the_view_text_reading_from_the_right():
+def test_sliders_settle_on_the_side_nearer_their_attractors_10_mm_out_then_7_mm_apart():
     view, dims = placed()
-    right = view.sheet_bounds()[2]
-    near, far = dims["bore_y"], dims["height"]
-    assert near.dimension_line[0][0] - right == pytest.approx(FIRST_LINE_MM)
-    assert far.dimension_line[0][0] - right == pytest.approx(FIRST_LINE_MM + LINE_SPACING_MM)
-    assert near.text_rotation_deg == pytest.approx(90.0)
-    assert near.text_position[0] < near.dimension_line[0][0]  # above the line, seen from the right
+    x0, y0, x1, y1 = view.sheet_bounds()
+    locations = [dims[f"hole{i}_x"] for i in range(5)]
+    # Their attractors are the top edge and the holes near it: above the view (10.3.3).
+    levels = [d.dimension_line[0][1] - y1 for d in locations]
+    assert levels[0] == pytest.approx(FIRST_LINE_MM)
+    assert [b - a for a, b in zip(levels, levels[1:])] == pytest.approx([LINE_SPACING_MM] * 4)
+    assert {d.strategy for d in locations} == {"S6"}
+    # The overall width's attractors are on the bottom edge: below it, S7.
+    assert y0 - dims["width"].dimension_line[0][1] == pytest.approx(FIRST_LINE_MM)
+    assert dims["width"].strategy == "S7"
+
+
+def test_a_smaller_slider_arriving_later_passes_a_larger_one_fig_10_6():
+    """10.3.5: the larger arrived first, but the smaller does not cross its projection
+    lines, so it changes places with it and ends nearer the view."""
+    large = linear("large", "x", (0, 0, 0), (100, 0, 0))
+    small = linear("small", "x", (20, 0, 0), (50, 0, 0))
+    view, dims = placed(items=[large, small])
+    y0 = view.sheet_bounds()[1]
+    assert y0 - dims["small"].dimension_line[0][1] == pytest.approx(FIRST_LINE_MM)
+    assert y0 - dims["large"].dimension_line[0][1] == pytest.approx(
+        FIRST_LINE_MM + LINE_SPACING_MM)
+
+
+def test_a_slider_that_would_cross_projection_lines_stops_outside_10_4_5_2():
+    first = linear("first", "x", (0, 0, 0), (40, 0, 0))
+    second = linear("second", "x", (20, 0, 0), (80, 0, 0))
+    view, dims = placed(items=[first, second])
+    y0 = view.sheet_bounds()[1]
+    assert y0 - dims["first"].dimension_line[0][1] == pytest.approx(FIRST_LINE_MM)
+    assert y0 - dims["second"].dimension_line[0][1] == pytest.approx(
+        FIRST_LINE_MM + LINE_SPACING_MM)
+
+
+def framed_window():
+    """A frame 100 x 100 with a window 40 x 60 in it (x 30-70, y 20-80)."""
+    def loop(corners):
+        return [Line(p, q, LineKind.VISIBLE) for p, q in zip(corners, corners[1:] + corners[:1])]
+    return tuple(loop([(0, 0), (100, 0), (100, 100), (0, 100)])
+                 + loop([(30, 20), (70, 20), (70, 80), (30, 80)]))
+
+
+def test_inside_a_window_a_dimension_goes_internal_without_projection_lines_s1():
+    view = View("Top", ViewKind.EXTERIOR, (0, 0, -1), (0, 1, 0), 1.0, (90.0, 110.0),
+                framed_window())
+    window = linear("window", "x", (30, 50, 0), (70, 50, 0))
+    (dim,) = place_dimensions([window], [(view, TOP)])
+    assert dim.strategy == "S1" and dim.extension_lines == ()
+    assert [tuple(p) for p in dim.dimension_line] == [view.to_sheet((30, 50)),
+                                                      view.to_sheet((70, 50))]
+    # The frame's own width between the same heights stays outside: inside it would
+    # cross the window's sides.
+    frame = linear("frame", "x", (0, 50, 0), (100, 50, 0))
+    (outside,) = place_dimensions([frame], [(view, TOP)])
+    assert outside.strategy in ("S6", "S7")
+
+
+def test_strategy_names_follow_fig_10_4():
+    def named(extension, internal):
+        dim = Dimension(DimensionKind.LINEAR, 1.0, "1", "V", ((0, 0), (1, 0)), extension)
+        return strategy_of(dim, internal)
+    up, down = ((0, 0), (0, 5)), ((0, 0), (0, -5))
+    assert named((), True) == "S1"
+    assert (named((up,), True), named((down,), True)) == ("S2", "S3")
+    assert (named((up, up), True), named((down, down), True)) == ("S4", "S5")
+    assert (named((up, up), False), named((down, down), False)) == ("S6", "S7")
+    assert named((up, down), True) == "S8"
 
 
 def test_extension_lines_start_1_mm_off_the_feature_and_end_2_mm_past_the_line():
     view, dims = placed()
-    dim = dims["hole2_x"]
-    feature = view.to_sheet((50.0, 45.0))
+    dim = dims["width"]
+    feature = view.to_sheet((100.0, 0.0))
     (start, end) = dim.extension_lines[1]
     assert start == pytest.approx((feature[0], feature[1] - EXTENSION_GAP_MM))
     assert end[1] == pytest.approx(dim.dimension_line[1][1] - EXTENSION_OVERRUN_MM)
 
 
-def test_texts_of_a_row_of_five_locations_and_of_the_whole_view_do_not_overlap():
+def test_small_spaces_put_the_arrows_or_the_text_outside():
     _, dims = placed()
-    boxes = [d.text_box() for d in dims.values()]
-    for a, b in itertools.combinations(boxes, 2):
-        assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
-
-
-def test_small_spaces_put_the_arrows_outside():
-    _, dims = placed()
-    assert dims["hole0_x"].arrows_outside  # 10 mm cannot hold "10" and two arrows
+    # 10 mm cannot hold "10" and two arrows: one or the other goes outside.
+    small = dims["hole0_x"]
+    (x0, _), (x1, _) = small.dimension_line
+    text_x0, _, text_x1, _ = small.text_box()
+    assert small.arrows_outside or text_x0 > max(x0, x1) or text_x1 < min(x0, x1)
     assert not dims["width"].arrows_outside
 
 
-def test_leaders_end_outside_the_view_on_shoulders_carrying_their_texts():
+def test_leaders_leave_the_view_to_shoulders_carrying_their_texts():
     view, dims = placed()
     x0, y0, x1, y1 = view.sheet_bounds()
-    for name in ("holes", "chamfer", "small"):
+    for name in ("holes", "chamfer"):
         dim = dims[name]
         tip, knee, end = dim.leader
         assert dim.dimension_line == (tip, knee)
-        assert knee[1] == end[1] > y1 and dim.text_box()[1] > y1
-        assert abs(knee[0] - tip[0]) == pytest.approx(knee[1] - tip[1])  # 45 degrees
+        assert knee[1] == end[1] and not (x0 < knee[0] < x1 and y0 < knee[1] < y1)
         text_x0, _, text_x1, _ = dim.text_box()
         assert min(knee[0], end[0]) <= text_x0 and text_x1 <= max(knee[0], end[0])
-    hole_tip = dims["holes"].leader[0]
-    assert math.dist(hole_tip, view.to_sheet((10.0, 45.0))) == pytest.approx(3.0)
-    (arrow,) = dimension_strokes(dims["holes"]).arrows
     tip, knee = dims["holes"].leader[:2]
-    assert arrow.tip == hole_tip  # on the feature, pointing at it from the knee
+    centre = view.to_sheet((10.0, 45.0))
+    assert math.dist(tip, centre) == pytest.approx(3.0)
+    # Radial: the leader's line passes through the hole's centre.
+    cross = (tip[0] - centre[0]) * (knee[1] - centre[1]) - (tip[1] - centre[1]) * (knee[0] - centre[0])
+    assert cross == pytest.approx(0.0, abs=1e-6)
+    (arrow,) = dimension_strokes(dims["holes"]).arrows
+    assert arrow.tip == tip  # on the feature, pointing at it from the knee
     assert arrow.direction == pytest.approx(((tip[0] - knee[0]) / math.dist(tip, knee),
                                              (tip[1] - knee[1]) / math.dist(tip, knee)))
 
 
-def test_a_large_circle_takes_its_diameter_across_it_at_45_degrees():
+def test_a_large_circle_takes_its_diameter_across_it_off_its_centre_lines():
     view, dims = placed()
     bore = dims["bore"]
     (p, q), centre = bore.dimension_line, view.to_sheet((50.0, 20.0))
-    assert math.dist(p, q) == pytest.approx(30.0) and bore.text_rotation_deg == 45.0
+    assert math.dist(p, q) == pytest.approx(30.0) and bore.strategy == "diameter inside"
     assert ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2) == pytest.approx(centre)
+    assert bore.text_rotation_deg % 90.0 != pytest.approx(0.0)
     assert bore.display_text() == "\u00d830" and not bore.leader
 
 
-def test_a_radius_runs_from_the_centre_to_the_arc_or_on_a_leader_when_small():
+def test_a_small_radius_puts_its_text_outside_the_arc():
     view = plate_view()
     large = item("large", dimension_callout("radius", 15.0), CircleMeasure((50, 20, 0), Z, 15.0))
     small = item("small", dimension_callout("radius", 2.0), CircleMeasure((85, 15, 0), Z, 2.0))
-    on_arc, on_leader = place_dimensions([large, small], view, TOP)
+    on_arc, outside = place_dimensions([large, small], [(view, TOP)])
     centre = view.to_sheet((50.0, 20.0))
     assert on_arc.dimension_line[0] == pytest.approx(centre) and not on_arc.leader
     assert math.dist(*on_arc.dimension_line) == pytest.approx(15.0)
-    assert on_arc.display_text() == "R15" and on_leader.display_text() == "R2"
-    assert math.dist(on_leader.leader[0], view.to_sheet((85.0, 15.0))) == pytest.approx(2.0)
+    assert on_arc.display_text() == "R15" and outside.display_text() == "R2"
+    small_centre = view.to_sheet((85.0, 15.0))
+    box = outside.text_box()
+    nearest = (min(max(small_centre[0], box[0]), box[2]), min(max(small_centre[1], box[1]), box[3]))
+    assert math.dist(nearest, small_centre) > 2.0
 
 
-def test_a_concentric_circles_text_turns_to_another_diagonal_when_it_collides():
+def test_concentric_circles_dimensions_do_not_share_a_line_nor_touch_texts():
     view = plate_view()
     outer = item("outer", dimension_callout("diameter", 40.0), CircleMeasure((50, 20, 0), Z, 20.0))
     inner = item("inner", dimension_callout("diameter", 30.0), CircleMeasure((50, 20, 0), Z, 15.0))
-    first, second = place_dimensions([outer, inner], view, TOP)
-    assert first.text_rotation_deg == 45.0 and second.text_rotation_deg == -45.0
-    a, b = first.text_box(), second.text_box()
-    assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+    first, second = place_dimensions([outer, inner], [(view, TOP)])
+    assert first.text_rotation_deg != second.text_rotation_deg
+    assert alone(view, (first, second)).legible
 
 
 def test_a_turned_diameter_seen_side_on_is_dimensioned_across_its_silhouette():
     shaft = item("shaft", dimension_callout("diameter", 20.0),
-                 CircleMeasure((0, 0, 0), (1.0, 0.0, 0.0), 10.0), view="Front")
+                 CircleMeasure((25, 0, 0), (1.0, 0.0, 0.0), 10.0), view="Front")
     view = View("Front", ViewKind.EXTERIOR, FRONT.direction, FRONT.up, 1.0, (100.0, 100.0),
                 (Line((0, -10), (50, -10), LineKind.VISIBLE),
                  Line((0, 10), (50, 10), LineKind.VISIBLE)))
-    (dim,) = place_dimensions([shaft], view, FRONT)
+    (dim,) = place_dimensions([shaft], [(view, FRONT)])
     (p, q) = dim.dimension_line
-    assert p[0] == q[0] == pytest.approx(150.0 + FIRST_LINE_MM)
+    # Across the shaft where its silhouette is, inside the view: nothing is in the way
+    # and no projection line is needed (S1).
+    assert p[0] == q[0] == pytest.approx(125.0) and dim.strategy == "S1"
     assert sorted((p[1], q[1])) == pytest.approx([90.0, 110.0])
     assert dim.display_text() == "\u00d820" and dim.kind is DimensionKind.DIAMETER
 
@@ -212,7 +282,8 @@ def test_an_angle_is_an_arc_about_the_lines_intersection():
     p, q = angle.dimension_line
     radius = math.dist(angle.arc_centre, p)
     assert math.dist(angle.arc_centre, q) == pytest.approx(radius)
-    assert radius == pytest.approx(10 * math.sqrt(2) + FIRST_LINE_MM)
+    steps = (radius - 10 * math.sqrt(2) - FIRST_LINE_MM) / LINE_SPACING_MM
+    assert steps == pytest.approx(round(steps)) and steps >= -1e-9
     # The 45° is the chamfer's to the right edge carried on upwards, not the one below.
     assert min(p[1], q[1]) > angle.arc_centre[1]
     assert angle.display_text() == "45\u00b0"
@@ -223,29 +294,25 @@ def test_an_oblique_distance_is_aligned_on_the_side_its_feature_faces():
     measure = LinearMeasure(axis, ((100, 50, 0), (90, 60, 0)))
     view = plate_view()
     (dim,) = place_dimensions([item("chamfer_length", dimension_callout(
-        "linear", measure.value), measure)], view, TOP)
-    (p, q), corner = dim.dimension_line, view.to_sheet((100.0, 60.0))
+        "linear", measure.value), measure)], [(view, TOP)])
+    (p, q), on_chamfer = dim.dimension_line, view.to_sheet((100.0, 50.0))
     assert math.dist(p, q) == pytest.approx(measure.value)
     assert (q[0] - p[0]) == pytest.approx(-(q[1] - p[1]))  # parallel to the chamfer
-    outward = math.sqrt(0.5) * ((p[0] - corner[0]) + (p[1] - corner[1]))
-    assert outward == pytest.approx(FIRST_LINE_MM)
+    outward = math.sqrt(0.5) * ((p[0] - on_chamfer[0]) + (p[1] - on_chamfer[1]))
+    assert outward == pytest.approx(FIRST_LINE_MM)  # 10 mm from the chamfer (10.3.4)
     assert dim.text_rotation_deg == pytest.approx(-45.0)
 
 
-def test_a_titled_view_takes_its_horizontal_dimensions_above_and_leaders_above_them():
+def test_a_titled_view_takes_no_horizontal_dimension_below_it():
     view, dims = placed(label="SECTION A-A")
-    top = view.sheet_bounds()[3]
-    rows = horizontal_rows(dims)
-    assert min(d.dimension_line[0][1] for d in rows) == pytest.approx(top + FIRST_LINE_MM)
-    highest = max(d.dimension_line[0][1] for d in rows)
-    assert all(dims[n].leader[1][1] >= highest + LINE_SPACING_MM - 1e-9
-               for n in ("holes", "chamfer", "small"))
+    bottom = view.sheet_bounds()[1]
+    assert all(d.dimension_line[0][1] > bottom for d in horizontal_rows(dims))
 
 
 @pytest.mark.parametrize("scale", [1.0, 2.0, 0.5])
 def test_room_is_the_box_of_what_is_placed(scale):
     view, dims = placed(scale)
-    room = dimension_room(plate_items(), TOP, view.bounds(), scale)
+    room = dimension_room(plate_items(), TOP, view.curves, view.bounds(), scale)
     drawn = union_bounds([view.sheet_bounds()] + [dimension_bounds(d) for d in dims.values()])
     assert view.to_sheet(room[:2]) == pytest.approx(drawn[:2])
     assert view.to_sheet(room[2:]) == pytest.approx(drawn[2:])

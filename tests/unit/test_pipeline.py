@@ -64,7 +64,7 @@ def test_the_stages_run_alone_give_what_the_pipeline_gives():
     lines = project_lines(model, views, options)
     scheme = dimension(model, views, lines, options)
     layout = lay_out(views, view_boxes(views, lines), options,
-                     partial(annotation_room, scheme=scheme))
+                     partial(annotation_room, scheme=scheme, lines=lines))
     whole = draw(block_part(), options, title)
     assert scheme.items and scheme == whole.scheme
     assert [s.name for s in views.specs] == [v.name for v in whole.drawing.views]

@@ -1,0 +1,344 @@
+"""Linear dimensions as the sliders of thesis 10.3-10.4.5.
+
+A slider is a dimension line as long as what it measures (10.3.1), free to slide along
+the parallel projection lines from its two attractors (10.3.2): the feature points it
+dimensions, nodes or centres the view shows. Where it settles is a level along the
+normal of one side of the view:
+
+- It comes in from that side (10.4.5.1: the side of the two with fewer parallel sliders
+  when its pull is the same; otherwise the one nearer its attractors, the usual one,
+  below or right, by a little) and stops a fixed distance (ISO 129-1: 10 mm) from the
+  view's Edges in its strip (10.3.4), or one line spacing (7 mm, twice the text and more)
+  outside a parallel slider whose projection lines it would cross (10.4.5.2). A slider
+  whose projection lines it would not cross it passes, changing places (10.3.5,
+  10.4.5.3, Fig. 10.6): so a smaller dimension ends nearer the view than a larger one.
+- Inside the view (strategies S1-S5 and S8 of Fig. 10.4), nearer its attractors, when
+  that position crosses nothing, keeps its text clear and saves enough projection line
+  to be worth the space (weights.INTERNAL_EVIDENCE_MM); outside (S6, S7) otherwise.
+- Its text centred on it, or staggered along it, or beyond an end, whichever is clear;
+  a slider whose text or line cannot be made clear where it is moves out one spacing
+  and the side settles again.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN
+from ..drawing.primitives import DIMENSION_TEXT_GAP, Dimension, Point, aligned_text_rotation
+from .field import Field, strokes_of
+from .weights import (INTERNAL_EVIDENCE_MM, OTHER_SIDE_MM, PULL, STAGGER_MM, TEXT_BEYOND_MM,
+                      Assessment, assess)
+
+__all__ = ["Slider", "settle_sliders", "FIRST_LINE_MM", "LINE_SPACING_MM",
+           "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM", "ARROW_ROOM_MM", "TEXT_CLEARANCE_MM"]
+
+FIRST_LINE_MM = 10.0
+LINE_SPACING_MM = 7.0
+EXTENSION_GAP_MM = 1.0
+EXTENSION_OVERRUN_MM = 2.0
+#: The room one arrowhead takes on a dimension line.
+ARROW_ROOM_MM = 3.5
+#: Clear space kept around a text: to the extension lines, to another text.
+TEXT_CLEARANCE_MM = 1.0
+#: How often a side settles again after sliders moved out (each move is one spacing).
+SETTLING_ROUNDS = 8
+
+Vector = tuple[float, float]
+
+
+def _dot(p, q) -> float:
+    return float(p[0] * q[0] + p[1] * q[1])
+
+
+def _along(p: Point, u, distance: float) -> Point:
+    return (p[0] + distance * u[0], p[1] + distance * u[1])
+
+
+def text_up(rotation_deg: float) -> Vector:
+    """The direction a text's letters stand up in (where "above its line" is)."""
+    r = math.radians(rotation_deg)
+    return (-math.sin(r), math.cos(r))
+
+
+@dataclass(frozen=True)
+class Slider:
+    """One linear dimension to settle: its owner number, its prototype (texts, kind), its
+    attractors on the sheet, the direction it measures (right or up) and the normals of
+    the sides it may go to, the usual one first."""
+
+    owner: int
+    proto: Dimension
+    attractors: tuple[Point, Point]
+    along: Vector
+    sides: tuple[Vector, ...]
+
+    @property
+    def span(self) -> tuple[float, float]:
+        a, b = (_dot(p, self.along) for p in self.attractors)
+        return (min(a, b), max(a, b))
+
+    @property
+    def space(self) -> float:
+        lo, hi = self.span
+        return hi - lo
+
+    def text_slots(self) -> list[tuple[float, float]]:
+        """Where its text's centre may go along its line, with what each costs: the
+        middle, staggered along the line, then beyond either end."""
+        lo, hi = self.span
+        width, space = self.proto.text_width(), self.space
+        slots = []
+        if width + 2 * TEXT_CLEARANCE_MM <= space:
+            middle, room = (lo + hi) / 2, (space - width) / 2 - TEXT_CLEARANCE_MM
+            slots.append((middle, 0.0))
+            for step, fraction in enumerate((0.5, 1.0), 1):
+                slots += [(middle + sign * fraction * room, STAGGER_MM * step)
+                          for sign in (1.0, -1.0)]
+        beyond = OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + width / 2
+        slots += [(hi + beyond, TEXT_BEYOND_MM), (lo - beyond, TEXT_BEYOND_MM + 1.0)]
+        return slots
+
+    def arrows_outside(self, text_at: float) -> bool:
+        lo, hi = self.span
+        inside = lo < text_at < hi
+        return self.space < 2 * ARROW_ROOM_MM + (self.proto.text_width() if inside else 0.0)
+
+    def extent(self, text_at: float) -> tuple[float, float]:
+        """What it covers along its line with its text at ``text_at``."""
+        lo, hi = self.span
+        overrun = OUTSIDE_ARROW_OVERRUN if self.arrows_outside(text_at) else 0.0
+        half = self.proto.text_width() / 2 + TEXT_CLEARANCE_MM
+        return (min(lo - overrun, text_at - half), max(hi + overrun, text_at + half))
+
+    def drawn(self, normal: Vector, level: float, text_at: float) -> Dimension:
+        """The dimension with its line at ``level`` along ``normal`` and its text's
+        centre at ``text_at`` along it."""
+        ends = sorted(self.attractors, key=lambda p: _dot(p, self.along))
+        line = tuple(_along(p, normal, level - _dot(p, normal)) for p in ends)
+        extension = []
+        for p, q in zip(ends, line):
+            reach = level - _dot(p, normal)
+            if abs(reach) > EXTENSION_GAP_MM:
+                sign = 1.0 if reach > 0 else -1.0
+                extension.append((_along(p, normal, sign * EXTENSION_GAP_MM),
+                                  _along(q, normal, sign * EXTENSION_OVERRUN_MM)))
+        rotation = aligned_text_rotation(line[0], line[1])
+        middle = _along(line[0], self.along, text_at - _dot(line[0], self.along))
+        return replace(self.proto, dimension_line=line, extension_lines=tuple(extension),
+                       text_rotation_deg=rotation, arrows_outside=self.arrows_outside(text_at),
+                       text_position=_along(middle, text_up(rotation), DIMENSION_TEXT_GAP))
+
+    def pull(self, normal: Vector, level: float) -> float:
+        """10.3.3: the sum of its distances to its attractors at ``level``."""
+        return sum(abs(level - _dot(p, normal)) for p in self.attractors)
+
+
+@dataclass
+class _Side:
+    """The sliders on one side of a view, in the order they arrived, and which of them
+    lies inside which (nearer the view)."""
+
+    normal: Vector
+    members: list[Slider] = field(default_factory=list)
+    inside: set[tuple[int, int]] = field(default_factory=set)
+
+
+@dataclass
+class _State:
+    """The working state of one view's sliders while they settle."""
+
+    edges: np.ndarray                      # the view's own segments, sheet mm (N, 4)
+    sides: dict[Vector, _Side]
+    text_at: dict[int, float]
+    raised: dict[int, float]               # how far each was moved out after a fault
+    levels: dict[int, float] = field(default_factory=dict)
+    inner: dict[int, Dimension] = field(default_factory=dict)
+
+
+def _blocking_level(edges: np.ndarray, slider: Slider, normal: Vector, extent) -> float:
+    """How far along ``normal`` the view's Edges reach in the slider's strip (its extent
+    along its line): where it comes to rest, :data:`FIRST_LINE_MM` beyond (10.3.4)."""
+    u, (lo, hi) = slider.along, extent
+    reach = max(_dot(p, normal) for p in slider.attractors)
+    if len(edges):
+        a, b = edges[:, :2], edges[:, 2:]
+        sa, sb = a @ np.asarray(u), b @ np.asarray(u)
+        denominator = np.where(np.abs(sb - sa) < 1e-12, 1.0, sb - sa)
+        t0 = np.clip((lo - sa) / denominator, 0.0, 1.0)
+        t1 = np.clip((hi - sa) / denominator, 0.0, 1.0)
+        flat = np.abs(sb - sa) < 1e-12
+        t0, t1 = np.where(flat, 0.0, np.minimum(t0, t1)), np.where(flat, 1.0, np.maximum(t0, t1))
+        meets = np.where(flat, (sa >= lo) & (sa <= hi), (np.maximum(sa, sb) >= lo)
+                         & (np.minimum(sa, sb) <= hi))
+        if np.any(meets):
+            n = np.asarray(normal)
+            na, nb = a @ n, b @ n
+            reach = max(reach, float(np.max(np.maximum(na + t0 * (nb - na),
+                                                       na + t1 * (nb - na))[meets])))
+    return reach + FIRST_LINE_MM
+
+
+def _overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    return a[0] < b[1] and b[0] < a[1]
+
+
+def _crosses_projection_lines(mover: Slider, extent, other: Slider) -> bool:
+    """Whether ``mover`` passing ``other`` would cross its projection lines: one of
+    ``other``'s attractors lies within ``mover``'s extent."""
+    return any(extent[0] < _dot(p, other.along) < extent[1] for p in other.attractors)
+
+
+def _arrive(state: _State, slider: Slider, side: _Side) -> None:
+    """10.4.5.1-10.4.5.3: ``slider`` joins ``side`` outside the parallel sliders whose
+    projection lines it would cross and inside (interchanged with) the others."""
+    extent = slider.extent(state.text_at[slider.owner])
+    for other in side.members:
+        other_extent = other.extent(state.text_at[other.owner])
+        if not _overlap(extent, other_extent):
+            continue
+        if _crosses_projection_lines(slider, extent, other):
+            side.inside.add((other.owner, slider.owner))
+        else:
+            side.inside.add((slider.owner, other.owner))
+    side.members.append(slider)
+
+
+def _settle_levels(state: _State, side: _Side) -> None:
+    """Each slider's level: clear of the Edges in its strip and one spacing outside the
+    overlapping sliders inside it (relaxed until nothing moves)."""
+    extents = {s.owner: s.extent(state.text_at[s.owner]) for s in side.members}
+    base = {s.owner: _blocking_level(state.edges, s, side.normal, extents[s.owner])
+            + state.raised.get(s.owner, 0.0) for s in side.members}
+    levels = dict(base)
+    for _ in range(len(side.members) + 1):
+        moved = False
+        for inner, outer in side.inside:
+            if _overlap(extents[inner], extents[outer]) and \
+                    levels[outer] < levels[inner] + LINE_SPACING_MM - 1e-9:
+                levels[outer] = levels[inner] + LINE_SPACING_MM
+                moved = True
+        if not moved:
+            break
+    state.levels.update(levels)
+
+
+def _external_side(state: _State, slider: Slider) -> _Side:
+    """The side it goes to: the nearest its attractors, the usual one by a little, the
+    one with fewer parallel sliders when they pull alike (10.4.5.1)."""
+    def cost(index_normal):
+        index, normal = index_normal
+        side = state.sides.setdefault(normal, _Side(normal))
+        extent = slider.extent(state.text_at[slider.owner])
+        level = _blocking_level(state.edges, slider, normal, extent)
+        return (PULL * slider.pull(normal, level) + OTHER_SIDE_MM * index, len(side.members))
+    return state.sides[min(enumerate(slider.sides), key=cost)[1]]
+
+
+def _internal(slider: Slider, field_now: Field, external_pull: float) -> Dimension | None:
+    """The best internal position (S1-S5, S8: at either attractor's level, or between
+    them), when it crosses nothing, its text is clear and it saves enough projection
+    line over the external one; else None."""
+    normal = (-slider.along[1], slider.along[0])
+    levels = sorted({_dot(p, normal) for p in slider.attractors})
+    candidates = levels + ([(levels[0] + levels[1]) / 2] if len(levels) == 2 else [])
+    text_at, _ = slider.text_slots()[0]
+    best: tuple[float, Dimension] | None = None
+    for level in candidates:
+        dim = slider.drawn(normal, level, text_at)
+        verdict = assess(strokes_of(dim), field_now)
+        if verdict.faults or verdict.intersections:
+            continue
+        if verdict.cost + INTERNAL_EVIDENCE_MM <= external_pull and \
+                (best is None or verdict.cost < best[0]):
+            best = (verdict.cost, dim)
+    return best[1] if best else None
+
+
+def _best_text(state: _State, slider: Slider, normal: Vector, field_now: Field
+               ) -> tuple[float, Assessment]:
+    """Of its text slots at its level, the clearest (faults first, then cost)."""
+    level = state.levels[slider.owner]
+    scored = [(assess(strokes_of(slider.drawn(normal, level, at)), field_now, penalty), at)
+              for at, penalty in slider.text_slots()]
+    verdict, at = min(scored, key=lambda pair: pair[0].key())
+    return at, verdict
+
+
+def _settle_round(state: _State, field_now: Field) -> bool:
+    """Every external slider drawn at its level, then its text put where it is clearest,
+    inner ones first, then each checked against all the others as they now are: a
+    slider still at fault moves out one spacing. True when none had to move."""
+    for side in state.sides.values():
+        _settle_levels(state, side)
+        for s in side.members:
+            _redraw(state, s, side.normal, field_now)
+    for side in state.sides.values():
+        for s in sorted(side.members, key=lambda m: state.levels[m.owner]):
+            field_now.remove(s.owner)
+            state.text_at[s.owner] = _best_text(state, s, side.normal, field_now)[0]
+            _redraw(state, s, side.normal, field_now)
+    settled = True
+    for side in state.sides.values():
+        for s in side.members:
+            field_now.remove(s.owner)
+            dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
+            if assess(strokes_of(dim), field_now).faults:
+                state.raised[s.owner] = state.raised.get(s.owner, 0.0) + LINE_SPACING_MM
+                settled = False
+            field_now.add(strokes_of(dim), s.owner)
+    return settled
+
+
+def _redraw(state: _State, slider: Slider, normal: Vector, field_now: Field) -> None:
+    field_now.remove(slider.owner)
+    field_now.add(strokes_of(slider.drawn(normal, state.levels[slider.owner],
+                                          state.text_at[slider.owner])), slider.owner)
+
+
+def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Field
+                   ) -> dict[int, tuple[Dimension, str]]:
+    """Each slider's dimension where it settles, with its strategy (Fig. 10.4's S1-S8),
+    by owner. ``edges`` are the view's own segments; ``field_now`` holds everything on
+    the sheet so far and ends holding the sliders too."""
+    state = _State(edges, {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {})
+    for slider in sliders:
+        side = _external_side(state, slider)
+        pull = slider.pull(side.normal, _blocking_level(
+            edges, slider, side.normal, slider.extent(state.text_at[slider.owner])))
+        internal = _internal(slider, field_now, pull)
+        if internal is None:
+            _arrive(state, slider, side)
+        else:
+            state.inner[slider.owner] = internal
+            field_now.add(strokes_of(internal), slider.owner)
+    for _ in range(SETTLING_ROUNDS):
+        if _settle_round(state, field_now):
+            break
+    placed = {owner: (dim, strategy_of(dim, internal=True)) for owner, dim in state.inner.items()}
+    for side in state.sides.values():
+        for s in side.members:
+            dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
+            placed[s.owner] = (dim, strategy_of(dim, internal=False))
+    return placed
+
+
+def strategy_of(dim: Dimension, internal: bool) -> str:
+    """Fig. 10.4's name for how a linear dimension's projection lines run: S1 none; one
+    (S2 positive, S3 negative); two of one sign, internal (S4, S5) or external (S6, S7);
+    two of opposite signs (S8). A projection line is positive when it heads away from
+    its feature at an angle in [0, 180) degrees (10.2)."""
+    signs = []
+    for start, end in dim.extension_lines:
+        angle = math.degrees(math.atan2(end[1] - start[1], end[0] - start[0])) % 360.0
+        signs.append(angle < 180.0 - 1e-9)
+    if not signs:
+        return "S1"
+    if len(signs) == 1:
+        return "S2" if signs[0] else "S3"
+    if signs[0] != signs[1]:
+        return "S8"
+    return ("S4" if signs[0] else "S5") if internal else ("S6" if signs[0] else "S7")

@@ -44,13 +44,19 @@ from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
 from .output.legibility import Legibility, measure_legibility
 from .output.wording import sentence, worded
+from .progress import NO_PROGRESS, Progress, StageTimes, counted, one_step
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import LABEL_ROOM_MM, Layout, LayoutError, ViewBox, plan_layout
 from .standards import STANDARD_SCALES, format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
-           "project_lines", "dimension", "annotate", "lay_out", "compose_sheet", "draw"]
+           "project_lines", "dimension", "annotate", "lay_out", "compose_sheet", "draw",
+           "DRAWING_STAGES"]
+
+#: The stages :func:`draw` runs, in order: the steps of its progress and its timings' keys.
+DRAWING_STAGES = ("validate", "view_selection", "sectioning", "project", "dimensioning",
+                  "layout", "legibility")
 
 
 @dataclass(frozen=True)
@@ -241,11 +247,12 @@ def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
 
 
 def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
-                    scheme: DimensionScheme = DimensionScheme(())) -> list[ViewBox]:
+                    scheme: DimensionScheme = DimensionScheme(()),
+                    progress: Progress = NO_PROGRESS) -> list[ViewBox]:
     """``boxes`` widened at ``scale`` by the room beside each parent view for its auxiliary
     views' arrows and its sections' cutting planes and letters, and around each view for
     its dimensions (10.2: a view's box is known only with its dimensions; sheet mm, so it
-    depends on the scale)."""
+    depends on the scale); ``progress`` hears of each view's dimensions planned."""
     room = {b.name: b.bounds for b in boxes}
     chosen = views.chosen
     for selected in chosen.values():
@@ -263,7 +270,7 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
                 + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
                    for x, y in letters])
     specs = {s.name: s for s in views.specs}
-    for b in boxes:
+    for b in counted(progress, "dimension_room", boxes):
         items = scheme.on_view(b.name)
         if items:
             room[b.name] = union_bounds([room[b.name], dimension_room(
@@ -345,10 +352,12 @@ def _dimensioned_centres(model: BRepModel, scheme: DimensionScheme, spec: ViewSp
 
 def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layout: Layout,
                   annotations: Annotations, placed, title: TitleBlock,
-                  scheme: DimensionScheme = DimensionScheme(())) -> SheetStage:
+                  scheme: DimensionScheme = DimensionScheme(()),
+                  progress: Progress = NO_PROGRESS) -> SheetStage:
     """The drawing: each placed view's lines after Algorithm F (8.3) at its scale, its
     annotations, sections' hatching and rib junctions, its title, its dimensions; the
-    letters by arrows and cutting planes; the sheet and title block."""
+    letters by arrows and cutting planes; the sheet and title block. ``progress`` hears
+    of each view's dimensions placed."""
     sectioned = views.sectioned
     carried = annotations.on_parent(views.sections)
     clarified_lines = {s.name: _hidden_detail(clarified(
@@ -366,29 +375,45 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
     by_name = {v.name: v for v in drawn}
     texts = tuple(Text(by_name[parent].to_sheet(point), letter, LETTER_HEIGHT_MM)
                   for parent, point, letter in annotations.letters if parent in by_name)
-    dimensions = tuple(d for s, _ in placed
+    dimensions = tuple(d for s, _ in counted(progress, "placement", placed)
                        for d in place_dimensions(scheme.on_view(s.name), by_name[s.name], s))
     drawing = Drawing(Sheet(layout.sheet.size), title, drawn, dimensions, texts)
     return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
 
 
 class _Stopwatch:
-    def __init__(self) -> None:
-        self.timings: dict[str, float] = {}
-        self._last = time.perf_counter()
+    """Runs through :data:`DRAWING_STAGES`: each is reported as it starts and ends, and
+    as a step of "drawing". Reported through ``timed``, they and the stages they report
+    inside are timed on the way."""
+
+    def __init__(self, progress: Progress) -> None:
+        self._drawing = progress
+        self.timed = StageTimes(progress)
+        self._start(0)
+
+    @property
+    def timings(self) -> dict[str, float]:
+        return self.timed.seconds
 
     def lap(self, name: str) -> None:
-        now = time.perf_counter()
-        self.timings[name] = self.timings.get(name, 0.0) + now - self._last
-        self._last = now
+        """The stage ``name``, under way, has ended; the next one starts."""
+        self.timed.step(name, 1, 1)
+        self._start(DRAWING_STAGES.index(name) + 1)
+
+    def _start(self, done: int) -> None:
+        self._drawing.step("drawing", done, len(DRAWING_STAGES))
+        if done < len(DRAWING_STAGES):
+            self.timed.step(DRAWING_STAGES[done], 0, 1)
 
 
 def draw(part: PartToDraw, options: DrawingOptions,
-         title_block: Callable[[Layout], TitleBlock]) -> DrawingPlan:
+         title_block: Callable[[Layout], TitleBlock],
+         progress: Progress = NO_PROGRESS) -> DrawingPlan:
     """Every stage in order, timed; ``title_block`` fills the title block once the
-    layout's scale is known. Raises :class:`algorithms.sheet.layout.LayoutError` when the
-    views cannot fit the sheet."""
-    clock = _Stopwatch()
+    layout's scale is known; ``progress`` hears how far the drawing has got (a side
+    channel: nothing drawn depends on it). Raises
+    :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit the sheet."""
+    clock = _Stopwatch(progress)
     model = check_model(part)
     clock.lap("validate")
     selection = choose_views(model, options)
@@ -400,12 +425,16 @@ def draw(part: PartToDraw, options: DrawingOptions,
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
-    layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme))
+    with one_step(clock.timed, "sheet_layout"):
+        layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme,
+                                                        progress=clock.timed))
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
     views = replace(views, sections=hatch_alike(views.sections, layout.scale))
-    annotations = annotate(model, views, placed, layout, scheme)
-    sheet = compose_sheet(model, views, lines, layout, annotations, placed,
-                          title_block(layout), scheme)
+    with one_step(clock.timed, "annotate"):
+        annotations = annotate(model, views, placed, layout, scheme)
+    with one_step(clock.timed, "compose"):
+        sheet = compose_sheet(model, views, lines, layout, annotations, placed,
+                              title_block(layout), scheme, clock.timed)
     clock.lap("layout")
     legibility = measure_legibility(sheet.drawing)
     clock.lap("legibility")

@@ -23,7 +23,7 @@ ALGORITHMS = REPO / "algorithms"
 #: Lowest first. A unit (a sub-package or a top-level module) may import units of a lower
 #: layer and itself, nothing else.
 LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(names) for names in (
-    ("geometry", "standards"),
+    ("geometry", "standards", "progress"),
     ("model", "drawing"),
     ("features", "kernel", "options"),
     ("hidden_lines",),

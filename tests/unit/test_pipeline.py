@@ -9,8 +9,9 @@ from algorithms.drawing.primitives import TitleBlock, ViewKind
 from algorithms.hidden_lines.core import HiddenLineCore
 from algorithms.kernel import KernelError, KernelProjection
 from algorithms.options import DrawingOptions
-from algorithms.pipeline import (PartToDraw, annotation_room, check_model, choose_views, dimension,
-                                 draw, lay_out, plan_view_sections, project_lines, view_boxes)
+from algorithms.pipeline import (DRAWING_STAGES, PartToDraw, annotation_room, check_model,
+                                 choose_views, dimension, draw, lay_out, plan_view_sections,
+                                 project_lines, view_boxes)
 
 
 from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
@@ -52,8 +53,51 @@ def test_the_pipeline_draws_a_block_through_the_kernel_interface():
     assert sorted(part.kernel.projected) == sorted(names)
     assert {plan.sheet.lines[n].record["drawn"] for n in names} == {"ours"}
     assert plan.drawing.title_block.scale == plan.layout.scale
-    assert set(plan.timings) == {"validate", "view_selection", "sectioning", "project",
-                                 "dimensioning", "layout", "legibility"}
+    # The drawing's stages and, inside "layout", the placement's own.
+    assert set(plan.timings) == set(DRAWING_STAGES) | {
+        "sheet_layout", "dimension_room", "annotate", "compose", "placement"}
+    assert plan.timings["layout"] >= plan.timings["sheet_layout"] + plan.timings["annotate"] \
+        + plan.timings["compose"]
+    assert plan.timings["sheet_layout"] >= plan.timings["dimension_room"]
+    assert plan.timings["compose"] >= plan.timings["placement"]
+
+
+class Heard:
+    """What a drawing reported of its progress, in order."""
+
+    def __init__(self):
+        self.steps: list[tuple[str, int, int]] = []
+
+    def step(self, stage, done, total):
+        self.steps.append((stage, done, total))
+
+    def of(self, stage):
+        return [(done, total) for name, done, total in self.steps if name == stage]
+
+
+def test_the_drawing_reports_each_stage_and_each_view_dimensioned_and_placed():
+    heard = Heard()
+    plan = draw(block_part(), DrawingOptions(), title, heard)
+    stages = len(DRAWING_STAGES)
+    assert heard.of("drawing") == [(done, stages) for done in range(stages + 1)]
+    started = [name for name, done, _ in heard.steps if done == 0 and name in DRAWING_STAGES]
+    assert started == list(DRAWING_STAGES)
+    views = len(plan.sheet.placed)
+    assert heard.of("placement") == [(done, views) for done in range(views + 1)]
+    # The room is planned once per tried scale, every view each time.
+    room = heard.of("dimension_room")
+    assert room[:views + 1] == [(done, views) for done in range(views + 1)]
+    assert len(room) % (views + 1) == 0
+    # Inside the layout stage, which is itself inside "drawing" step 5 of 7.
+    layout = heard.steps.index(("layout", 0, 1))
+    assert heard.steps.index(("placement", 0, views)) > layout
+    assert heard.steps.index(("placement", views, views)) < heard.steps.index(("layout", 1, 1))
+
+
+def test_progress_is_a_side_channel_the_drawing_does_not_depend_on():
+    quiet = draw(block_part(), DrawingOptions(), title)
+    heard = draw(block_part(), DrawingOptions(), title, Heard())
+    assert heard.drawing == quiet.drawing and heard.scheme == quiet.scheme
 
 
 def test_the_stages_run_alone_give_what_the_pipeline_gives():

@@ -192,17 +192,19 @@ def plan_view_sections(stage: ModelStage, selection: ViewSelection,
     return ViewsStage(selection, plan, chosen, tuple(drawn))
 
 
-def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions) -> LinesStage:
+def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions,
+                  progress: Progress = NO_PROGRESS) -> LinesStage:
     """8.2: each view's lines from our core, checked against the kernel's projection (a
     section's from the core on the cut solid); the kernel's where they disagree or our
-    core has spent its time budget."""
+    core has spent its time budget. ``progress`` hears of each view projected (on a
+    large part most of the drawing's time)."""
     budget = TimeBudget()
     budget.spend(stage.core_seconds)
     sectioned = views.sectioned
     lines = {s.name: _section_lines(sectioned[s.name]) if s.name in sectioned else
              own_or_techdraw(stage.part.kernel, stage.core, s,
                              options.hidden_lines and s.cell is not None, budget)
-             for s in views.specs}
+             for s in counted(progress, "view_lines", views.specs)}
     warnings: list = []
     skipped = [name for name, v in lines.items() if "skipped" in v.record]
     if skipped:
@@ -420,7 +422,7 @@ def draw(part: PartToDraw, options: DrawingOptions,
     clock.lap("view_selection")
     views = plan_view_sections(model, selection, options)
     clock.lap("sectioning")
-    lines = project_lines(model, views, options)
+    lines = project_lines(model, views, options, clock.timed)
     clock.lap("project")
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")

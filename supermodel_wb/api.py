@@ -18,6 +18,7 @@ from algorithms.output.dimension_report import dimension_entries, dimensioning_r
 from algorithms.output.report import drawing_report
 from algorithms.output.wording import view_decision, worded
 from algorithms.pipeline import DrawingPlan, PartToDraw, draw, section_records
+from algorithms.progress import NO_PROGRESS, Progress, ProgressCallback, one_step
 from algorithms.sheet.layout import LayoutError
 
 from .adapter import model_for_hidden_lines
@@ -42,14 +43,23 @@ class DrawingResult:
     report: dict
 
 
-def make_drawing(doc, obj, **options):
+def make_drawing(doc, obj, progress=None, **options):
     """Draw ``obj``'s solid on a new TechDraw page; returns the ``SuperModel`` object.
 
     Options: ``projection`` ("first" or "third"), ``sheet`` ("A4".."A0", default
     automatic), ``scale`` ("1:2", 0.5, ...; default automatic), ``hidden_lines``,
-    ``pictorial``, ``title``. Raises :class:`SuperModelError` on bad input.
+    ``pictorial``, ``title``. ``progress`` hears how far the drawing has got: an
+    :class:`algorithms.progress.Progress` or a function ``(stage, done, total)``.
+    Raises :class:`SuperModelError` on bad input.
     """
-    return build_drawing(doc, obj, **options).supermodel
+    return build_drawing(doc, obj, progress=progress, **options).supermodel
+
+
+def _as_progress(progress) -> Progress:
+    """``progress`` as :func:`make_drawing` takes it (None, a Progress or a function)."""
+    if progress is None:
+        return NO_PROGRESS
+    return progress if hasattr(progress, "step") else ProgressCallback(progress)
 
 
 def _function_classes(obj, model, given: dict | None):
@@ -96,16 +106,19 @@ def _solid_summary(solid, model, validation) -> dict:
     }
 
 
-def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
+def build_drawing(doc, obj, supermodel=None, progress=None, **options) -> DrawingResult:
     """:func:`make_drawing` that also returns our drawing model and the report; given
-    ``supermodel`` (a SuperModel object of ``obj``), its page is drawn again instead."""
+    ``supermodel`` (a SuperModel object of ``obj``), its page is drawn again instead.
+    ``progress`` hears of the model built, the drawing's stages and the page made."""
     started = time.perf_counter()
     try:
         opts = DrawingOptions(**options)
     except (TypeError, ValueError) as error:
         raise SuperModelError(f"bad option: {error}") from None
     solid, warnings = _solid_of(obj)
-    model = model_for_hidden_lines(solid)
+    progress = _as_progress(progress)
+    with one_step(progress, "model"):
+        model = model_for_hidden_lines(solid)
     model_seconds = time.perf_counter() - started
     face_classes, faces = _function_classes(obj, model, opts.face_classes)
     history = tuple(extract_history(obj))
@@ -113,16 +126,18 @@ def build_drawing(doc, obj, supermodel=None, **options) -> DrawingResult:
     try:
         plan = draw(part, opts, lambda layout: TitleBlock(
             title=opts.title or obj.Label, drawing_number=obj.Name, scale=layout.scale,
-            projection=opts.projection_method, date=datetime.date.today().isoformat()))
+            projection=opts.projection_method, date=datetime.date.today().isoformat()),
+            progress)
     except LayoutError as error:
         raise SuperModelError(str(error)) from None
     placed_started = time.perf_counter()
     decisions = {s.name: view_decision(plan.views.chosen[s.name].decision)
                  for s, _ in plan.sheet.placed}
     evidence = worded(plan.views.selection.evidence)
-    supermodel, page, on_page = add_to_document(doc, obj, _page_content(plan, opts),
-                                       _panel_report(plan, decisions, evidence),
-                                       supermodel=supermodel)
+    with one_step(progress, "techdraw_page"):
+        supermodel, page, on_page = add_to_document(doc, obj, _page_content(plan, opts),
+                                                    _panel_report(plan, decisions, evidence),
+                                                    supermodel=supermodel)
     timings = {"model": model_seconds, **plan.timings,
                "techdraw_page": time.perf_counter() - placed_started}
     timings["total"] = time.perf_counter() - started

@@ -3,37 +3,92 @@
 ``draw`` writes NAME.FCStd (source and page), NAME.svg, NAME.pdf, NAME.png, NAME.dxf,
 NAME.report.json and NAME.report.md. Bad input exits 2 with one ``error: ...`` line on
 stderr and writes nothing: the files are made in a scratch folder and moved into place
-only when all of them exist.
+only when all of them exist. On a terminal, stderr shows how far the drawing has got on
+one line, cleared at the end; elsewhere (a log, a pipe) nothing more is written.
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import runpy
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
+
+from algorithms.progress import NO_PROGRESS, OpenStages, Progress, one_step
 
 from .errors import SuperModelError
 from .freecad_env import ensure_module_paths
 
-__all__ = ["main", "draw_file", "DEMO_PART"]
+__all__ = ["main", "draw_file", "DEMO_PART", "ProgressLine", "progress_on"]
 
 REPO_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEMO_PART = os.path.join(REPO_DIR, "resources", "examples", "mounting_plate.FCStd")
 OUTPUT_SUFFIXES = (".FCStd", ".svg", ".pdf", ".png", ".dxf", ".report.json", ".report.md")
 
 
-def _timed(timings: dict, name: str, action, *args):
+class ProgressLine:
+    """How far the drawing has got, on one line of the terminal ``stream``: written over
+    at each step (and cut to the terminal's width, since a wrapped line cannot be), and
+    cleared by :meth:`clear`."""
+
+    def __init__(self, stream) -> None:
+        self._stream = stream
+        self._stages = OpenStages()
+        self._shown = 0
+
+    def step(self, stage: str, done: int, total: int) -> None:
+        self._stages.step(stage, done, total)
+        if done < total:  # an end is followed at once by the next start: not shown
+            self._show(f"supermodel: {self._stages.line()}"[:self._columns() - 1])
+
+    def _columns(self) -> int:
+        """The terminal's width (a terminal that does not say: 80)."""
+        try:
+            return os.get_terminal_size(self._stream.fileno()).columns or 80
+        except OSError:
+            return 80
+
+    def clear(self) -> None:
+        self._show("")
+        self._stream.write("\r")
+        self._stream.flush()
+
+    def _show(self, text: str) -> None:
+        # Spaces over what is left of a longer line before.
+        self._stream.write("\r" + text.ljust(self._shown))
+        self._stream.flush()
+        self._shown = len(text)
+
+
+@contextlib.contextmanager
+def progress_on(stream) -> Iterator[Progress]:
+    """A :class:`ProgressLine` on ``stream`` if it is a terminal, cleared on leaving;
+    else nobody listens (a log or a pipe gets nothing more)."""
+    if not stream.isatty():
+        yield NO_PROGRESS
+        return
+    line = ProgressLine(stream)
+    try:
+        yield line
+    finally:
+        line.clear()
+
+
+def _timed(timings: dict, progress: Progress, name: str, action, *args):
     start = time.perf_counter()
-    result = action(*args)
+    with one_step(progress, name):
+        result = action(*args)
     timings[name] = time.perf_counter() - start
     return result
 
 
-def draw_file(path: str, out_dir: str, **options) -> dict:
-    """Draw the part in ``path`` into ``out_dir``; returns the report."""
+def draw_file(path: str, out_dir: str, progress: Progress = NO_PROGRESS, **options) -> dict:
+    """Draw the part in ``path`` into ``out_dir``; returns the report. ``progress`` hears
+    how far the drawing and the files have got."""
     import FreeCAD
 
     from algorithms.output.report import report_markdown
@@ -49,7 +104,7 @@ def draw_file(path: str, out_dir: str, **options) -> dict:
     part = load_part(path)
     load_time = time.perf_counter() - load_start
     try:
-        result = build_drawing(part.doc, part.obj, **options)
+        result = build_drawing(part.doc, part.obj, progress=progress, **options)
         report = result.report
         report["input"] = os.path.abspath(path)
         report["warnings"] = part.warnings + report["warnings"]
@@ -60,14 +115,14 @@ def draw_file(path: str, out_dir: str, **options) -> dict:
             stem = os.path.join(scratch, part.name)
             svg = stem + ".svg"
             with open(svg, "w", encoding="utf-8") as handle:
-                handle.write(_timed(timings, "svg", write_svg, result.drawing))
-            _timed(timings, "pdf", svg_to_pdf, svg, stem + ".pdf")
-            _timed(timings, "png", svg_to_png, svg, stem + ".png")
-            dxf_warning = _timed(timings, "dxf", export_dxf, result.page, result.drawing,
-                                 stem + ".dxf")
+                handle.write(_timed(timings, progress, "svg", write_svg, result.drawing))
+            _timed(timings, progress, "pdf", svg_to_pdf, svg, stem + ".pdf")
+            _timed(timings, progress, "png", svg_to_png, svg, stem + ".png")
+            dxf_warning = _timed(timings, progress, "dxf", export_dxf, result.page,
+                                 result.drawing, stem + ".dxf")
             if dxf_warning:
                 report["warnings"].append(dxf_warning)
-            _timed(timings, "save", part.doc.saveAs, stem + ".FCStd")
+            _timed(timings, progress, "save", part.doc.saveAs, stem + ".FCStd")
             timings["total"] = time.perf_counter() - started
             report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
             with open(stem + ".report.json", "w", encoding="utf-8") as handle:
@@ -219,7 +274,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     path = DEMO_PART if args.command == "demo" else args.input
     try:
-        report = draw_file(path, args.out, **_options(args))
+        with progress_on(sys.stderr) as progress:
+            report = draw_file(path, args.out, progress, **_options(args))
     except SuperModelError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -1,10 +1,16 @@
 """The command line: every input kind, every output, and clean failures (exit 2)."""
 from __future__ import annotations
 
+import fcntl
 import json
 import os
+import pty
+import re
+import select
+import struct
 import subprocess
 import sys
+import termios
 
 import FreeCAD
 import Part
@@ -72,6 +78,8 @@ def test_draw_step_writes_every_output(step_file, tmp_path):
     assert [v["name"] for v in report["views"]] == ["Front", "Top", "Isometric"]
     assert [r["arrow"] for r in report["view_selection"]["rejected"]] == ["X"]
     assert "drew plate.step" in run.stdout
+    # Not a terminal: no progress line, nothing on stderr but what was there before.
+    assert "\r" not in run.stderr and "supermodel:" not in run.stderr
     # The saved document holds the source, the page and the SuperModel object.
     doc = FreeCAD.openDocument(os.path.join(out, "plate.FCStd"))
     try:
@@ -83,6 +91,51 @@ def test_draw_step_writes_every_output(step_file, tmp_path):
         FreeCAD.closeDocument(doc.Name)
     svg = open(os.path.join(out, "plate.svg")).read()
     assert 'class="visible"' in svg and 'class="hidden"' in svg and 'class="centre"' in svg
+
+
+def run_cli_on_a_terminal(*args, columns):
+    """The command line with stderr on a pseudo-terminal ``columns`` wide (stdout piped):
+    (exit code, stdout, every byte written to the terminal)."""
+    terminal, child_end = pty.openpty()
+    fcntl.ioctl(child_end, termios.TIOCSWINSZ, struct.pack("HHHH", 24, columns, 0, 0))
+    process = subprocess.Popen([sys.executable, "-m", "supermodel_wb.cli", *args], cwd=REPO,
+                               stdout=subprocess.PIPE, stderr=child_end, text=True)
+    os.close(child_end)
+    written = b""
+    while True:  # read as it comes: a full terminal would block the command
+        ready, _, _ = select.select([terminal], [], [], 600)
+        try:
+            chunk = os.read(terminal, 65536) if ready else b""
+        except OSError:  # the command has ended and closed its end
+            chunk = b""
+        if not chunk:
+            break
+        written += chunk
+    os.close(terminal)
+    stdout = process.stdout.read()
+    return process.wait(timeout=60), stdout, written.decode()
+
+
+def test_a_terminal_shows_the_progress_on_one_line_cleared_at_the_end(step_file, tmp_path):
+    code, stdout, terminal = run_cli_on_a_terminal("draw", step_file, "--out",
+                                                   str(tmp_path / "out"), columns=60)
+    assert code == 0, terminal
+    assert "drew plate.step" in stdout and "supermodel:" not in stdout
+    # Qt's complaint as TechDraw makes the page (FreeCAD's own, with or without a terminal).
+    terminal = re.sub(r"QCoreApplication::applicationFilePath: [^\r\n]*\r\n", "", terminal)
+    # One line written over: carriage returns, never a new line (the plate has no warning).
+    assert "\n" not in terminal and terminal.count("\r") > 20, terminal
+    shown = [line.rstrip() for line in terminal.split("\r")]
+    assert all(len(line) < 60 for line in shown), max(shown, key=len)
+    for stage in ("supermodel: model", "supermodel: drawing 0/7 > validate",
+                  "supermodel: drawing 3/7 > project", "supermodel: drawing 5/7 > layout",
+                  "supermodel: techdraw_page", "supermodel: svg", "supermodel: save"):
+        assert stage in shown, (stage, shown)
+    # Views placed one by one, with counts (cut to the terminal's 60 columns).
+    assert any(line.startswith("supermodel: drawing 5/7 > layout > compose > placem")
+               for line in shown), shown
+    # Cleared at the end: spaces over the last line, the cursor back at its start.
+    assert terminal.endswith("\r") and shown[-2] == "" and terminal.rstrip("\r")[-1] == " "
 
 
 def test_draw_brep_fcstd_scad_and_csg(tmp_path):

@@ -55,7 +55,7 @@ def test_the_pipeline_draws_a_block_through_the_kernel_interface():
     assert plan.drawing.title_block.scale == plan.layout.scale
     # The drawing's stages and, inside "layout", the placement's own.
     assert set(plan.timings) == set(DRAWING_STAGES) | {
-        "sheet_layout", "dimension_room", "annotate", "compose", "placement"}
+        "view_lines", "sheet_layout", "dimension_room", "annotate", "compose", "placement"}
     assert plan.timings["layout"] >= plan.timings["sheet_layout"] + plan.timings["annotate"] \
         + plan.timings["compose"]
     assert plan.timings["sheet_layout"] >= plan.timings["dimension_room"]
@@ -83,6 +83,7 @@ def test_the_drawing_reports_each_stage_and_each_view_dimensioned_and_placed():
     started = [name for name, done, _ in heard.steps if done == 0 and name in DRAWING_STAGES]
     assert started == list(DRAWING_STAGES)
     views = len(plan.sheet.placed)
+    assert heard.of("view_lines") == [(done, views) for done in range(views + 1)]
     assert heard.of("placement") == [(done, views) for done in range(views + 1)]
     # The room is planned once per tried scale, every view each time.
     room = heard.of("dimension_room")

@@ -31,12 +31,16 @@ def selected_solid_object():
     return selection[0]
 
 
-def make_drawing_code(doc_name: str, obj_name: str) -> str:
-    """The console code that makes a drawing of object ``obj_name`` in ``doc_name``."""
+def make_drawing_code(doc_name: str, obj_name: str, label: str) -> str:
+    """The console code that makes a drawing of object ``obj_name`` in ``doc_name``, with
+    FreeCAD's progress bar titled by the object's ``label``."""
     doc = f"App.getDocument({doc_name!r})"
     return (
         "import supermodel_wb\n"
-        f"{RESULT_NAME} = supermodel_wb.make_drawing({doc}, {doc}.getObject({obj_name!r}))"
+        "from supermodel_wb.progress_bar import progress_bar\n"
+        f"with progress_bar({'Drawing ' + label!r}) as progress:\n"
+        f"    {RESULT_NAME} = supermodel_wb.make_drawing(\n"
+        f"        {doc}, {doc}.getObject({obj_name!r}), progress=progress)"
     )
 
 
@@ -71,7 +75,7 @@ class MakeDrawingCommand(_SolidCommand):
         doc = obj.Document
         pages_before = {o.Name for o in doc.Objects if o.isDerivedFrom("TechDraw::DrawPage")}
         try:
-            Gui.doCommandGui(make_drawing_code(doc.Name, obj.Name))
+            Gui.doCommandGui(make_drawing_code(doc.Name, obj.Name, obj.Label))
         except Exception as error:  # noqa: BLE001
             # Any failure goes to the user; make_drawing has already aborted its transaction.
             App.Console.PrintError(f"SuperModel: {error}\n")

@@ -98,22 +98,22 @@ def run_cli_on_a_terminal(*args, columns):
     (exit code, stdout, every byte written to the terminal)."""
     terminal, child_end = pty.openpty()
     fcntl.ioctl(child_end, termios.TIOCSWINSZ, struct.pack("HHHH", 24, columns, 0, 0))
-    process = subprocess.Popen([sys.executable, "-m", "supermodel_wb.cli", *args], cwd=REPO,
-                               stdout=subprocess.PIPE, stderr=child_end, text=True)
-    os.close(child_end)
-    written = b""
-    while True:  # read as it comes: a full terminal would block the command
-        ready, _, _ = select.select([terminal], [], [], 600)
-        try:
-            chunk = os.read(terminal, 65536) if ready else b""
-        except OSError:  # the command has ended and closed its end
-            chunk = b""
-        if not chunk:
-            break
-        written += chunk
-    os.close(terminal)
-    stdout = process.stdout.read()
-    return process.wait(timeout=60), stdout, written.decode()
+    with subprocess.Popen([sys.executable, "-m", "supermodel_wb.cli", *args], cwd=REPO,
+                          stdout=subprocess.PIPE, stderr=child_end, text=True) as process:
+        os.close(child_end)
+        written = b""
+        while True:  # read as it comes: a full terminal would block the command
+            ready, _, _ = select.select([terminal], [], [], 600)
+            try:
+                chunk = os.read(terminal, 65536) if ready else b""
+            except OSError:  # the command has ended and closed its end
+                chunk = b""
+            if not chunk:
+                break
+            written += chunk
+        os.close(terminal)
+        stdout = process.stdout.read()
+        return process.wait(timeout=60), stdout, written.decode()
 
 
 def test_a_terminal_shows_the_progress_on_one_line_cleared_at_the_end(step_file, tmp_path):

@@ -49,6 +49,19 @@ def test_first_angle_page_with_the_chosen_views(doc, plate):
                 (views[view.name].X.Value, views[view.name].Y.Value), abs=1e-6)
 
 
+def test_a_progress_function_hears_the_model_the_drawing_and_the_page(doc, plate):
+    heard = []
+    result = supermodel_wb.build_drawing(doc, plate, progress=lambda *step: heard.append(step))
+    ends = [stage for stage, done, total in heard if done == total]
+    assert ends[0] == "model" and ends[-1] == "techdraw_page" and "drawing" in ends
+    assert [step for step in heard if step[0] == "drawing"][-1] == ("drawing", 7, 7)
+    # The report times the stages the progress names, the layout's parts among them.
+    timings = result.report["timings_s"]
+    assert {"layout", "sheet_layout", "dimension_room", "annotate", "compose",
+            "placement", "view_lines"} <= set(timings)
+    assert timings["layout"] >= timings["compose"] >= timings["placement"]
+
+
 @pytest.fixture
 def notched_block(doc):
     """A block with a corner notch: three surfaces normal to each axis, no arcs, so

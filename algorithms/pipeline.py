@@ -44,6 +44,7 @@ from .options import DrawingOptions
 from .decisions.records import E, DecisionRecord, Lines, SpacePlanning, ViewDecisionRecord
 from .output.legibility import Legibility, measure_legibility
 from .output.wording import sentence, worded
+from .progress import NO_PROGRESS, Progress, StageTimes, counted, one_step
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import (LABEL_ROOM_MM, VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT, Layout, LayoutError,
                            ViewBox, plan_layout)
@@ -51,7 +52,12 @@ from .standards import STANDARD_SCALES, format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
-           "project_lines", "dimension", "annotate", "lay_out", "compose_sheet", "draw"]
+           "project_lines", "dimension", "annotate", "lay_out", "compose_sheet", "draw",
+           "DRAWING_STAGES"]
+
+#: The stages :func:`draw` runs, in order: the steps of its progress and its timings' keys.
+DRAWING_STAGES = ("validate", "view_selection", "sectioning", "project", "dimensioning",
+                  "layout", "legibility")
 
 
 @dataclass(frozen=True)
@@ -187,17 +193,19 @@ def plan_view_sections(stage: ModelStage, selection: ViewSelection,
     return ViewsStage(selection, plan, chosen, tuple(drawn))
 
 
-def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions) -> LinesStage:
+def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions,
+                  progress: Progress = NO_PROGRESS) -> LinesStage:
     """8.2: each view's lines from our core, checked against the kernel's projection (a
     section's from the core on the cut solid); the kernel's where they disagree or our
-    core has spent its time budget."""
+    core has spent its time budget. ``progress`` hears of each view projected (on a
+    large part most of the drawing's time)."""
     budget = TimeBudget()
     budget.spend(stage.core_seconds)
     sectioned = views.sectioned
     lines = {s.name: _section_lines(sectioned[s.name]) if s.name in sectioned else
              own_or_techdraw(stage.part.kernel, stage.core, s,
                              options.hidden_lines and s.cell is not None, budget)
-             for s in views.specs}
+             for s in counted(progress, "view_lines", views.specs)}
     warnings: list = []
     skipped = [name for name, v in lines.items() if "skipped" in v.record]
     if skipped:
@@ -243,12 +251,13 @@ def view_boxes(views: ViewsStage, lines: LinesStage) -> list[ViewBox]:
 
 def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
                     scheme: DimensionScheme = DimensionScheme(()),
-                    lines: LinesStage | None = None) -> list[ViewBox]:
+                    lines: LinesStage | None = None,
+                    progress: Progress = NO_PROGRESS) -> list[ViewBox]:
     """``boxes`` widened at ``scale`` by the room beside each parent view for its auxiliary
     views' arrows and its sections' cutting planes and letters, and around each view for
     its dimensions (10.2: a view's box is known only with its dimensions, placed against
     the view's ``lines``, without which no room is kept for them; sheet mm, so it depends
-    on the scale)."""
+    on the scale); ``progress`` hears of each view's dimensions planned."""
     room = {b.name: b.bounds for b in boxes}
     chosen = views.chosen
     for selected in chosen.values():
@@ -266,7 +275,7 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
                 + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
                    for x, y in letters])
     specs = {s.name: s for s in views.specs}
-    for b in boxes:
+    for b in counted(progress, "dimension_room", boxes):
         items = scheme.on_view(b.name) if lines is not None else ()
         if items:
             room[b.name] = union_bounds([room[b.name], dimension_room(
@@ -349,10 +358,12 @@ def _dimensioned_centres(model: BRepModel, scheme: DimensionScheme, spec: ViewSp
 
 def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layout: Layout,
                   annotations: Annotations, placed, title: TitleBlock,
-                  scheme: DimensionScheme = DimensionScheme(())) -> SheetStage:
+                  scheme: DimensionScheme = DimensionScheme(()),
+                  progress: Progress = NO_PROGRESS) -> SheetStage:
     """The drawing: each placed view's lines after Algorithm F (8.3) at its scale, its
     annotations, sections' hatching and rib junctions, its title, its dimensions; the
-    letters by arrows and cutting planes; the sheet and title block."""
+    letters by arrows and cutting planes; the sheet and title block. ``progress`` hears
+    of each view's dimensions placed."""
     sectioned = views.sectioned
     carried = annotations.on_parent(views.sections)
     clarified_lines = {s.name: _hidden_detail(clarified(
@@ -376,45 +387,65 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
                    VIEW_LABEL_HEIGHT).text_box() for v in drawn if v.label and v.curves]
     dimensions = place_dimensions(scheme.items, [(by_name[s.name], s) for s, _ in placed],
                                   [t.text_box() for t in texts] + labels, sheet.frame(),
-                                  [sheet.title_block()])
+                                  [sheet.title_block()], progress)
     drawing = Drawing(sheet, title, drawn, dimensions, texts)
     return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
 
 
 class _Stopwatch:
-    def __init__(self) -> None:
-        self.timings: dict[str, float] = {}
-        self._last = time.perf_counter()
+    """Runs through :data:`DRAWING_STAGES`: each is reported as it starts and ends, and
+    as a step of "drawing". Reported through ``timed``, they and the stages they report
+    inside are timed on the way."""
+
+    def __init__(self, progress: Progress) -> None:
+        self._drawing = progress
+        self.timed = StageTimes(progress)
+        self._start(0)
+
+    @property
+    def timings(self) -> dict[str, float]:
+        return self.timed.seconds
 
     def lap(self, name: str) -> None:
-        now = time.perf_counter()
-        self.timings[name] = self.timings.get(name, 0.0) + now - self._last
-        self._last = now
+        """The stage ``name``, under way, has ended; the next one starts."""
+        self.timed.step(name, 1, 1)
+        self._start(DRAWING_STAGES.index(name) + 1)
+
+    def _start(self, done: int) -> None:
+        self._drawing.step("drawing", done, len(DRAWING_STAGES))
+        if done < len(DRAWING_STAGES):
+            self.timed.step(DRAWING_STAGES[done], 0, 1)
 
 
 def draw(part: PartToDraw, options: DrawingOptions,
-         title_block: Callable[[Layout], TitleBlock]) -> DrawingPlan:
+         title_block: Callable[[Layout], TitleBlock],
+         progress: Progress = NO_PROGRESS) -> DrawingPlan:
     """Every stage in order, timed; ``title_block`` fills the title block once the
-    layout's scale is known. Raises :class:`algorithms.sheet.layout.LayoutError` when the
-    views cannot fit the sheet."""
-    clock = _Stopwatch()
+    layout's scale is known; ``progress`` hears how far the drawing has got (a side
+    channel: nothing drawn depends on it). Raises
+    :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit the sheet."""
+    clock = _Stopwatch(progress)
     model = check_model(part)
     clock.lap("validate")
     selection = choose_views(model, options)
     clock.lap("view_selection")
     views = plan_view_sections(model, selection, options)
     clock.lap("sectioning")
-    lines = project_lines(model, views, options)
+    lines = project_lines(model, views, options, clock.timed)
     clock.lap("project")
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
-    layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme, lines=lines))
+    with one_step(clock.timed, "sheet_layout"):
+        layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme,
+                                                        lines=lines, progress=clock.timed))
     placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
     views = replace(views, sections=hatch_alike(views.sections, layout.scale))
-    annotations = annotate(model, views, placed, layout, scheme)
-    sheet = compose_sheet(model, views, lines, layout, annotations, placed,
-                          title_block(layout), scheme)
+    with one_step(clock.timed, "annotate"):
+        annotations = annotate(model, views, placed, layout, scheme)
+    with one_step(clock.timed, "compose"):
+        sheet = compose_sheet(model, views, lines, layout, annotations, placed,
+                              title_block(layout), scheme, clock.timed)
     clock.lap("layout")
     legibility = measure_legibility(sheet.drawing)
     clock.lap("legibility")

@@ -35,6 +35,7 @@ from ..drawing.primitives import (DIMENSION_TEXT_GAP, Bounds, Dimension, Dimensi
                                   View, aligned_text_rotation, union_bounds)
 from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure, CircleMeasure, LinearMeasure
+from ..progress import NO_PROGRESS, Progress, counted
 from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
@@ -355,16 +356,18 @@ def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edg
 
 def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tuple[View, ViewSpec]],
                      texts: Sequence[Bounds] = (), area: Bounds | None = None,
-                     keep_out: Sequence[Bounds] = ()) -> tuple[Dimension, ...]:
+                     keep_out: Sequence[Bounds] = (), progress: Progress = NO_PROGRESS
+                     ) -> tuple[Dimension, ...]:
     """Every view's dimensions (the items whose ``view`` is its name) in sheet mm, by the
     rules above, against all the views' lines, the boxes of ``texts`` and of
-    ``keep_out`` (the title block) and, given, inside ``area`` (the frame)."""
+    ``keep_out`` (the title block) and, given, inside ``area`` (the frame); ``progress``
+    hears of each view placed ("placement")."""
     field = Field(area)
     edges = {view.name: field.add_curves(view.curves, view.to_sheet) for view, _ in views}
     for box in list(texts) + list(keep_out):
         field.add_text(box)
     placed: list[Dimension] = []
-    for number, (view, spec) in enumerate(views):
+    for number, (view, spec) in counted(progress, "placement", list(enumerate(views))):
         frame = _Frame(spec, view.position, view.scale, view.sheet_bounds(),
                        view.label is not None)
         items = [i for i in scheme_items if i.view == view.name]

@@ -1,28 +1,37 @@
 """The dimensions and the ``dimensioning`` record of report.json (REPORT-SCHEMA.md), and
-(report.md words them, :mod:`.report`): each annotation with its values, source, datum, tolerance, the
-TechDraw object that carries it, where it is drawn, and why it is there in words."""
+(report.md words them, :mod:`.report`): each annotation with its values, what it measures
+in model terms, source, datum, tolerance, the TechDraw object that carries it, where it
+is drawn, and why it is there in words."""
 from __future__ import annotations
 
 from collections.abc import Mapping
 
-from ..dimensioning.items import DimensionItem, DimensionScheme
+from ..dimensioning.items import DimensionScheme
 from ..drawing.primitives import Dimension, Drawing
-from ..features.measures import LinearMeasure
+from ..features.measures import CircleMeasure, LinearMeasure, Measure
 from .wording import sentence, worded
 
-__all__ = ["dimension_entries", "dimensioning_record"]
+__all__ = ["dimension_entries", "dimensioning_record", "measure_record"]
 
 
 def _rounded(values, digits: int = 3) -> list[float]:
     return [round(float(v), digits) for v in values]
 
 
-def _measures(item: DimensionItem) -> dict | None:
-    measure = item.measure
-    if not isinstance(measure, LinearMeasure):
-        return None
-    start, end = measure.positions()
-    return {"axis": _rounded(measure.axis, 6), "from": round(start, 6), "to": round(end, 6)}
+def measure_record(measure: Measure) -> dict:
+    """What a dimension measures, model mm, as report.json's ``measures``: a linear
+    measure's ``axis`` and where its ends lie along it (``from``, ``to``); a circle's
+    ``centre``, ``normal`` (its axis, not named so: ``axis`` is a linear direction) and
+    ``radius``; an angle's two straight ``lines``, each by two points. A reader (the
+    TechDraw page's tests) can check from it what the page's references measure."""
+    if isinstance(measure, LinearMeasure):
+        start, end = measure.positions()
+        return {"axis": _rounded(measure.axis, 6), "from": round(start, 6),
+                "to": round(end, 6)}
+    if isinstance(measure, CircleMeasure):
+        return {"centre": _rounded(measure.centre, 6), "normal": _rounded(measure.axis, 6),
+                "radius": round(float(measure.radius), 6)}
+    return {"lines": [[_rounded(p, 6) for p in line] for line in measure.lines]}
 
 
 def _drawn(dimension: Dimension | None) -> dict:
@@ -44,7 +53,7 @@ def dimension_entries(scheme: DimensionScheme, drawing: Drawing,
     entries = []
     for item in scheme.items:
         entry = {"name": item.name, **item.callout.as_report(), "view": item.view,
-                 "references": list(item.references), "measures": _measures(item),
+                 "references": list(item.references), "measures": measure_record(item.measure),
                  "source": item.source.as_report(), "function_class": item.function_class,
                  "datum": item.datum, **_drawn(drawn.get(item.name)),
                  "techdraw": techdraw.get(item.name), "reason": sentence(item.reason)}

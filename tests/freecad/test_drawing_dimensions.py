@@ -1,36 +1,54 @@
-"""The drawing's dimensions on the TechDraw page (issue 13 item 8): every dimension of the
-report is a native DrawViewDimension whose own measure, after the saved file is opened
-again and recomputed, is the value the report states."""
+"""The drawing's dimensions on the TechDraw page (issues 13 item 8, 14 item 7): every
+dimension of the report is a native DrawViewDimension whose own measure, after the saved
+file is opened again and its views projected again, is the value the report states, whose
+references still name the geometry the report says it measures, and whose text sits where
+our placement put it."""
 from __future__ import annotations
 
 import json
 import os
+from typing import NamedTuple
 
 import FreeCAD
+import numpy as np
 import pytest
 
 import supermodel_wb
 from supermodel_wb.techdraw_page import wait_for_views
 from tests.dimension_expectations import expected_dimensions, missing, stated_twice
 
-from .conftest import REPO
+from .conftest import REPO, example_files
+from .page_geometry import POSITION_TOLERANCE_MM, ViewFrame, expected_xy, reference_mismatch
 
 EXAMPLES_DIR = os.path.join(REPO, "resources", "examples")
 with open(os.path.join(EXAMPLES_DIR, "manifest.json"), encoding="utf-8") as manifest:
     OBJECTS = {e["file"].rsplit(".", 1)[0]: e["object"] for e in json.load(manifest)["examples"]
                if e["file"].endswith(".FCStd")}
-#: The issue's own test parts and two of the thesis's.
-EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_shaft",
-            "fig10_1_pear_plate", "mounting_plate", "fig6_2_bracket")
-#: What TechDraw 0.20 cannot carry, and why: the inclined bracket's tapped hole runs
-#: along y, which no view looks along, so its note is on the section seeing it side on;
-#: its chamfer's leg runs along x, oblique in every view that shows it.
-NOT_ON_PAGE = {"fig6_2_bracket": {"hole.1", "chamfer.1"}}
+#: Every example part.
+EXAMPLES = tuple(os.path.basename(f).rsplit(".", 1)[0] for f in example_files())
+#: What the page does not carry, and why. What TechDraw 0.20 cannot carry: the inclined
+#: bracket's tapped hole runs along y, which no view looks along, so its note is on the
+#: section seeing it side on; its chamfer's leg runs along x, oblique in every view that
+#: shows it; the inclined lug's hole runs along its slope, seen side on in every view.
+#: Not yet right in the scheme: the section block's Ø8 hole from the top is noted on
+#: SECTION B-B, whose cut (z = 12) takes the hole away.
+NOT_ON_PAGE = {"fig6_2_bracket": {"hole.1", "chamfer.1"}, "fig6_7_inclined_lug": {"hole.1"},
+               "fig7_3_section_block": {"hole.3"}}
+
+
+class Reopened(NamedTuple):
+    part: str
+    report: dict
+    doc: object
+    #: Where our layout put each view's model origin on the sheet, by view name.
+    layout_origins: dict
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
-def reopened(request, tmp_path_factory):
-    """(part, report, the reopened document) for an example part drawn, saved and reopened."""
+def reopened(request, tmp_path_factory) -> Reopened:
+    """An example part drawn, saved, closed and reopened, every view of its page then
+    projected again (touched, as an edit of the part would), and recomputed: TechDraw's
+    index references (Edge3, Vertex5) name whatever the new projection numbers so."""
     doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{request.param}.FCStd"))
     result = supermodel_wb.build_drawing(doc, doc.getObject(OBJECTS[request.param]))
     saved = os.path.join(str(tmp_path_factory.mktemp("dimensions")), f"{request.param}.FCStd")
@@ -38,14 +56,25 @@ def reopened(request, tmp_path_factory):
     page_name = result.page.Name
     FreeCAD.closeDocument(doc.Name)
     doc = FreeCAD.openDocument(saved)
+    page = doc.getObject(page_name)
+    for view in page.Views:
+        if view.isDerivedFrom("TechDraw::DrawViewPart"):
+            view.touch()
     doc.recompute()
-    wait_for_views(doc.getObject(page_name))
-    yield request.param, result.report, doc
+    wait_for_views(page)
+    yield Reopened(request.param, result.report, doc,
+                   {view.name: view.position for view in result.drawing.views})
     FreeCAD.closeDocument(doc.Name)
 
 
+def _on_page(reopened: Reopened):
+    """(report entry, its DrawViewDimension) for every dimension on the page."""
+    return [(entry, reopened.doc.getObject(entry["techdraw"]))
+            for entry in reopened.report["dimensions"] if entry["techdraw"]]
+
+
 def test_every_dimension_is_on_the_page_or_said_why(reopened):
-    part, report, _ = reopened
+    part, report = reopened.part, reopened.report
     assert report["dimensions"], "the drawing states no dimension"
     left_off = {d["name"] for d in report["dimensions"] if d["techdraw"] is None}
     assert left_off == NOT_ON_PAGE.get(part, set())
@@ -55,11 +84,32 @@ def test_every_dimension_is_on_the_page_or_said_why(reopened):
 
 
 def test_techdraws_measure_is_the_reports_value_after_reopening(reopened):
-    _, report, doc = reopened
-    for entry in (d for d in report["dimensions"] if d["techdraw"]):
-        dimension = doc.getObject(entry["techdraw"])
+    for entry, dimension in _on_page(reopened):
         assert dimension.TypeId == "TechDraw::DrawViewDimension"
         assert dimension.getRawValue() == pytest.approx(entry["value"], abs=1e-6), entry["name"]
+
+
+def test_references_still_name_what_the_report_measures_after_reopening(reopened):
+    """A distance's vertices lie at its ends along its axis (or either side of a circle
+    seen side on), a diameter's or radius's edge is its circle, an angle's edges lie on
+    its lines or its three vertices at its ends and apex; stand-ins included."""
+    mismatches = {entry["name"]: reference_mismatch(dimension, entry)
+                  for entry, dimension in _on_page(reopened)}
+    assert {name: why for name, why in mismatches.items() if why} == {}
+
+
+def test_each_text_sits_where_our_placement_put_it_after_reopening(reopened):
+    """X/Y is the centre of the report's text box, from where TechDraw draws the view's
+    model origin (see techdraw_scheme): a note on a leader's too, on its shoulder."""
+    frames, misplaced = {}, {}
+    for entry, dimension in _on_page(reopened):
+        view = dimension.References2D[0][0]
+        frame = frames.setdefault(view.Name, ViewFrame.of(view))
+        wanted = expected_xy(entry, frame, reopened.layout_origins[entry["view"]])
+        got = np.array([dimension.X.Value, dimension.Y.Value])
+        if np.linalg.norm(got - wanted) > POSITION_TOLERANCE_MM:
+            misplaced[entry["name"]] = (tuple(got.round(3)), tuple(wanted.round(3)))
+    assert misplaced == {}
 
 
 @pytest.mark.parametrize("part", ("counterbored_plate", "stepped_block", "ribbed_bracket",

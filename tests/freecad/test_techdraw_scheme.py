@@ -4,8 +4,9 @@
 A 120 x 80 x 20 plate, drawn at 2:1, with a dia 20 through hole at (30, 40), four
 counterbored holes (dia 9 through, counterbore dia 15 deep 9) 12 mm in from its corners
 and a dia 24 boss 15 high at (80, 40) on top. Hand-written scheme items are added, the
-document saved, closed, reopened and recomputed: TechDraw's own measure of each
-(``getRawValue()``) must then equal the item's measure, and its text show the callout.
+document saved, closed, reopened and recomputed, its views projected again: TechDraw's own
+measure of each (``getRawValue()``) must then equal the item's measure, its references
+name the geometry the item measures, and its text show the callout.
 """
 from __future__ import annotations
 
@@ -27,11 +28,13 @@ from algorithms.decisions.records import DecisionRecord, Dimensioned
 from algorithms.dimensioning.items import DimensionItem, Source
 from algorithms.drawing.primitives import Dimension, DimensionKind
 from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
+from algorithms.output.dimension_report import measure_record
 from supermodel_wb import techdraw_dimensions
 from supermodel_wb.techdraw_dimensions import _view_frame
 from supermodel_wb.techdraw_page import wait_for_views
 from supermodel_wb.techdraw_scheme import add_scheme_dimensions, dimension_xy
 
+from .page_geometry import reference_mismatch
 from .test_techdraw_dimensions import SCALE, X_AXIS, Z_AXIS, make_page
 
 V = FreeCAD.Vector
@@ -182,8 +185,12 @@ def reopened(tmp_path_factory):
     doc.saveAs(path)
     FreeCAD.closeDocument(doc.Name)
     doc = FreeCAD.openDocument(path)
+    page = doc.getObject(page_name)
+    for view in page.Views:   # projected again, as an edit of the part would
+        if view.isDerivedFrom("TechDraw::DrawViewPart"):
+            view.touch()
     doc.recompute()
-    wait_for_views(doc.getObject(page_name))
+    wait_for_views(page)
     yield result, before, _state(doc, result.added), expected_xy, doc
     FreeCAD.closeDocument(doc.Name)
 
@@ -208,6 +215,16 @@ def test_techdraw_measures_the_item_and_shows_its_callout_after_reopening(reopen
     unit = "°" if dimension_type in ("Angle", "Angle3Pt") else ""
     shown = spec if arbitrary else spec % measured + unit
     assert shown == scheme_item.callout.main
+
+
+@pytest.mark.parametrize("name", sorted(ADDED))
+def test_references_name_what_the_item_measures_after_reopening(reopened, name):
+    """Every kind: distances (stand-ins among them), diameters, notes on leaders, angles
+    between edges and of three points."""
+    result, doc = reopened[0], reopened[-1]
+    scheme_item, _, _, _, measured = ADDED[name]
+    entry = {"measures": measure_record(scheme_item.measure), "value": measured}
+    assert reference_mismatch(doc.getObject(result.added[name]), entry) is None
 
 
 def test_deviations_come_from_the_callout(reopened):

@@ -36,7 +36,8 @@ from algorithms.geometry import unit
 
 from .techdraw_page import model_origin_in_view
 
-__all__ = ["DimensionNotFound", "DimensionRequest", "add_dimension", "format_spec"]
+__all__ = ["DimensionNotFound", "DimensionRequest", "add_dimension", "format_spec",
+           "page_of", "reference_drift"]
 
 Point3 = tuple[float, float, float]
 
@@ -114,7 +115,7 @@ def add_dimension(view, request: DimensionRequest,
     measure (an axis along the view's direction, a slanting distance); the document is
     then left as it was, as it is when TechDraw refuses a property of the new dimension.
     """
-    page = _page_of(view)
+    page = page_of(view)
     frame = _view_frame(view)
     made: list[str] = []
     try:
@@ -140,12 +141,35 @@ def add_dimension(view, request: DimensionRequest,
     return dimension.Name
 
 
+def reference_drift(dimension, request: DimensionRequest) -> str | None:
+    """Why ``dimension`` (made by :func:`add_dimension` for ``request``) no longer measures
+    it, or None: asked after its view's recompute, its references must still be the
+    geometry the request resolves to on the view (TechDraw names references by index,
+    which a new projection may give other geometry: FreeCAD issue 8878), and TechDraw's
+    measure of them the request's value."""
+    view = dimension.References2D[0][0]
+    named = [sub for _, subs in dimension.References2D
+             for sub in ([subs] if isinstance(subs, str) else subs)]
+    try:
+        # No new stand-ins: those made for the dimension are the view's vertices now.
+        _, references, measured = _resolve(view, _view_frame(view), request, None)
+    except (DimensionNotFound, ValueError) as error:
+        return f"after {view.Label} was projected again, {error}"
+    if named != references:
+        return (f"after {view.Label} was projected again, its references {named} name "
+                f"other geometry than {references}")
+    if abs(dimension.getRawValue() - measured) > MATCH_TOLERANCE_MM:
+        return (f"TechDraw measures {dimension.getRawValue():.4f} between {named} on "
+                f"{view.Label}, not {measured:.4f}")
+    return None
+
+
 def _remove_stand_ins(view, tags: list[str]) -> None:
     for tag in tags:
         view.removeCosmeticVertex(tag)
 
 
-def _page_of(view):
+def page_of(view):
     pages = [o for o in view.InList if o.isDerivedFrom("TechDraw::DrawPage")]
     if not pages:
         raise ValueError(f"view {view.Label} is on no TechDraw page")
@@ -162,9 +186,9 @@ def _view_frame(view) -> _ViewFrame:
 
 
 def _resolve(view, frame: _ViewFrame, request: DimensionRequest,
-             made: list[str]) -> tuple[str, list[str], float]:
+             made: list[str] | None) -> tuple[str, list[str], float]:
     """(TechDraw Type, References2D names, the value the references measure); the tags
-    of the stand-in vertices made go to ``made``."""
+    of the stand-in vertices made go to ``made`` (None: no stand-in is made)."""
     if request.kind in ("linear", "distance"):
         return _resolve_distance(view, frame, request, made)
     if request.kind in ("diameter", "radius"):
@@ -179,7 +203,7 @@ def _resolve(view, frame: _ViewFrame, request: DimensionRequest,
 
 
 def _three_point_angle(view, frame: _ViewFrame, request: DimensionRequest,
-                       made: list[str]) -> tuple[str, list[str], float]:
+                       made: list[str] | None) -> tuple[str, list[str], float]:
     """An angle whose legs are no edges of the view (a line of centres and a direction):
     TechDraw's three-point angle, at the lines' common start, to their ends."""
     (apex, first), (start, second) = request.lines
@@ -193,7 +217,7 @@ def _three_point_angle(view, frame: _ViewFrame, request: DimensionRequest,
 
 
 def _resolve_distance(view, frame: _ViewFrame, request: DimensionRequest,
-                      made: list[str]) -> tuple[str, list[str], float]:
+                      made: list[str] | None) -> tuple[str, list[str], float]:
     a, b = (np.asarray(p, dtype=float) for p in request.points)
     if request.kind == "distance":
         if abs((b - a) @ frame.direction) > MATCH_TOLERANCE_MM:

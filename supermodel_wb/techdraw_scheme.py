@@ -10,7 +10,8 @@ against the view's own vertices and edges:
   the callout's kind; a note on a leader (a hole callout "4× Ø9 THRU ⌴Ø15 ↧9", a chamfer
   on a hole's edge "2×45°") is a Diameter dimension on the circle with the whole callout
   as its text (``format_spec``: a printf spec when TechDraw can print it from the
-  diameter, else Arbitrary text);
+  diameter, else Arbitrary text), which TechDraw's GUI is told to draw level on a
+  shoulder at the end of a leader (``_NOTE_STYLE``);
 * a :class:`CircleMeasure` whose axis lies in the view's plane is a diameter seen side
   on: a "linear" request across the silhouette, between ``centre ± radius·n`` (``n`` in
   the view's plane, square to the axis), printing the callout with its Ø. TechDraw's
@@ -47,11 +48,23 @@ from algorithms.drawing.primitives import Dimension
 from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
 from algorithms.geometry import unit
 
-from .techdraw_dimensions import DimensionNotFound, DimensionRequest, add_dimension
-from .techdraw_page import model_origin_in_view
+from .techdraw_dimensions import (
+    DimensionNotFound,
+    DimensionRequest,
+    add_dimension,
+    page_of,
+    reference_drift,
+)
+from .techdraw_page import model_origin_in_view, wait_for_views
 
 __all__ = ["SchemeDimensions", "add_scheme_dimensions", "dimension_request", "dimension_xy"]
 
+#: How TechDraw's GUI draws a note on a leader (ViewProviderDimension, FreeCAD 0.20 to
+#: 1.x): "ISO Referencing" sets the text level on a shoulder line, "Reduced" draws one
+#: line from the circle to the shoulder, arrow on the circle. TechDraw's default ("ISO
+#: Oriented", "Normal") draws a diameter line through the centre out to the text turned
+#: along it (seen on 0.20.2's exported page of the counterbored plate).
+_NOTE_STYLE = (("StandardAndStyle", "ISO Referencing"), ("RenderingExtent", "Reduced"))
 #: How far from 0 or 1 the cosine of a circle's axis and the view's direction may be for
 #: the view to see the circle as a circle, or side on.
 _SQUARE = 1e-9
@@ -72,9 +85,11 @@ def add_scheme_dimensions(views_by_name: Mapping[str, object], items: Sequence[D
     """Put every item on its view (``views_by_name``: our view names to computed
     DrawViewParts on one page, as ``build_page`` returns them).
 
-    An item the page cannot show (no such view, the view lacks its vertex or edge, the
-    view sees its axis foreshortened) is left out and said why in ``not_added``; the
-    document then holds no part of its dimension. An item in ``placed`` (our placement's
+    References are chosen from the views' final projection (the page is recomputed
+    first) and checked once the page is recomputed with its dimensions: an item the page
+    cannot show (no such view, the view lacks its vertex or edge, the view sees its axis
+    foreshortened, the references name other geometry after the recompute) is left out
+    and said why in ``not_added``; the document then holds no dimension of it. An item in ``placed`` (our placement's
     dimensions by item name, sheet mm) gets its text where placement put it: relative to
     the view's X/Y, or, given ``model_origins`` (where the layout put each view's model
     origin on the sheet, ``Layout.origins``), relative to the geometry TechDraw draws,
@@ -82,8 +97,12 @@ def add_scheme_dimensions(views_by_name: Mapping[str, object], items: Sequence[D
     """
     placed = placed or {}
     model_origins = model_origins or {}
+    page = page_of(next(iter(views_by_name.values()))) if views_by_name else None
+    if page is not None:
+        wait_for_views(page)   # references are chosen from the views' final projection
     added: dict[str, str] = {}
     not_added: dict[str, str] = {}
+    requests: dict[str, DimensionRequest] = {}
     anchors: dict[str, np.ndarray] = {}
     for item in items:
         view = views_by_name.get(item.view)
@@ -91,16 +110,48 @@ def add_scheme_dimensions(views_by_name: Mapping[str, object], items: Sequence[D
             not_added[item.name] = f"the page has no {item.view} view"
             continue
         try:
-            request = dimension_request(item, view)
+            requests[item.name] = dimension_request(item, view)
             position = None
             if item.name in placed:
                 if item.view not in anchors:
                     anchors[item.view] = _text_anchor(view, model_origins.get(item.view))
                 position = dimension_xy(placed[item.name], anchors[item.view])
-            added[item.name] = add_dimension(view, request, position)
+            added[item.name] = add_dimension(view, requests[item.name], position)
+            if item.leader:
+                _draw_as_note(view.Document.getObject(added[item.name]))
         except (DimensionNotFound, ValueError) as error:
             not_added[item.name] = str(error)
+    if added:
+        _remove_drifted(page, {name: requests[name] for name in added}, added, not_added)
     return SchemeDimensions(added, not_added)
+
+
+def _draw_as_note(dimension) -> None:
+    """Have TechDraw's GUI draw a note on a leader as one: its text level on a shoulder
+    (``_NOTE_STYLE``). Made without the GUI, a dimension has no view object to say so:
+    the page then shows TechDraw's preferred style (a diameter line through the centre
+    to a text along it) until the page is drawn again in the GUI."""
+    view_object = getattr(dimension, "ViewObject", None)
+    if view_object is None:
+        return
+    for name, value in _NOTE_STYLE:
+        if name in view_object.PropertiesList:
+            setattr(view_object, name, value)
+
+
+def _remove_drifted(page, requests: Mapping[str, DimensionRequest], added: dict[str, str],
+                    not_added: dict[str, str]) -> None:
+    """Recompute the page (its dimensions for the first time, any view the dimensions'
+    stand-ins touched again) and take off it each dimension whose references no longer
+    measure its request, saying why in ``not_added``. Its stand-ins stay, not shown:
+    removing one would renumber the cosmetic vertices after it, which other dimensions
+    name."""
+    wait_for_views(page)
+    for name, request in requests.items():
+        why = reference_drift(page.Document.getObject(added[name]), request)
+        if why is not None:
+            page.Document.removeObject(added.pop(name))
+            not_added[name] = why
 
 
 def dimension_request(item: DimensionItem, view) -> DimensionRequest:

@@ -29,10 +29,10 @@ from algorithms.dimensioning.items import DimensionItem, Source
 from algorithms.drawing.primitives import Dimension, DimensionKind
 from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
 from algorithms.output.dimension_report import measure_record
-from supermodel_wb import techdraw_dimensions
-from supermodel_wb.techdraw_dimensions import _view_frame
+from supermodel_wb import techdraw_dimensions, techdraw_scheme
+from supermodel_wb.techdraw_dimensions import _view_frame, reference_drift
 from supermodel_wb.techdraw_page import wait_for_views
-from supermodel_wb.techdraw_scheme import add_scheme_dimensions, dimension_xy
+from supermodel_wb.techdraw_scheme import add_scheme_dimensions, dimension_request, dimension_xy
 
 from .page_geometry import reference_mismatch
 from .test_techdraw_dimensions import SCALE, X_AXIS, Z_AXIS, make_page
@@ -289,6 +289,41 @@ def test_a_dimension_techdraw_refuses_is_removed_and_reported(reopened, monkeypa
                                     "no_vertex": "TechDraw refused the text"}
 
     _unchanged_after(doc, add)
+
+
+def test_a_dimension_the_edited_part_moved_away_from_says_so(doc):
+    """TechDraw keeps a dimension's index references when the part changes: after the
+    hole moves, they name other geometry (or none), and the check says which."""
+    doc.UndoMode = 0
+    page, views = make_page(doc, scheme_plate())
+    items = [ADDED[name][0] for name in ("hole_location", "hole_diameter", "length")]
+    result = add_scheme_dimensions(views, items)
+    assert sorted(result.added) == sorted(i.name for i in items)
+    moved = Part.makeBox(LENGTH, WIDTH, THICKNESS).cut(
+        Part.makeCylinder(HOLE_RADIUS, THICKNESS, V(HOLE_CENTRE[0] + 15.0, HOLE_CENTRE[1], 0)))
+    doc.getObject("Plate").Shape = moved
+    wait_for_views(page)
+    drift = {i.name: reference_drift(doc.getObject(result.added[i.name]),
+                                     dimension_request(i, views[i.view])) for i in items}
+    assert drift["length"] is None
+    for name in ("hole_location", "hole_diameter"):
+        assert "after Top was projected again" in drift[name]
+
+
+def test_a_dimension_whose_references_drift_is_taken_off_and_said_why(doc, monkeypatch):
+    doc.UndoMode = 0
+    page, views = make_page(doc, scheme_plate())
+
+    def drifted_length(dimension, request):
+        return "drifted" if request.callout.value == LENGTH else None
+
+    monkeypatch.setattr(techdraw_scheme, "reference_drift", drifted_length)
+    result = add_scheme_dimensions(views, [ADDED["length"][0], ADDED["hole_location"][0]])
+    assert result.not_added == {"length": "drifted"}
+    assert list(result.added) == ["hole_location"]
+    dimensions = [v.Name for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewDimension")]
+    assert dimensions == [result.added["hole_location"]]
+    assert [o.Name for o in doc.Objects if o.TypeId == "TechDraw::DrawViewDimension"] == dimensions
 
 
 def test_dimension_xy_is_the_texts_centre_across_its_baseline():

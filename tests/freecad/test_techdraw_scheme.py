@@ -4,8 +4,9 @@
 A 120 x 80 x 20 plate, drawn at 2:1, with a dia 20 through hole at (30, 40), four
 counterbored holes (dia 9 through, counterbore dia 15 deep 9) 12 mm in from its corners
 and a dia 24 boss 15 high at (80, 40) on top. Hand-written scheme items are added, the
-document saved, closed, reopened and recomputed: TechDraw's own measure of each
-(``getRawValue()``) must then equal the item's measure, and its text show the callout.
+document saved, closed, reopened and recomputed, its views projected again: TechDraw's own
+measure of each (``getRawValue()``) must then equal the item's measure, its references
+name the geometry the item measures, and its text show the callout.
 """
 from __future__ import annotations
 
@@ -27,11 +28,13 @@ from algorithms.decisions.records import DecisionRecord, Dimensioned
 from algorithms.dimensioning.items import DimensionItem, Source
 from algorithms.drawing.primitives import Dimension, DimensionKind
 from algorithms.features.measures import AngleMeasure, CircleMeasure, LinearMeasure
-from supermodel_wb import techdraw_dimensions
-from supermodel_wb.techdraw_dimensions import _view_frame
+from algorithms.output.dimension_report import measure_record
+from supermodel_wb import techdraw_dimensions, techdraw_scheme
+from supermodel_wb.techdraw_dimensions import _view_frame, reference_drift
 from supermodel_wb.techdraw_page import wait_for_views
-from supermodel_wb.techdraw_scheme import add_scheme_dimensions, dimension_xy
+from supermodel_wb.techdraw_scheme import add_scheme_dimensions, dimension_request, dimension_xy
 
+from .page_geometry import reference_mismatch
 from .test_techdraw_dimensions import SCALE, X_AXIS, Z_AXIS, make_page
 
 V = FreeCAD.Vector
@@ -182,8 +185,12 @@ def reopened(tmp_path_factory):
     doc.saveAs(path)
     FreeCAD.closeDocument(doc.Name)
     doc = FreeCAD.openDocument(path)
+    page = doc.getObject(page_name)
+    for view in page.Views:   # projected again, as an edit of the part would
+        if view.isDerivedFrom("TechDraw::DrawViewPart"):
+            view.touch()
     doc.recompute()
-    wait_for_views(doc.getObject(page_name))
+    wait_for_views(page)
     yield result, before, _state(doc, result.added), expected_xy, doc
     FreeCAD.closeDocument(doc.Name)
 
@@ -208,6 +215,16 @@ def test_techdraw_measures_the_item_and_shows_its_callout_after_reopening(reopen
     unit = "°" if dimension_type in ("Angle", "Angle3Pt") else ""
     shown = spec if arbitrary else spec % measured + unit
     assert shown == scheme_item.callout.main
+
+
+@pytest.mark.parametrize("name", sorted(ADDED))
+def test_references_name_what_the_item_measures_after_reopening(reopened, name):
+    """Every kind: distances (stand-ins among them), diameters, notes on leaders, angles
+    between edges and of three points."""
+    result, doc = reopened[0], reopened[-1]
+    scheme_item, _, _, _, measured = ADDED[name]
+    entry = {"measures": measure_record(scheme_item.measure), "value": measured}
+    assert reference_mismatch(doc.getObject(result.added[name]), entry) is None
 
 
 def test_deviations_come_from_the_callout(reopened):
@@ -272,6 +289,41 @@ def test_a_dimension_techdraw_refuses_is_removed_and_reported(reopened, monkeypa
                                     "no_vertex": "TechDraw refused the text"}
 
     _unchanged_after(doc, add)
+
+
+def test_a_dimension_the_edited_part_moved_away_from_says_so(doc):
+    """TechDraw keeps a dimension's index references when the part changes: after the
+    hole moves, they name other geometry (or none), and the check says which."""
+    doc.UndoMode = 0
+    page, views = make_page(doc, scheme_plate())
+    items = [ADDED[name][0] for name in ("hole_location", "hole_diameter", "length")]
+    result = add_scheme_dimensions(views, items)
+    assert sorted(result.added) == sorted(i.name for i in items)
+    moved = Part.makeBox(LENGTH, WIDTH, THICKNESS).cut(
+        Part.makeCylinder(HOLE_RADIUS, THICKNESS, V(HOLE_CENTRE[0] + 15.0, HOLE_CENTRE[1], 0)))
+    doc.getObject("Plate").Shape = moved
+    wait_for_views(page)
+    drift = {i.name: reference_drift(doc.getObject(result.added[i.name]),
+                                     dimension_request(i, views[i.view])) for i in items}
+    assert drift["length"] is None
+    for name in ("hole_location", "hole_diameter"):
+        assert "after Top was projected again" in drift[name]
+
+
+def test_a_dimension_whose_references_drift_is_taken_off_and_said_why(doc, monkeypatch):
+    doc.UndoMode = 0
+    page, views = make_page(doc, scheme_plate())
+
+    def drifted_length(dimension, request):
+        return "drifted" if request.callout.value == LENGTH else None
+
+    monkeypatch.setattr(techdraw_scheme, "reference_drift", drifted_length)
+    result = add_scheme_dimensions(views, [ADDED["length"][0], ADDED["hole_location"][0]])
+    assert result.not_added == {"length": "drifted"}
+    assert list(result.added) == ["hole_location"]
+    dimensions = [v.Name for v in page.Views if v.isDerivedFrom("TechDraw::DrawViewDimension")]
+    assert dimensions == [result.added["hole_location"]]
+    assert [o.Name for o in doc.Objects if o.TypeId == "TechDraw::DrawViewDimension"] == dimensions
 
 
 def test_dimension_xy_is_the_texts_centre_across_its_baseline():

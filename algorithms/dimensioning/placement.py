@@ -40,7 +40,7 @@ from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
-from .weights import PULL, Assessment, assess, pulled_length
+from .weights import PULL, STAGGER_MM, Assessment, assess, pulled_length
 
 __all__ = ["place_dimensions", "dimension_room", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
@@ -254,17 +254,22 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
     radii = [(near, "arc inside")] if near > 2 * proto.text_width() else []
     radii += [(max(max(reaches), 0.0) + FIRST_LINE_MM + LINE_SPACING_MM * k, "arc")
               for k in range(_ANGLE_RADII)]
+    sweep = (angles[1] - angles[0]) % 360.0
     found = []
     for radius, strategy in radii:
         extension = tuple((tuple(vertex + (max(reach, 0.0) + EXTENSION_GAP_MM) * ray),
                            tuple(vertex + (radius + EXTENSION_OVERRUN_MM) * ray))
                           for ray, reach in zip(rays, reaches) if radius > reach)
-        found.append((Dimension(proto.kind, proto.value, proto.text, proto.view,
-                                tuple(tuple(vertex + radius * ray) for ray in rays), extension,
-                                text_rotation_deg=rotation, references=proto.references,
-                                tolerance=proto.tolerance, arc_centre=tuple(vertex),
-                                name=proto.name, strategy=strategy), 0.0))
+        arc = Dimension(proto.kind, proto.value, proto.text, proto.view,
+                        tuple(tuple(vertex + radius * ray) for ray in rays), extension,
+                        text_rotation_deg=rotation, references=proto.references,
+                        tolerance=proto.tolerance, arc_centre=tuple(vertex), name=proto.name,
+                        strategy=strategy)
+        found.append((arc, 0.0))
+        found += [(replace(arc, text_position=arc.text_beside_arc(angles[0] + sweep * at)),
+                   STAGGER_MM) for at in (0.25, 0.75)]
     return found
+
 
 
 def _note_anchor(item: DimensionItem, frame: _Frame) -> tuple[Point, float]:

@@ -44,8 +44,13 @@ EXTENSION_OVERRUN_MM = 2.0
 ARROW_ROOM_MM = 3.5
 #: Clear space kept around a text: to the extension lines, to another text.
 TEXT_CLEARANCE_MM = 1.0
-#: How often a side settles again after sliders moved out (each move is one spacing).
+#: How often a side settles again after sliders moved out (each move is one spacing), and
+#: how often one slider may move out: a fault that three spacings do not clear is not
+#: one that distance clears, and is left for the legibility measure to report.
 SETTLING_ROUNDS = 8
+#: Two attractors this near along a slider share one projection line.
+_SHARED_MM = 0.05
+MOVES_OUT = 3
 
 Vector = tuple[float, float]
 
@@ -139,12 +144,10 @@ class Slider:
 
 @dataclass
 class _Side:
-    """The sliders on one side of a view, in the order they arrived, and which of them
-    lies inside which (nearer the view)."""
+    """The sliders on one side of a view, the innermost (nearest the view) first."""
 
     normal: Vector
     members: list[Slider] = field(default_factory=list)
-    inside: set[tuple[int, int]] = field(default_factory=set)
 
 
 @dataclass
@@ -188,42 +191,42 @@ def _overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
 
 def _crosses_projection_lines(mover: Slider, extent, other: Slider) -> bool:
     """Whether ``mover`` passing ``other`` would cross its projection lines: one of
-    ``other``'s attractors lies within ``mover``'s extent."""
-    return any(extent[0] < _dot(p, other.along) < extent[1] for p in other.attractors)
+    ``other``'s attractors lies within ``mover``'s extent, and is not one of the
+    mover's own (a projection line the two share is not crossed, 9.3.6)."""
+    own = [_dot(p, mover.along) for p in mover.attractors]
+    return any(extent[0] < at < extent[1] and min(abs(at - o) for o in own) > _SHARED_MM
+               for at in (_dot(p, other.along) for p in other.attractors))
 
 
 def _arrive(state: _State, slider: Slider, side: _Side) -> None:
-    """10.4.5.1-10.4.5.3: ``slider`` joins ``side`` outside the parallel sliders whose
-    projection lines it would cross and inside (interchanged with) the others."""
+    """10.4.5.1-10.4.5.3: ``slider`` comes in from outside all of ``side``'s sliders. A
+    parallel slider it overlaps whose projection lines it would cross stops it, outside
+    that one; one whose projection lines it would not cross it passes (changes places
+    with). Those it does not overlap do not stand in its way."""
     extent = slider.extent(state.text_at[slider.owner])
-    for other in side.members:
-        other_extent = other.extent(state.text_at[other.owner])
-        if not _overlap(extent, other_extent):
+    position = len(side.members)
+    for index in range(len(side.members) - 1, -1, -1):
+        other = side.members[index]
+        if not _overlap(extent, other.extent(state.text_at[other.owner])):
             continue
         if _crosses_projection_lines(slider, extent, other):
-            side.inside.add((other.owner, slider.owner))
-        else:
-            side.inside.add((slider.owner, other.owner))
-    side.members.append(slider)
+            break
+        position = index
+    side.members.insert(position, slider)
 
 
 def _settle_levels(state: _State, side: _Side) -> None:
-    """Each slider's level: clear of the Edges in its strip and one spacing outside the
-    overlapping sliders inside it (relaxed until nothing moves)."""
-    extents = {s.owner: s.extent(state.text_at[s.owner]) for s in side.members}
-    base = {s.owner: _blocking_level(state.edges, s, side.normal, extents[s.owner])
-            + state.raised.get(s.owner, 0.0) for s in side.members}
-    levels = dict(base)
-    for _ in range(len(side.members) + 1):
-        moved = False
-        for inner, outer in side.inside:
-            if _overlap(extents[inner], extents[outer]) and \
-                    levels[outer] < levels[inner] + LINE_SPACING_MM - 1e-9:
-                levels[outer] = levels[inner] + LINE_SPACING_MM
-                moved = True
-        if not moved:
-            break
-    state.levels.update(levels)
+    """Each slider's level, innermost first: clear of the Edges in its strip (and moved
+    out as far as it had to be), and one spacing outside every slider inside it that it
+    overlaps."""
+    extents = [s.extent(state.text_at[s.owner]) for s in side.members]
+    for index, (slider, extent) in enumerate(zip(side.members, extents)):
+        level = _blocking_level(state.edges, slider, side.normal, extent) + \
+            state.raised.get(slider.owner, 0.0)
+        for inner, inner_extent in zip(side.members[:index], extents[:index]):
+            if _overlap(extent, inner_extent):
+                level = max(level, state.levels[inner.owner] + LINE_SPACING_MM)
+        state.levels[slider.owner] = level
 
 
 def _external_side(state: _State, slider: Slider) -> _Side:
@@ -286,8 +289,9 @@ def _settle_round(state: _State, field_now: Field) -> bool:
         for s in side.members:
             field_now.remove(s.owner)
             dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
-            if assess(strokes_of(dim), field_now).faults:
-                state.raised[s.owner] = state.raised.get(s.owner, 0.0) + LINE_SPACING_MM
+            raised = state.raised.get(s.owner, 0.0)
+            if raised < MOVES_OUT * LINE_SPACING_MM and assess(strokes_of(dim), field_now).faults:
+                state.raised[s.owner] = raised + LINE_SPACING_MM
                 settled = False
             field_now.add(strokes_of(dim), s.owner)
     return settled

@@ -380,13 +380,21 @@ class Dimension:
                 (y0 + y1) / 2.0 + DIMENSION_TEXT_GAP * math.cos(r))
 
     def _angle_text_position(self) -> Point:
-        """Baseline centre of angle text just outside the arc, clear of it by the gap."""
+        """Baseline centre of angle text just outside the arc, on its bisector."""
         assert self.arc_centre is not None
         (x0, y0), (x1, y1) = self.dimension_line
         cx, cy = self.arc_centre
-        radius = math.dist(self.arc_centre, (x0, y0))
         a0 = math.degrees(math.atan2(y0 - cy, x0 - cx))
-        mid = math.radians(a0 + _ccw_sweep(a0, math.degrees(math.atan2(y1 - cy, x1 - cx))) / 2)
+        middle = a0 + _ccw_sweep(a0, math.degrees(math.atan2(y1 - cy, x1 - cx))) / 2
+        return self.text_beside_arc(middle)
+
+    def text_beside_arc(self, angle_deg: float) -> Point:
+        """Baseline centre of an angle's text just outside its arc at ``angle_deg`` about
+        ``arc_centre``, its box clear of the arc by the text gap."""
+        assert self.arc_centre is not None
+        cx, cy = self.arc_centre
+        radius = math.dist(self.arc_centre, self.dimension_line[0])
+        mid = math.radians(angle_deg)
         # Distance from the box centre to its edge towards the arc (support function).
         half_w = self.text_width() / 2
         r = math.radians(self.text_rotation_deg)

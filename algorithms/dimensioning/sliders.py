@@ -160,6 +160,7 @@ class _State:
     raised: dict[int, float]               # how far each was moved out after a fault
     levels: dict[int, float] = field(default_factory=dict)
     inner: dict[int, Dimension] = field(default_factory=dict)
+    crossed_over: set[int] = field(default_factory=set)
 
 
 def _blocking_level(edges: np.ndarray, slider: Slider, normal: Vector, extent) -> float:
@@ -229,16 +230,20 @@ def _settle_levels(state: _State, side: _Side) -> None:
         state.levels[slider.owner] = level
 
 
-def _external_side(state: _State, slider: Slider) -> _Side:
-    """The side it goes to: the nearest its attractors, the usual one by a little, the
-    one with fewer parallel sliders when they pull alike (10.4.5.1)."""
-    def cost(index_normal):
+def _external_side(state: _State, slider: Slider, field_now: Field) -> _Side:
+    """The side it goes to: one where, come to rest against the Edges, it is clear of
+    what the sheet holds (a letter, a title, another view's dimensions); of those the
+    nearest its attractors, the usual one by a little, the one with fewer parallel
+    sliders when they pull alike (10.4.5.1)."""
+    def judged(index_normal):
         index, normal = index_normal
         side = state.sides.setdefault(normal, _Side(normal))
-        extent = slider.extent(state.text_at[slider.owner])
-        level = _blocking_level(state.edges, slider, normal, extent)
-        return (PULL * slider.pull(normal, level) + OTHER_SIDE_MM * index, len(side.members))
-    return state.sides[min(enumerate(slider.sides), key=cost)[1]]
+        text_at = state.text_at[slider.owner]
+        level = _blocking_level(state.edges, slider, normal, slider.extent(text_at))
+        faults = assess(strokes_of(slider.drawn(normal, level, text_at)), field_now).faults
+        return (len(faults), PULL * slider.pull(normal, level) + OTHER_SIDE_MM * index,
+                len(side.members))
+    return state.sides[min(enumerate(slider.sides), key=judged)[1]]
 
 
 def _internal(slider: Slider, field_now: Field, external_pull: float) -> Dimension | None:
@@ -285,16 +290,32 @@ def _settle_round(state: _State, field_now: Field) -> bool:
             state.text_at[s.owner] = _best_text(state, s, side.normal, field_now)[0]
             _redraw(state, s, side.normal, field_now)
     settled = True
-    for side in state.sides.values():
-        for s in side.members:
+    for side in list(state.sides.values()):
+        for s in list(side.members):
             field_now.remove(s.owner)
             dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
-            raised = state.raised.get(s.owner, 0.0)
-            if raised < MOVES_OUT * LINE_SPACING_MM and assess(strokes_of(dim), field_now).faults:
-                state.raised[s.owner] = raised + LINE_SPACING_MM
-                settled = False
+            faulted = bool(assess(strokes_of(dim), field_now).faults)
             field_now.add(strokes_of(dim), s.owner)
+            if faulted:
+                settled = _move_out(state, s, side) and settled
     return settled
+
+
+def _move_out(state: _State, slider: Slider, side: _Side) -> bool:
+    """A slider still at fault moves out one spacing; once it has moved out as far as it
+    may, it goes over to its other side once, from the start. False when it moved."""
+    raised = state.raised.get(slider.owner, 0.0)
+    if raised < MOVES_OUT * LINE_SPACING_MM:
+        state.raised[slider.owner] = raised + LINE_SPACING_MM
+        return False
+    others = [n for n in slider.sides if n != side.normal]
+    if slider.owner in state.crossed_over or not others:
+        return True
+    state.crossed_over.add(slider.owner)
+    state.raised[slider.owner] = 0.0
+    side.members.remove(slider)
+    _arrive(state, slider, state.sides.setdefault(others[0], _Side(others[0])))
+    return False
 
 
 def _redraw(state: _State, slider: Slider, normal: Vector, field_now: Field) -> None:
@@ -310,7 +331,7 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     the sheet so far and ends holding the sliders too."""
     state = _State(edges, {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {})
     for slider in sliders:
-        side = _external_side(state, slider)
+        side = _external_side(state, slider, field_now)
         pull = slider.pull(side.normal, _blocking_level(
             edges, slider, side.normal, slider.extent(state.text_at[slider.owner])))
         internal = _internal(slider, field_now, pull)
@@ -322,6 +343,11 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     for _ in range(SETTLING_ROUNDS):
         if _settle_round(state, field_now):
             break
+    else:
+        for side in state.sides.values():  # where the last moves took them
+            _settle_levels(state, side)
+            for s in side.members:
+                _redraw(state, s, side.normal, field_now)
     placed = {owner: (dim, strategy_of(dim, internal=True)) for owner, dim in state.inner.items()}
     for side in state.sides.values():
         for s in side.members:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from ..dimensioning.items import DimensionItem, DimensionScheme
+from ..drawing.dimension_strokes import dimension_strokes
 from ..drawing.primitives import Dimension, Drawing
 from ..features.measures import LinearMeasure
 from .wording import sentence, worded
@@ -26,13 +27,29 @@ def _measures(item: DimensionItem) -> dict | None:
 
 
 def _drawn(dimension: Dimension | None) -> dict:
+    """Where ``dimension`` is on the sheet: its defining points, and its strokes as drawn
+    (:func:`.dimension_strokes`: a dimension line stops inside its arrows or, with
+    ``arrows_outside``, runs on past them; a leader starts inside its arrow; an angle's
+    arc), so that a checker can redraw the sheet from the report alone."""
     if dimension is None:
-        return {"text_box": None, "dimension_line": None, "extension_lines": [], "leader": None}
+        return {"text_box": None, "dimension_line": None, "extension_lines": [], "leader": None,
+                "arrows_outside": None, "drawn_lines": [], "dimension_arc": None}
+    strokes = dimension_strokes(dimension)
+    lines = [{"role": role, "points": [_rounded(start), _rounded(end)]}
+             for role, start, end in strokes.lines]
+    if strokes.leader:
+        lines.append({"role": "leader", "points": [_rounded(p) for p in strokes.leader]})
+    arc = strokes.arc
     return {"text_box": _rounded(dimension.text_box()),
             "dimension_line": [_rounded(p) for p in dimension.dimension_line],
             "extension_lines": [[_rounded(p) for p in line]
                                 for line in dimension.extension_lines],
-            "leader": [_rounded(p) for p in dimension.leader] or None}
+            "leader": [_rounded(p) for p in dimension.leader] or None,
+            "arrows_outside": dimension.arrows_outside,
+            "drawn_lines": lines,
+            "dimension_arc": None if arc is None else {
+                "centre": _rounded(arc.centre), "radius": round(arc.radius, 3),
+                "start_deg": round(arc.start_deg, 3), "sweep_deg": round(arc.sweep_deg, 3)}}
 
 
 def dimension_entries(scheme: DimensionScheme, drawing: Drawing,

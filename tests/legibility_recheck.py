@@ -37,6 +37,9 @@ __all__ = [
 #: Touching is not crossing: boxes are shrunk by this, and lines' ends are given it.
 CLEARANCE_MM = 0.2
 _EPS = 1e-9
+#: Lines this close to parallel (the sine of their angle) do not cross: the report's
+#: coordinates, rounded to 0.001 mm, tilt two collinear leaders 45 mm long by up to 4e-5.
+_PARALLEL_SINE = 1e-3
 
 Point = tuple[float, float]
 Box = tuple[float, float, float, float]
@@ -129,7 +132,7 @@ def _line_meets_line(p: Point, q: Point, r: Point, s: Point) -> bool:
     """Whether segments p-q and r-s cross at least the clearance from all four ends."""
     d1, d2 = (q[0] - p[0], q[1] - p[1]), (s[0] - r[0], s[1] - r[1])
     det = d2[0] * d1[1] - d1[0] * d2[1]
-    if abs(det) < _EPS:
+    if abs(det) < _PARALLEL_SINE * math.hypot(*d1) * math.hypot(*d2):
         return False        # parallel: lines on top of each other are not a crossing
     t = (d2[0] * (r[1] - p[1]) - d2[1] * (r[0] - p[0])) / det
     u = (d1[0] * (r[1] - p[1]) - d1[1] * (r[0] - p[0])) / det

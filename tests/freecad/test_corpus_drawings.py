@@ -10,6 +10,7 @@ import os
 import pytest
 
 from supermodel_wb.cli import draw_file
+from tests.legibility_recheck import assert_agrees
 
 from .conftest import corpus_ids, corpus_parts
 from .test_cli import assert_all_outputs, assert_report_schema
@@ -33,3 +34,4 @@ def test_corpus_part_is_drawn(path, tmp_path):
     assert report["view_selection"]["parallel_sets"]
     assert all(v["curves"] > 0 for v in report["views"])
     assert report["solid"]["validation"]["valid"]
+    assert_agrees(report)

@@ -3,6 +3,7 @@ report is a native DrawViewDimension whose own measure, after the saved file is 
 again and recomputed, is the value the report states."""
 from __future__ import annotations
 
+import glob
 import json
 import os
 
@@ -10,8 +11,10 @@ import FreeCAD
 import pytest
 
 import supermodel_wb
+from supermodel_wb.loaders import load_part
 from supermodel_wb.techdraw_page import wait_for_views
 from tests.dimension_expectations import expected_dimensions, missing, stated_twice
+from tests.legibility_recheck import assert_agrees
 
 from .conftest import REPO
 
@@ -26,6 +29,11 @@ EXAMPLES = ("counterbored_plate", "stepped_block", "ribbed_bracket", "turned_sha
 #: along y, which no view looks along, so its note is on the section seeing it side on;
 #: its chamfer's leg runs along x, oblique in every view that shows it.
 NOT_ON_PAGE = {"fig6_2_bracket": {"hole.1", "chamfer.1"}}
+#: The examples ``reopened`` does not draw: drawn once here, for the legibility recheck.
+OTHER_EXAMPLES = sorted(
+    os.path.basename(p) for p in glob.glob(os.path.join(EXAMPLES_DIR, "*.FCStd"))
+    + glob.glob(os.path.join(EXAMPLES_DIR, "*.scad"))
+    if os.path.basename(p).rsplit(".", 1)[0] not in EXAMPLES)
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
@@ -60,6 +68,20 @@ def test_techdraws_measure_is_the_reports_value_after_reopening(reopened):
         dimension = doc.getObject(entry["techdraw"])
         assert dimension.TypeId == "TechDraw::DrawViewDimension"
         assert dimension.getRawValue() == pytest.approx(entry["value"], abs=1e-6), entry["name"]
+
+
+def test_the_legibility_recheck_finds_what_the_report_says(reopened):
+    _, report, _ = reopened
+    assert_agrees(report)
+
+
+@pytest.mark.parametrize("file_name", OTHER_EXAMPLES)
+def test_the_legibility_recheck_finds_what_the_report_says_on_the_other_examples(file_name):
+    part = load_part(os.path.join(EXAMPLES_DIR, file_name))
+    try:
+        assert_agrees(supermodel_wb.build_drawing(part.doc, part.obj).report)
+    finally:
+        FreeCAD.closeDocument(part.doc.Name)
 
 
 @pytest.mark.parametrize("part", ("counterbored_plate", "stepped_block", "ribbed_bracket",

@@ -99,6 +99,14 @@ def test_a_leader_crossing_an_arc_and_an_extension_line_not_crossing():
     assert found.line_crossings == {("angle", "note")}
 
 
+def test_leaders_on_one_line_do_not_cross_though_rounding_tilts_them():
+    # Two radii's leaders from one centre at 45 degrees, as the pear plate's report gives
+    # them, rounded to 0.001 mm: on top of each other, not crossing.
+    one = entry("r1", (300, 200, 301, 201), ("leader", [(177.741, 120.7), (145.873, 152.569)]))
+    two = entry("r3", (300, 210, 301, 211), ("leader", [(179.862, 118.579), (138.873, 159.569)]))
+    assert recheck(report(one, two)).line_crossings == set()
+
+
 def test_two_arcs_crossing():
     one = {"centre": [100.0, 100.0], "radius": 10.0, "start_deg": 0.0, "sweep_deg": 90.0}
     other = {"centre": [110.0, 100.0], "radius": 10.0, "start_deg": 90.0, "sweep_deg": 90.0}

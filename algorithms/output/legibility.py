@@ -15,7 +15,8 @@ mm), independently of how the dimensions were placed, so the placement can be ju
 
 Touching is not crossing: a box is shrunk by :data:`CLEARANCE_MM` and a line's ends are
 given the same slack, so a dimension line ending on an outline, or an extension line
-starting at its feature, is not counted.
+starting at its feature, is not counted; nor is a line along a shrunk box's side, nor two
+lines on top of each other. A curve is measured by its chords, whose joints are no ends.
 """
 from __future__ import annotations
 
@@ -31,6 +32,10 @@ __all__ = ["CLEARANCE_MM", "Legibility", "measure_legibility"]
 
 CLEARANCE_MM = 0.2
 _ARC_STEP_DEG = 10.0
+#: Lines closer to parallel than this (the sine of their angle, 0.06 degrees) lie on top
+#: of each other and do not cross: two radii's leaders from one centre, collinear but for
+#: rounding, would otherwise "cross" at a point their rounding alone decides.
+_PARALLEL_SINE = 1e-3
 
 
 @dataclass(frozen=True)
@@ -83,16 +88,27 @@ def _curve_points(curve) -> list[tuple[float, float]]:
     return []
 
 
-def _segments(points) -> list[tuple[tuple[float, float], tuple[float, float]]]:
-    return [(a, b) for a, b in zip(points, points[1:]) if math.dist(a, b) > 1e-9]
-
-
 @dataclass(frozen=True)
 class _Stroke:
+    """One straight piece of a drawn line; ``line_starts`` and ``line_ends`` say whether
+    its start and end are ends of a line, where touching is allowed: a leader's knee is,
+    a joint of the chords that stand for a curve is not."""
+
     owner: str
     role: str
     start: tuple[float, float]
     end: tuple[float, float]
+    line_starts: bool = True
+    line_ends: bool = True
+
+
+def _pieces(owner: str, role: str, points, curve: bool) -> list[_Stroke]:
+    """The pieces of the polyline through ``points`` (repeated points dropped); ``curve``:
+    the points stand for a curve, so the joints between pieces are no ends."""
+    kept = [p for i, p in enumerate(points) if i == 0 or math.dist(points[i - 1], p) > 1e-9]
+    last = len(kept) - 2
+    return [_Stroke(owner, role, a, b, not curve or i == 0, not curve or i == last)
+            for i, (a, b) in enumerate(zip(kept, kept[1:]))]
 
 
 def _view_strokes(drawing: Drawing) -> list[_Stroke]:
@@ -102,7 +118,7 @@ def _view_strokes(drawing: Drawing) -> list[_Stroke]:
             kind = getattr(curve, "kind", None)
             role = kind.value if isinstance(kind, LineKind) else "line"
             points = [view.to_sheet(p) for p in _curve_points(curve)]
-            strokes += [_Stroke(f"view {view.name}", role, a, b) for a, b in _segments(points)]
+            strokes += _pieces(f"view {view.name}", role, points, curve=True)
     return strokes
 
 
@@ -111,10 +127,9 @@ def _dimension_strokes(drawing: Drawing) -> list[_Stroke]:
     for dim in drawing.dimensions:
         drawn = dimension_strokes(dim)
         strokes += [_Stroke(dim.name, role, a, b) for role, a, b in drawn.lines]
-        strokes += [_Stroke(dim.name, "leader", a, b) for a, b in _segments(list(drawn.leader))]
+        strokes += _pieces(dim.name, "leader", list(drawn.leader), curve=False)
         if drawn.arc is not None:
-            strokes += [_Stroke(dim.name, "dimension-line", a, b)
-                        for a, b in _segments(_curve_points(drawn.arc))]
+            strokes += _pieces(dim.name, "dimension-line", _curve_points(drawn.arc), curve=True)
     return strokes
 
 
@@ -134,13 +149,14 @@ def _boxes_overlap(a, b) -> bool:
 
 
 def _segment_hits_box(a, b, box) -> bool:
-    """Liang-Barsky: whether the segment a-b passes through the inside of ``box``."""
+    """Liang-Barsky: whether the segment a-b passes through the inside of ``box`` (a
+    segment along its side, or touching a corner, does not)."""
     x0, y0, x1, y1 = box
     dx, dy = b[0] - a[0], b[1] - a[1]
     low, high = 0.0, 1.0
     for p, q in ((-dx, a[0] - x0), (dx, x1 - a[0]), (-dy, a[1] - y0), (dy, y1 - a[1])):
         if p == 0.0:
-            if q < 0.0:
+            if q <= 0.0:
                 return False
             continue
         t = q / p
@@ -148,22 +164,28 @@ def _segment_hits_box(a, b, box) -> bool:
             low = max(low, t)
         else:
             high = min(high, t)
-        if low > high:
-            return False
-    return True
+    return low < high
 
 
-def _cross(a, b, c, d) -> bool:
-    """Whether segments a-b and c-d cross away from their ends (by the clearance)."""
+def _between_ends(fraction: float, length: float, stroke: _Stroke) -> bool:
+    """Whether ``fraction`` of ``stroke`` lies on it, the clearance away from its line's
+    ends (a joint with the next piece is no end)."""
+    slack = CLEARANCE_MM / length
+    return (fraction > slack if stroke.line_starts else fraction >= 0.0) and \
+        (fraction < 1 - slack if stroke.line_ends else fraction <= 1.0)
+
+
+def _cross(one: _Stroke, other: _Stroke) -> bool:
+    """Whether two strokes cross away from their lines' ends (by the clearance)."""
+    a, b, c, d = one.start, one.end, other.start, other.end
     r = (b[0] - a[0], b[1] - a[1])
     s = (d[0] - c[0], d[1] - c[1])
     denominator = r[0] * s[1] - r[1] * s[0]
-    if abs(denominator) < 1e-12:
+    if abs(denominator) < _PARALLEL_SINE * math.hypot(*r) * math.hypot(*s):
         return False
     t = ((c[0] - a[0]) * s[1] - (c[1] - a[1]) * s[0]) / denominator
     u = ((c[0] - a[0]) * r[1] - (c[1] - a[1]) * r[0]) / denominator
-    slack_t, slack_u = CLEARANCE_MM / math.hypot(*r), CLEARANCE_MM / math.hypot(*s)
-    return slack_t < t < 1 - slack_t and slack_u < u < 1 - slack_u
+    return _between_ends(t, math.hypot(*r), one) and _between_ends(u, math.hypot(*s), other)
 
 
 def _candidates(strokes: list[_Stroke], box) -> list[_Stroke]:
@@ -198,7 +220,7 @@ def _crossings(strokes: list[_Stroke]) -> tuple[tuple[str, str], ...]:
     found = set()
     for i, a in enumerate(lines):
         for b in lines[i + 1:]:
-            if a.owner != b.owner and _cross(a.start, a.end, b.start, b.end):
+            if a.owner != b.owner and _cross(a, b):
                 found.add(tuple(sorted((a.owner, b.owner))))
     return tuple(sorted(found))
 
@@ -208,7 +230,7 @@ def _through_outlines(dimension_lines: list[_Stroke], outlines: list[_Stroke]) -
     for line in dimension_lines:
         box = (min(line.start[0], line.end[0]), min(line.start[1], line.end[1]),
                max(line.start[0], line.end[0]), max(line.start[1], line.end[1]))
-        if any(_cross(line.start, line.end, o.start, o.end) for o in _candidates(outlines, box)):
+        if any(_cross(line, o) for o in _candidates(outlines, box)):
             found.add(line.owner)
     return tuple(sorted(found))
 

@@ -14,8 +14,10 @@ import numpy as np
 import pytest
 
 import supermodel_wb
+from supermodel_wb.loaders import load_part
 from supermodel_wb.techdraw_page import wait_for_views
 from tests.dimension_expectations import expected_dimensions, missing, stated_twice
+from tests.legibility_recheck import assert_agrees
 
 from .conftest import REPO, example_files
 from .page_geometry import POSITION_TOLERANCE_MM, ViewFrame, expected_xy, reference_mismatch
@@ -110,6 +112,18 @@ def test_each_text_sits_where_our_placement_put_it_after_reopening(reopened):
         if np.linalg.norm(got - wanted) > POSITION_TOLERANCE_MM:
             misplaced[entry["name"]] = (tuple(got.round(3)), tuple(wanted.round(3)))
     assert misplaced == {}
+
+
+def test_the_legibility_recheck_finds_what_the_report_says(reopened):
+    assert_agrees(reopened.report)
+
+
+def test_the_legibility_recheck_finds_what_the_report_says_on_the_openscad_flange():
+    part = load_part(os.path.join(EXAMPLES_DIR, "flange.scad"))
+    try:
+        assert_agrees(supermodel_wb.build_drawing(part.doc, part.obj).report)
+    finally:
+        FreeCAD.closeDocument(part.doc.Name)
 
 
 @pytest.mark.parametrize("part", ("counterbored_plate", "stepped_block", "ribbed_bracket",

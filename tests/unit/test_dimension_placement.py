@@ -257,7 +257,8 @@ def test_concentric_circles_dimensions_do_not_share_a_line_nor_touch_texts():
     inner = item("inner", dimension_callout("diameter", 30.0), CircleMeasure((50, 20, 0), Z, 15.0))
     first, second = place_dimensions([outer, inner], [(view, TOP)])
     assert first.text_rotation_deg != second.text_rotation_deg
-    assert alone(view, (first, second)).legible
+    legibility = alone(view, (first, second))
+    assert not (legibility.text_overlaps or legibility.text_struck or legibility.line_crossings)
 
 
 def test_a_turned_diameter_seen_side_on_is_dimensioned_across_its_silhouette():

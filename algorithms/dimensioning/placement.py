@@ -40,7 +40,7 @@ from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
-from .weights import PULL, STAGGER_MM, Assessment, assess, pulled_length
+from .weights import PULL, STAGGER_MM, TEXT_BEYOND_MM, Assessment, assess, pulled_length
 
 __all__ = ["place_dimensions", "dimension_room", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
@@ -54,13 +54,13 @@ _RADIUS_ANGLES = (45.0, 135.0, 315.0, 225.0, 30.0, 150.0, 60.0, 120.0, 330.0, 21
 #: shoulder heights it tries beyond the outline.
 _LEADER_ANGLES = (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 315.0, 225.0, 330.0, 210.0,
                   300.0, 240.0)
-_LEADER_REACHES = 4
+_LEADER_REACHES = 6
 #: What a strategy costs over the plain one (mm of pull): a circle's text outside it, a
 #: circle dimensioned on a leader rather than on itself.
 _OUTSIDE_TEXT_MM = 4.0
 _LEADER_MM = 8.0
 #: How many further radii an angle's arc may try.
-_ANGLE_RADII = 5
+_ANGLE_RADII = 8
 #: Tolerance on unit vectors: what counts as parallel or square.
 _SQUARE = 1e-6
 
@@ -266,8 +266,11 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
                         tolerance=proto.tolerance, arc_centre=tuple(vertex), name=proto.name,
                         strategy=strategy)
         found.append((arc, 0.0))
+        beyond = math.degrees((proto.text_width() / 2 + OUTSIDE_ARROW_OVERRUN) / radius)
         found += [(replace(arc, text_position=arc.text_beside_arc(angles[0] + sweep * at)),
                    STAGGER_MM) for at in (0.25, 0.75)]
+        found += [(replace(arc, text_position=arc.text_beside_arc(at)), TEXT_BEYOND_MM)
+                  for at in (angles[0] - beyond, angles[0] + sweep + beyond)]
     return found
 
 

@@ -42,7 +42,8 @@ def _drawn(dimension: Dimension | None) -> dict:
     arc), so that a checker can redraw the sheet from the report alone."""
     if dimension is None:
         return {"text_box": None, "dimension_line": None, "extension_lines": [], "leader": None,
-                "arrows_outside": None, "drawn_lines": [], "dimension_arc": None}
+                "arrows_outside": None, "drawn_lines": [], "dimension_arc": None,
+                "placement": None}
     strokes = dimension_strokes(dimension)
     lines = [{"role": role, "points": [_rounded(start), _rounded(end)]}
              for role, start, end in strokes.lines]
@@ -58,7 +59,8 @@ def _drawn(dimension: Dimension | None) -> dict:
             "drawn_lines": lines,
             "dimension_arc": None if arc is None else {
                 "centre": _rounded(arc.centre), "radius": round(arc.radius, 3),
-                "start_deg": round(arc.start_deg, 3), "sweep_deg": round(arc.sweep_deg, 3)}}
+                "start_deg": round(arc.start_deg, 3), "sweep_deg": round(arc.sweep_deg, 3)},
+            "placement": dimension.strategy or None}
 
 
 def dimension_entries(scheme: DimensionScheme, drawing: Drawing,

@@ -135,6 +135,7 @@ def report_markdown(report: dict) -> str:
     lines += ["", "## Dimensions", ""] + _dimension_lines(report)
     if report.get("legibility"):
         lines += ["", "## Legibility", "", _legibility_line(report["legibility"])]
+        lines += _placement_lines(report.get("dimensions") or [])
     lines += ["", "## Warnings", ""]
     lines += [f"- {w}" for w in report["warnings"]] or ["None."]
     lines += ["", "## Timings", ""]
@@ -195,6 +196,38 @@ def _dimension_lines(report: dict) -> list[str]:
                      "Undetermined: " + ("; ".join(record["undetermined"]) or "nothing")
                      + ". Stated twice: " + ("; ".join(record["redundant"]) or "nothing") + ".")
     return lines
+
+
+#: How each placement strategy reads (thesis Figs. 10.4 and 4.10, ADR 0012).
+_PLACEMENT_WORDS = {
+    "S1": "inside the view without projection lines (S1)",
+    "S2": "inside on one positive projection line (S2)",
+    "S3": "inside on one negative projection line (S3)",
+    "S4": "inside on two positive projection lines (S4)",
+    "S5": "inside on two negative projection lines (S5)",
+    "S6": "outside on two positive projection lines (S6)",
+    "S7": "outside on two negative projection lines (S7)",
+    "S8": "inside between projection lines of opposite signs (S8)",
+    "diameter inside": "a diameter across its circle, text inside",
+    "diameter outside": "a diameter across its circle, text outside",
+    "radius inside": "a radius from its centre, text inside",
+    "radius outside": "a radius from its centre, text outside",
+    "leader": "a note on a leader",
+    "arc": "an angle's arc on projection lines",
+    "arc inside": "an angle's arc between its lines",
+}
+
+
+def _placement_lines(entries: list[dict]) -> list[str]:
+    """How many dimensions each placement strategy placed."""
+    counts: dict[str, int] = {}
+    for entry in entries:
+        if entry.get("placement"):
+            counts[entry["placement"]] = counts.get(entry["placement"], 0) + 1
+    if not counts:
+        return []
+    return ["", "Placed:", ""] + [f"- {n}: {_PLACEMENT_WORDS.get(k, k)}"
+                                  for k, n in sorted(counts.items(), key=lambda kv: -kv[1])]
 
 
 def _legibility_line(legibility: dict) -> str:

@@ -368,3 +368,20 @@ def test_report_entry_names_the_item_and_its_leader():
     entries = {e["name"]: e for e in dimension_entries(DimensionScheme(tuple(plate_items())),
                                                        plate_drawing())}
     assert len(entries["holes"]["leader"]) == 3 and entries["width"]["leader"] is None
+
+
+def test_report_md_counts_the_dimensions_each_strategy_placed():
+    from algorithms.output.report import ViewDecision, drawing_report, report_markdown
+    drawing = plate_drawing()
+    entries = dimension_entries(DimensionScheme(tuple(plate_items())), drawing)
+    solid = {"faces": 6, "edges": 12, "volume": 1000.0, "bbox": [0, 0, 0, 100, 60, 10]}
+    report = drawing_report("plate", solid, drawing,
+                            {"Top": ViewDecision("standard arrangement", "Top", "the plan.")},
+                            {}, [], entries)
+    report["legibility"] = measure_legibility(drawing).as_report()
+    text = report_markdown(report)
+    placed_lines = text.split("Placed:")[1].strip().splitlines()
+    counted = sum(int(line.split(":")[0].lstrip("- ")) for line in placed_lines
+                  if line.startswith("- "))
+    assert counted == len([e for e in entries if e["placement"]]) == len(plate_items()) - 1
+    assert "outside on two positive projection lines (S6)" in text

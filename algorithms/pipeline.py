@@ -29,7 +29,7 @@ from .decisions.view_selection import SelectedView, ViewSelection, select_views
 from .drawing.primitives import Drawing, Sheet, Text, TitleBlock, View, union_bounds
 from .dimensioning.hidden_detail import select_hidden_detail
 from .dimensioning.items import DimensionScheme, measure_ends
-from .dimensioning.placement import dimension_room, place_dimensions
+from .dimensioning.placement import clear_letters, dimension_room, place_dimensions
 from .dimensioning.scheme import dimension_scheme
 from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
@@ -265,6 +265,8 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
             room[selected.parent] = room_for_arrow(chosen[selected.parent].spec,
                                                    selected.spec.direction,
                                                    room[selected.parent], scale)
+    planes: dict[str, list] = {}
+    letters_about: dict[str, list] = {}
     for section in views.sections.sections:
         if section.parent in room:
             parent = chosen[section.parent].spec
@@ -274,13 +276,18 @@ def annotation_room(views: ViewsStage, boxes: list[ViewBox], scale: float,
                 [room[section.parent]] + [c.bounds() for c in curves]
                 + [(x - 3 / scale, y - 3 / scale, x + 3 / scale, y + 3 / scale)
                    for x, y in letters])
+            planes.setdefault(section.parent, []).extend(curves)
+            letters_about.setdefault(section.parent, []).extend(
+                Text((x * scale, y * scale), "A", LETTER_HEIGHT_MM).text_box()
+                for x, y in letters)
     specs = {s.name: s for s in views.specs}
     for b in counted(progress, "dimension_room", boxes):
         items = scheme.on_view(b.name) if lines is not None else ()
         if items:
             room[b.name] = union_bounds([room[b.name], dimension_room(
-                items, specs[b.name], lines.lines[b.name].curves, b.bounds, scale,
-                b.label_room_mm > 0)])
+                items, specs[b.name], tuple(lines.lines[b.name].curves)
+                + tuple(planes.get(b.name, ())), b.bounds, scale, b.label_room_mm > 0,
+                letters_about.get(b.name, ()))])
     return [ViewBox(b.name, room[b.name], b.cell, b.label_room_mm) for b in boxes]
 
 
@@ -388,7 +395,7 @@ def compose_sheet(stage: ModelStage, views: ViewsStage, lines: LinesStage, layou
     dimensions = place_dimensions(scheme.items, [(by_name[s.name], s) for s, _ in placed],
                                   [t.text_box() for t in texts] + labels, sheet.frame(),
                                   [sheet.title_block()], progress)
-    drawing = Drawing(sheet, title, drawn, dimensions, texts)
+    drawing = Drawing(sheet, title, drawn, dimensions, clear_letters(texts, dimensions, drawn))
     return SheetStage(drawing, {**lines.lines, **clarified_lines}, tuple(placed))
 
 

@@ -27,8 +27,9 @@ TEXT_MARGIN_MM = 0.4
 #: Two parallel lines nearer than this lie on one another (10.3.6's superposition).
 SUPERPOSED_MM = 0.5
 #: Slack at a segment's ends: lines that meet end to end (an extension line starting at
-#: its feature, a dimension line ending on an extension line) do not cross.
-END_SLACK_MM = 0.3
+#: its feature, a dimension line ending on an extension line) do not cross. Less than
+#: the legibility measure's, so that what it would count, the placement sees.
+END_SLACK_MM = 0.1
 
 
 class Role(IntEnum):

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN, dimension_bounds
 from ..drawing.primitives import (DIMENSION_TEXT_GAP, Bounds, Dimension, DimensionKind, Point,
-                                  View, aligned_text_rotation, union_bounds)
+                                  Text, View, aligned_text_rotation, union_bounds)
 from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure, CircleMeasure, LinearMeasure
 from ..progress import NO_PROGRESS, Progress, counted
@@ -42,7 +42,7 @@ from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIR
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
 from .weights import PULL, STAGGER_MM, TEXT_BEYOND_MM, Assessment, assess, pulled_length
 
-__all__ = ["place_dimensions", "dimension_room", "FIRST_LINE_MM", "LINE_SPACING_MM",
+__all__ = ["place_dimensions", "dimension_room", "clear_letters", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
 
 #: The directions a circle's dimension may take (degrees), preferred first: a diameter's
@@ -383,17 +383,57 @@ def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tupl
     return tuple(placed)
 
 
+#: How far a letter may move to clear a dimension's line (sheet mm), tried nearest first.
+_LETTER_SHIFTS_MM = (2.5, 4.0, 6.0)
+
+
+def clear_letters(texts: Sequence[Text], dimensions: Sequence[Dimension],
+                  views: Sequence[View]) -> tuple[Text, ...]:
+    """The sheet's letters (a cutting plane's, a viewing arrow's), each where it was or,
+    when a dimension's line or text is on it, at the nearest clear place about it: a
+    letter may move a few mm by its arrow, a dimension's projection line may not."""
+    field = Field()
+    for view in views:
+        field.add_curves(view.curves, view.to_sheet)
+    for owner, dim in enumerate(dimensions):
+        field.add(strokes_of(dim), owner)
+    first = len(dimensions)
+    for owner, text in enumerate(texts, first):
+        field.add_text(text.text_box(), owner)
+    cleared = []
+    for owner, text in enumerate(texts, first):
+        field.remove(owner)
+        moved = next((m for m in _shifted(text) if _clear(m.text_box(), field)), text)
+        field.add_text(moved.text_box(), owner)
+        cleared.append(moved)
+    return tuple(cleared)
+
+
+def _shifted(text: Text) -> list[Text]:
+    """The text where it is, then moved by each shift in eight directions."""
+    x, y = text.position
+    return [text] + [replace(text, position=_along((x, y), _unit(angle), shift))
+                     for shift in _LETTER_SHIFTS_MM for angle in range(0, 360, 45)]
+
+
+def _clear(box: Bounds, field: Field) -> bool:
+    return not len(field.lines_through(box)) and not field.texts_meeting(box)
+
+
 def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bounds_1to1: Bounds,
-                   scale: float, titled: bool = False) -> Bounds:
+                   scale: float, titled: bool = False, texts: Sequence[Bounds] = ()) -> Bounds:
     """The view's box (view coordinates, 1:1) widened by what its dimensions cover at
     ``scale``: the same placement as :func:`place_dimensions` on the view alone (its
-    ``curves``, view coordinates), its sheet mm divided by the scale. ``titled`` for a
-    view with a title under it."""
+    ``curves``, view coordinates, and the boxes of the ``texts`` about it, sheet mm from
+    its origin), its sheet mm divided by the scale. ``titled`` for a view with a title
+    under it."""
     x0, y0, x1, y1 = bounds_1to1
     outline = (x0 * scale, y0 * scale, x1 * scale, y1 * scale)
     frame = _Frame(spec, (0.0, 0.0), scale, outline, titled)
     field = Field()
     edges = field.add_curves(curves, lambda p: (scale * p[0], scale * p[1]))
+    for box in texts:
+        field.add_text(box)
     dims = _place_view([i for i in items if i.view == spec.name], frame, field, edges, 0)
     covered = union_bounds([outline] + [dimension_bounds(d) for d in dims])
     return tuple(c / scale for c in covered)  # type: ignore[return-value]

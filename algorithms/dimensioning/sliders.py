@@ -340,20 +340,45 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
         else:
             state.inner[slider.owner] = internal
             field_now.add(strokes_of(internal), slider.owner)
-    for _ in range(SETTLING_ROUNDS):
-        if _settle_round(state, field_now):
-            break
-    else:
-        for side in state.sides.values():  # where the last moves took them
-            _settle_levels(state, side)
-            for s in side.members:
-                _redraw(state, s, side.normal, field_now)
+    _settle(state, field_now)
+    if _evict_struck_internal(state, sliders, field_now):
+        _settle(state, field_now)
     placed = {owner: (dim, strategy_of(dim, internal=True)) for owner, dim in state.inner.items()}
     for side in state.sides.values():
         for s in side.members:
             dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
             placed[s.owner] = (dim, strategy_of(dim, internal=False))
     return placed
+
+
+def _settle(state: _State, field_now: Field) -> None:
+    """Settling rounds until no slider moves, or the rounds run out."""
+    for _ in range(SETTLING_ROUNDS):
+        if _settle_round(state, field_now):
+            return
+    for side in state.sides.values():  # where the last moves took them
+        _settle_levels(state, side)
+        for s in side.members:
+            _redraw(state, s, side.normal, field_now)
+
+
+def _evict_struck_internal(state: _State, sliders: Sequence[Slider], field_now: Field) -> bool:
+    """An internal dimension was clear when it was placed; the external sliders' projection
+    lines, settled after it, may cross it or its text. Such a one goes outside after all.
+    True when one did."""
+    evicted = False
+    for slider in sliders:
+        dim = state.inner.get(slider.owner)
+        if dim is None:
+            continue
+        field_now.remove(slider.owner)
+        if assess(strokes_of(dim), field_now).faults:
+            del state.inner[slider.owner]
+            _arrive(state, slider, _external_side(state, slider, field_now))
+            evicted = True
+        else:
+            field_now.add(strokes_of(dim), slider.owner)
+    return evicted
 
 
 def strategy_of(dim: Dimension, internal: bool) -> str:

@@ -385,3 +385,19 @@ def test_report_md_counts_the_dimensions_each_strategy_placed():
                   if line.startswith("- "))
     assert counted == len([e for e in entries if e["placement"]]) == len(plate_items()) - 1
     assert "outside on two positive projection lines (S6)" in text
+
+
+def test_a_letter_a_projection_line_runs_through_moves_a_little_to_clear_it():
+    from algorithms.dimensioning.placement import clear_letters
+    from algorithms.drawing.primitives import Text
+    view, dims = placed()
+    width = dims["width"]
+    (start, end) = width.extension_lines[0]
+    on_line = Text(((start[0] + end[0]) / 2, (start[1] + end[1]) / 2 - 1.0), "A", 5.0)
+    elsewhere = Text((20.0, 20.0), "B", 5.0)
+    moved, kept = clear_letters((on_line, elsewhere), tuple(dims.values()), (view,))
+    assert kept == elsewhere
+    assert 0 < math.dist(moved.position, on_line.position) <= 6.0
+    legibility = measure_legibility(Drawing(Sheet("A3"), TitleBlock("Plate"), (view,),
+                                            tuple(dims.values()), (moved, kept)))
+    assert not [s for s in legibility.text_struck if s[0].startswith("text ")]

@@ -296,17 +296,24 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
             ) -> Layout:
     """10.2: the sheet, the scale and the views' places, each view's box with the room its
     annotations take. That room is in sheet mm, so it depends on the scale: planned with
-    the room at 1:1 (the least, in model mm) for a first sheet and scale, then at each
-    standard scale from that one down with the room at that scale, until the views fit.
+    the room at 1:1 for a first sheet and scale; then, from the largest scale the views
+    alone take on that sheet (an enlargement for a small part, whose dimensions take less
+    of it in model mm the larger it is drawn) down, with the room at each scale, until the
+    views fit: on that sheet, or on a larger one at no more than the first scale.
 
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
     if options.scale:
         return plan_layout(room(views, boxes, options.scale), options.sheet, options.scale)
     first = plan_layout(room(views, boxes, 1.0), options.sheet, None)
     sheet = options.sheet or first.sheet.size
-    for scale in sorted((s for s in STANDARD_SCALES if s <= first.scale), reverse=True):
+    try:
+        largest = max(first.scale, plan_layout(boxes, sheet, None).scale)
+    except LayoutError:
+        largest = first.scale
+    for scale in sorted((s for s in STANDARD_SCALES if s <= largest), reverse=True):
         boxed = room(views, boxes, scale)
-        for on in (sheet, None) if options.sheet is None else (sheet,):
+        larger_sheet = options.sheet is None and scale <= first.scale
+        for on in (sheet, None) if larger_sheet else (sheet,):
             try:
                 return plan_layout(boxed, on, scale)
             except LayoutError:

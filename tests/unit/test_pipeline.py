@@ -133,3 +133,14 @@ def test_the_layout_keeps_the_room_the_annotations_ask_for():
     plain = lay_out(views, boxes, options)
     roomy = lay_out(views, boxes, options, room=wide_room)
     assert roomy.scale < plain.scale
+
+
+def test_a_small_part_is_drawn_enlarged_with_room_for_its_dimensions():
+    """A 10 x 6 x 2 block: its dimensions' 3.5 mm texts take less of it the larger it is
+    drawn, so the layout tries the enlargements the views alone would take, and the
+    dimensions still fit in the room kept for them."""
+    model = with_meshes(polyhedron(box_points(0, 0, 0, 10, 6, 2), BOX_FACES))
+    plan = draw(PartToDraw(model, CoreAsKernel(model), "Pin", "Pin001"),
+                DrawingOptions(pictorial=False), title)
+    assert plan.layout.scale > 1.0
+    assert plan.legibility.legible, plan.legibility.as_report()["details"]

@@ -136,11 +136,12 @@ def test_the_layout_keeps_the_room_the_annotations_ask_for():
 
 
 def test_a_small_part_is_drawn_enlarged_with_room_for_its_dimensions():
-    """A 10 x 6 x 2 block: its dimensions' 3.5 mm texts take less of it the larger it is
-    drawn, so the layout tries the enlargements the views alone would take, and the
-    dimensions still fit in the room kept for them."""
-    model = with_meshes(polyhedron(box_points(0, 0, 0, 10, 6, 2), BOX_FACES))
+    """A 12 x 7.2 x 2.4 block: its dimensions' 3.5 mm texts take less of it the larger it
+    is drawn, so the layout tries the enlargements the views alone would take (a room
+    planned at 1:1 alone would keep it at 2:1), and the dimensions still fit in the room
+    kept for them."""
+    model = with_meshes(polyhedron(box_points(0, 0, 0, 12, 7.2, 2.4), BOX_FACES))
     plan = draw(PartToDraw(model, CoreAsKernel(model), "Pin", "Pin001"),
                 DrawingOptions(pictorial=False), title)
-    assert plan.layout.scale > 1.0
+    assert plan.layout.scale >= 5.0
     assert plan.legibility.legible, plan.legibility.as_report()["details"]

@@ -75,17 +75,46 @@ def _grown(box: Bounds, margin: float) -> Bounds:
     return (box[0] - margin, box[1] - margin, box[2] + margin, box[3] + margin)
 
 
+class _Layer:
+    """Segments with their boxes, roles and owners."""
+
+    def __init__(self) -> None:
+        self.segments = np.zeros((0, 4))
+        self.low, self.high = np.zeros((0, 2)), np.zeros((0, 2))
+        self.roles = np.zeros(0, dtype=int)
+        self.owners = np.zeros(0, dtype=int)
+
+    def append(self, rows, roles, owner: int) -> None:
+        if rows:
+            added = np.asarray(rows, dtype=float)
+            self.segments = np.vstack([self.segments, added])
+            self.low = np.vstack([self.low, np.minimum(added[:, :2], added[:, 2:])])
+            self.high = np.vstack([self.high, np.maximum(added[:, :2], added[:, 2:])])
+            self.roles = np.append(self.roles, roles)
+            self.owners = np.append(self.owners, [owner] * len(rows))
+
+    def remove(self, owner: int) -> None:
+        keep = self.owners != owner
+        self.segments, self.roles, self.owners = (self.segments[keep], self.roles[keep],
+                                                  self.owners[keep])
+        self.low, self.high = self.low[keep], self.high[keep]
+
+    def near(self, box: Bounds) -> np.ndarray:
+        """Indices of the segments whose own box meets ``box``."""
+        low, high = self.low, self.high
+        return np.flatnonzero((low[:, 0] <= box[2]) & (high[:, 0] >= box[0])
+                              & (low[:, 1] <= box[3]) & (high[:, 1] >= box[1]))
+
+
 class Field:
     """Segments (role, owner) and text boxes (owner) on the sheet; owner -1 is the
     drawing's own lines and texts, which never move. ``area``, given, is where texts
-    must stay (the frame)."""
+    must stay (the frame). The drawing's lines and the dimensions' are kept apart, so
+    that a dimension placed, moved or taken away touches only the few of its kind."""
 
     def __init__(self, area: Bounds | None = None) -> None:
         self.area = area
-        self._segments = np.zeros((0, 4))
-        self._low, self._high = np.zeros((0, 2)), np.zeros((0, 2))
-        self._roles = np.zeros(0, dtype=int)
-        self._owners = np.zeros(0, dtype=int)
+        self._fixed, self._placed = _Layer(), _Layer()
         self._boxes = np.zeros((0, 4))
         self._box_owners = np.zeros(0, dtype=int)
 
@@ -100,7 +129,7 @@ class Field:
                 if math.dist(a, b) > 1e-9:
                     rows.append((*a, *b))
                     roles.append(role)
-        self._append(rows, roles, -1)
+        self._fixed.append(rows, roles, -1)
         return np.asarray(rows, dtype=float).reshape(-1, 4)
 
     def add_text(self, box: Bounds, owner: int = -1) -> None:
@@ -108,41 +137,28 @@ class Field:
         self._box_owners = np.append(self._box_owners, owner)
 
     def add(self, strokes: Strokes, owner: int) -> None:
-        self._append([(*a, *b) for _, a, b in strokes.segments],
-                     [int(r) for r, _, _ in strokes.segments], owner)
+        self._placed.append([(*a, *b) for _, a, b in strokes.segments],
+                            [int(r) for r, _, _ in strokes.segments], owner)
         self.add_text(strokes.text_box, owner)
 
     def remove(self, owner: int) -> None:
-        keep = self._owners != owner
-        self._segments, self._roles, self._owners = (self._segments[keep], self._roles[keep],
-                                                     self._owners[keep])
-        self._low, self._high = self._low[keep], self._high[keep]
+        self._placed.remove(owner)
         keep = self._box_owners != owner
         self._boxes, self._box_owners = self._boxes[keep], self._box_owners[keep]
 
-    def _append(self, rows, roles, owner: int) -> None:
-        if rows:
-            added = np.asarray(rows, dtype=float)
-            self._segments = np.vstack([self._segments, added])
-            self._low = np.vstack([self._low, np.minimum(added[:, :2], added[:, 2:])])
-            self._high = np.vstack([self._high, np.maximum(added[:, :2], added[:, 2:])])
-            self._roles = np.append(self._roles, roles)
-            self._owners = np.append(self._owners, [owner] * len(rows))
-
-    def _near(self, box: Bounds) -> np.ndarray:
-        """Indices of the segments whose own box meets ``box``."""
-        low, high = self._low, self._high
-        return np.flatnonzero((low[:, 0] <= box[2]) & (high[:, 0] >= box[0])
-                              & (low[:, 1] <= box[3]) & (high[:, 1] >= box[1]))
+    def _selected(self, box: Bounds) -> tuple[np.ndarray, np.ndarray]:
+        """The segments whose own box meets ``box`` (K, 4) and their roles."""
+        picked = [(layer.segments[i], layer.roles[i])
+                  for layer in (self._fixed, self._placed) for i in (layer.near(box),)]
+        return np.vstack([p[0] for p in picked]), np.concatenate([p[1] for p in picked])
 
     def lines_through(self, box: Bounds) -> np.ndarray:
         """The roles of the segments passing through ``box`` grown by the text margin
         (Liang-Barsky, vectorised)."""
         box = _grown(box, TEXT_MARGIN_MM)
-        index = self._near(box)
-        if not len(index):
+        s, roles = self._selected(box)
+        if not len(s):
             return np.zeros(0, dtype=int)
-        s = self._segments[index]
         ax, ay, dx, dy = s[:, 0], s[:, 1], s[:, 2] - s[:, 0], s[:, 3] - s[:, 1]
         low, high = np.zeros(len(s)), np.ones(len(s))
         inside = np.ones(len(s), dtype=bool)
@@ -154,7 +170,7 @@ class Field:
                 t = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
             low = np.where(~parallel & (p < 0), np.maximum(low, t), low)
             high = np.where(~parallel & (p > 0), np.minimum(high, t), high)
-        return self._roles[index[inside & (low <= high)]]
+        return roles[inside & (low <= high)]
 
     def outside_area(self, box: Bounds) -> bool:
         a = self.area
@@ -178,21 +194,23 @@ class Field:
         grown = boxes + np.array([-1, -1, 1, 1]) * TEXT_MARGIN_MM
         return bool(np.any(_through_boxes(segments, grown)))
 
-    def _local(self, segments: np.ndarray, margin: float = 0.0) -> np.ndarray:
-        """Indices of the field's segments near the box of ``segments``."""
+    def _local(self, segments: np.ndarray, margin: float = 0.0
+               ) -> tuple[np.ndarray, np.ndarray]:
+        """The field's segments near the box of ``segments``, and their roles."""
         box = (float(np.min(segments[:, [0, 2]])) - margin,
                float(np.min(segments[:, [1, 3]])) - margin,
                float(np.max(segments[:, [0, 2]])) + margin,
                float(np.max(segments[:, [1, 3]])) + margin)
-        return self._near(box)
+        return self._selected(box)
 
     def crossings(self, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Which field segments each of ``segments`` (M, 4) crosses away from both's
         ends: a boolean (M, K) matrix and the K segments' roles."""
-        index = self._local(segments)
-        if not len(index) or not len(segments):
-            return np.zeros((len(segments), 0), dtype=bool), np.zeros(0, dtype=int)
-        s = self._segments[index]
+        if not len(segments):
+            return np.zeros((0, 0), dtype=bool), np.zeros(0, dtype=int)
+        s, roles = self._local(segments)
+        if not len(s):
+            return np.zeros((len(segments), 0), dtype=bool), roles
         a, r = segments[:, None, :2], (segments[:, 2:] - segments[:, :2])[:, None, :]
         c, d = s[None, :, :2], (s[:, 2:] - s[:, :2])[None, :, :]
         denominator = r[..., 0] * d[..., 1] - r[..., 1] * d[..., 0]
@@ -203,7 +221,7 @@ class Field:
         slack_t = END_SLACK_MM / np.maximum(np.hypot(r[..., 0], r[..., 1]), 1e-9)
         slack_u = END_SLACK_MM / np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-9)
         hit = ok & (t > slack_t) & (t < 1 - slack_t) & (u > slack_u) & (u < 1 - slack_u)
-        return hit, self._roles[index]
+        return hit, roles
 
     def superposes(self, segments: np.ndarray, roles: tuple[Role, ...]) -> bool:
         """Whether one of ``segments`` (M, 4) lies on a field segment of one of ``roles``
@@ -211,15 +229,15 @@ class Field:
         absolute rejection."""
         if not len(segments):
             return False
-        index = self._local(segments, SUPERPOSED_MM)
-        index = index[np.isin(self._roles[index], [int(r) for r in roles])]
-        if not len(index):
+        s, found = self._local(segments, SUPERPOSED_MM)
+        s = s[np.isin(found, [int(r) for r in roles])]
+        if not len(s):
             return False
         a = segments[:, None, :2]
         length = np.maximum(np.hypot(segments[:, 2] - segments[:, 0],
                                      segments[:, 3] - segments[:, 1]), 1e-9)[:, None]
         u = ((segments[:, 2:] - segments[:, :2]) / length)[:, None, :]
-        s = self._segments[index][None]
+        s = s[None]
         rel0, rel1 = s[..., :2] - a, s[..., 2:] - a
         off0 = np.abs(rel0[..., 0] * u[..., 1] - rel0[..., 1] * u[..., 0])
         off1 = np.abs(rel1[..., 0] * u[..., 1] - rel1[..., 1] * u[..., 0])

@@ -40,7 +40,7 @@ from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
-from .weights import PULL, STAGGER_MM, TEXT_BEYOND_MM, Assessment, assess, pulled_length
+from .weights import STAGGER_MM, TEXT_BEYOND_MM, clearest
 
 __all__ = ["place_dimensions", "dimension_room", "clear_letters", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
@@ -328,24 +328,6 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
     return sliders, fixed, notes
 
 
-def _best(candidates: list[tuple[Dimension, float]], field: Field
-          ) -> tuple[Dimension, Assessment] | None:
-    """The candidate with the fewest faults, then the least cost. Its penalty and pull
-    bound a candidate's cost from below, so once a clear one costs no more than the next
-    bound, the rest need not be judged."""
-    bounded = sorted(((penalty + PULL * pulled_length(strokes_of(dim)), index, dim, penalty)
-                      for index, (dim, penalty) in enumerate(candidates)),
-                     key=lambda entry: entry[:2])
-    best: tuple[Dimension, Assessment] | None = None
-    for bound, _, dim, penalty in bounded:
-        if best is not None and not best[1].faults and best[1].cost <= bound:
-            break
-        verdict = assess(strokes_of(dim), field, penalty)
-        if best is None or verdict.key() < best[1].key():
-            best = (dim, verdict)
-    return best
-
-
 def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edges: np.ndarray,
                 first_owner: int) -> tuple[Dimension, ...]:
     """One view's dimensions, in the items' order: its sliders settled first, then the
@@ -355,7 +337,8 @@ def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edg
     placed = {owner: replace(dim, strategy=strategy)
               for owner, (dim, strategy) in settle_sliders(sliders, edges, field).items()}
     for owner, candidates in fixed + notes:
-        chosen = _best(candidates(), field)
+        chosen = clearest([(strokes_of(dim), penalty, dim) for dim, penalty in candidates()],
+                          field)
         if chosen is not None:
             placed[owner] = chosen[0]
             field.add(strokes_of(chosen[0]), owner)

@@ -31,7 +31,7 @@ from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN
 from ..drawing.primitives import DIMENSION_TEXT_GAP, Dimension, Point, aligned_text_rotation
 from .field import Field, strokes_of
 from .weights import (INTERNAL_EVIDENCE_MM, OTHER_SIDE_MM, PULL, STAGGER_MM, TEXT_BEYOND_MM,
-                      Assessment, assess)
+                      Assessment, assess, clearest)
 
 __all__ = ["Slider", "settle_sliders", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM", "ARROW_ROOM_MM", "TEXT_CLEARANCE_MM"]
@@ -154,7 +154,7 @@ class _Side:
 class _State:
     """The working state of one view's sliders while they settle."""
 
-    edges: np.ndarray                      # the view's own segments, sheet mm (N, 4)
+    edges: _Edges                          # the view's own segments
     sides: dict[Vector, _Side]
     text_at: dict[int, float]
     raised: dict[int, float]               # how far each was moved out after a fault
@@ -163,27 +163,53 @@ class _State:
     crossed_over: set[int] = field(default_factory=set)
 
 
-def _blocking_level(edges: np.ndarray, slider: Slider, normal: Vector, extent) -> float:
-    """How far along ``normal`` the view's Edges reach in the slider's strip (its extent
-    along its line): where it comes to rest, :data:`FIRST_LINE_MM` beyond (10.3.4)."""
-    u, (lo, hi) = slider.along, extent
-    reach = max(_dot(p, normal) for p in slider.attractors)
-    if len(edges):
-        a, b = edges[:, :2], edges[:, 2:]
-        sa, sb = a @ np.asarray(u), b @ np.asarray(u)
-        denominator = np.where(np.abs(sb - sa) < 1e-12, 1.0, sb - sa)
+class _Edges:
+    """A view's own segments (sheet mm, (N, 4)), with their coordinates along and across
+    each slider direction kept once, so that a strip's reach is a few comparisons."""
+
+    def __init__(self, segments: np.ndarray) -> None:
+        self.segments = segments
+        self._projected: dict[tuple[Vector, Vector], tuple[np.ndarray, ...]] = {}
+        self._reach: dict[tuple, float] = {}
+
+    def _along_and_across(self, u: Vector, n: Vector) -> tuple[np.ndarray, ...]:
+        key = (u, n)
+        if key not in self._projected:
+            a, b = self.segments[:, :2], self.segments[:, 2:]
+            sa, sb = a @ np.asarray(u), b @ np.asarray(u)
+            self._projected[key] = (sa, sb, np.minimum(sa, sb), np.maximum(sa, sb),
+                                    a @ np.asarray(n), b @ np.asarray(n))
+        return self._projected[key]
+
+    def reach(self, u: Vector, n: Vector, lo: float, hi: float) -> float:
+        """How far along ``n`` the segments reach between ``lo`` and ``hi`` along ``u``
+        (-inf when none lies there)."""
+        key = (u, n, round(lo, 6), round(hi, 6))
+        if key not in self._reach:
+            self._reach[key] = self._measured_reach(u, n, lo, hi)
+        return self._reach[key]
+
+    def _measured_reach(self, u: Vector, n: Vector, lo: float, hi: float) -> float:
+        if not len(self.segments):
+            return -math.inf
+        sa, sb, low, high, na, nb = self._along_and_across(u, n)
+        index = np.flatnonzero((high >= lo) & (low <= hi))
+        if not len(index):
+            return -math.inf
+        sa, sb, na, nb = sa[index], sb[index], na[index], nb[index]
+        flat = np.abs(sb - sa) < 1e-12
+        denominator = np.where(flat, 1.0, sb - sa)
         t0 = np.clip((lo - sa) / denominator, 0.0, 1.0)
         t1 = np.clip((hi - sa) / denominator, 0.0, 1.0)
-        flat = np.abs(sb - sa) < 1e-12
         t0, t1 = np.where(flat, 0.0, np.minimum(t0, t1)), np.where(flat, 1.0, np.maximum(t0, t1))
-        meets = np.where(flat, (sa >= lo) & (sa <= hi), (np.maximum(sa, sb) >= lo)
-                         & (np.minimum(sa, sb) <= hi))
-        if np.any(meets):
-            n = np.asarray(normal)
-            na, nb = a @ n, b @ n
-            reach = max(reach, float(np.max(np.maximum(na + t0 * (nb - na),
-                                                       na + t1 * (nb - na))[meets])))
-    return reach + FIRST_LINE_MM
+        return float(np.max(np.maximum(na + t0 * (nb - na), na + t1 * (nb - na))))
+
+
+def _blocking_level(edges: _Edges, slider: Slider, normal: Vector, extent) -> float:
+    """How far along ``normal`` the view's Edges reach in the slider's strip (its extent
+    along its line): where it comes to rest, :data:`FIRST_LINE_MM` beyond (10.3.4)."""
+    reach = max(_dot(p, normal) for p in slider.attractors)
+    return max(reach, edges.reach(slider.along, normal, *extent)) + FIRST_LINE_MM
 
 
 def _overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
@@ -270,10 +296,10 @@ def _best_text(state: _State, slider: Slider, normal: Vector, field_now: Field
                ) -> tuple[float, Assessment]:
     """Of its text slots at its level, the clearest (faults first, then cost)."""
     level = state.levels[slider.owner]
-    scored = [(assess(strokes_of(slider.drawn(normal, level, at)), field_now, penalty), at)
-              for at, penalty in slider.text_slots()]
-    verdict, at = min(scored, key=lambda pair: pair[0].key())
-    return at, verdict
+    chosen = clearest([(strokes_of(slider.drawn(normal, level, at)), penalty, at)
+                       for at, penalty in slider.text_slots()], field_now)
+    assert chosen is not None  # every slider has slots beyond its ends
+    return chosen
 
 
 def _settle_round(state: _State, field_now: Field) -> bool:
@@ -329,11 +355,11 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     """Each slider's dimension where it settles, with its strategy (Fig. 10.4's S1-S8),
     by owner. ``edges`` are the view's own segments; ``field_now`` holds everything on
     the sheet so far and ends holding the sliders too."""
-    state = _State(edges, {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {})
+    state = _State(_Edges(edges), {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {})
     for slider in sliders:
         side = _external_side(state, slider, field_now)
         pull = slider.pull(side.normal, _blocking_level(
-            edges, slider, side.normal, slider.extent(state.text_at[slider.owner])))
+            state.edges, slider, side.normal, slider.extent(state.text_at[slider.owner])))
         internal = _internal(slider, field_now, pull)
         if internal is None:
             _arrive(state, slider, side)

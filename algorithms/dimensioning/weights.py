@@ -13,13 +13,15 @@ crossed (10.4.5.4). Candidates compare by their faults first, then by their cost
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 
 from .field import Field, Role, Strokes
 
-__all__ = ["Assessment", "assess", "pulled_length", "INTERSECTION_LIMIT", "PULL", "AVERSION",
+__all__ = ["Assessment", "assess", "clearest", "pulled_length", "INTERSECTION_LIMIT", "PULL", "AVERSION",
            "INTERNAL_EVIDENCE_MM", "OTHER_SIDE_MM", "STAGGER_MM", "TEXT_BEYOND_MM"]
 
 #: Cost of one mm of projection line or leader (10.3.3).
@@ -91,3 +93,25 @@ def pulled_length(strokes: Strokes) -> float:
     """10.3.3's pull: the length of a candidate's projection lines and leader."""
     return sum(math.dist(a, b) for role, a, b in strokes.segments
                if role in (Role.PROJECTION, Role.LEADER))
+
+
+Chosen = TypeVar("Chosen")
+
+
+def clearest(candidates: Sequence[tuple[Strokes, float, Chosen]], field: Field
+             ) -> tuple[Chosen, Assessment] | None:
+    """Of the candidates (their strokes, their strategy's penalty, what each stands for)
+    the one with the fewest faults, then the least cost; None when there are none. A
+    candidate's penalty and pull bound its cost from below, so they are judged cheapest
+    first, and once a clear one costs no more than the next bound the rest are not."""
+    bounded = sorted(((penalty + PULL * pulled_length(strokes), index, strokes, penalty)
+                      for index, (strokes, penalty, _) in enumerate(candidates)),
+                     key=lambda entry: entry[:2])
+    best: tuple[int, Assessment] | None = None
+    for bound, index, strokes, penalty in bounded:
+        if best is not None and not best[1].faults and best[1].cost <= bound:
+            break
+        verdict = assess(strokes, field, penalty)
+        if best is None or verdict.key() < best[1].key():
+            best = (index, verdict)
+    return None if best is None else (candidates[best[0]][2], best[1])

@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN, dimension_bounds
-from ..drawing.primitives import (DIMENSION_TEXT_GAP, Bounds, Dimension, DimensionKind, Point,
+from ..drawing.primitives import (DIMENSION_TEXT_GAP, Arc, Bounds, Dimension, DimensionKind, Point,
                                   Text, View, aligned_text_rotation, union_bounds)
 from ..drawing.views import ViewSpec
 from ..features.measures import AngleMeasure, CircleMeasure, LinearMeasure
@@ -59,6 +59,11 @@ _LEADER_REACHES = 6
 #: circle dimensioned on a leader rather than on itself.
 _OUTSIDE_TEXT_MM = 4.0
 _LEADER_MM = 8.0
+#: How near an arc's end a radius or a leader may meet it (degrees).
+_ARC_END_DEG = 5.0
+#: A radius line longer than this (sheet mm) starts short of its centre (ISO 129-1: a
+#: large radius whose centre need not be shown), as long as its text and arrow need.
+_LONGEST_RADIUS_LINE_MM = 40.0
 #: How many further radii an angle's arc may try.
 _ANGLE_RADII = 8
 #: Tolerance on unit vectors: what counts as parallel or square.
@@ -75,6 +80,21 @@ class _Frame:
     scale: float
     outline: Bounds
     titled: bool
+    arcs: tuple[Arc, ...] = ()
+
+    def spans(self, centre: Point, radius: float) -> list[tuple[float, float]] | None:
+        """Where on a circle about the sheet point ``centre`` the view draws it: the
+        (start, sweep) in degrees of each of its arcs there; None when it draws it whole
+        or not as arcs (every direction will do)."""
+        view_centre = ((centre[0] - self.origin[0]) / self.scale,
+                       (centre[1] - self.origin[1]) / self.scale)
+        slack = max(1e-3, 1e-6 * radius / self.scale)
+        found = [(a.start_deg, a.sweep_deg) for a in self.arcs
+                 if math.dist(a.centre, view_centre) < slack
+                 and abs(a.radius - radius / self.scale) < slack]
+        if not found or any(sweep >= 360.0 - 1e-9 for _, sweep in found):
+            return None
+        return found
 
     def sheet(self, model_point) -> Point:
         x, y = self.spec.project(np.asarray([model_point], dtype=float))[0]
@@ -131,6 +151,27 @@ def _rays(vertex: np.ndarray, segments, value: float) -> tuple[list, list[float]
 
 
 
+def _arcs(curves) -> tuple[Arc, ...]:
+    return tuple(c for c in curves if isinstance(c, Arc))
+
+
+def _on_arc(angle_deg: float, spans: list[tuple[float, float]] | None) -> bool:
+    """Whether the direction ``angle_deg`` from a circle's centre meets it where it is
+    drawn, not within :data:`_ARC_END_DEG` of an arc's end."""
+    if spans is None:
+        return True
+    return any(_ARC_END_DEG <= (angle_deg - start) % 360.0 <= sweep - _ARC_END_DEG
+               for start, sweep in spans)
+
+
+def _directions(preferred: Sequence[float], spans: list[tuple[float, float]] | None
+                ) -> list[float]:
+    """The preferred directions that meet the circle where it is drawn, then the middle
+    of each of its arcs (so that a short arc always has one)."""
+    return [a for a in preferred if _on_arc(a, spans)] + \
+        [(start + sweep / 2) % 360.0 for start, sweep in spans or ()]
+
+
 def _dot(p, q) -> float:
     return float(p[0] * q[0] + p[1] * q[1])
 
@@ -171,20 +212,27 @@ def _slider(owner: int, proto: Dimension, start: Point, end: Point, along, frame
     return Slider(owner, proto, (start, end), (ux, uy), _sides(start, end, (ux, uy), frame))
 
 
-def _on_circle(proto: Dimension, centre: Point, radius: float) -> list[tuple[Dimension, float]]:
+def _on_circle(proto: Dimension, centre: Point, radius: float,
+               spans: list[tuple[float, float]] | None = None) -> list[tuple[Dimension, float]]:
     """Fig. 4.10 on a circle seen along its axis: a diameter across it or a radius from
-    its centre on each of the angles, its text on the line inside the circle when it fits
-    there, or beyond the arrows outside it; with what each strategy costs."""
+    its centre, on each of the angles that meet it where the view draws it (``spans``,
+    :meth:`_Frame.spans`), its text on the line inside the circle when it fits there, or
+    beyond the arrows outside it; with what each strategy costs. A long radius line
+    starts short of its centre."""
     width, is_radius = proto.text_width(), proto.kind is DimensionKind.RADIUS
     name = "radius" if is_radius else "diameter"
     found = []
-    for angle in _RADIUS_ANGLES if is_radius else _DIAMETER_ANGLES:
+    for angle in _directions(_RADIUS_ANGLES if is_radius else _DIAMETER_ANGLES, spans):
+        if not (is_radius or _on_arc(angle + 180.0, spans)):
+            continue
         u = _unit(angle)
-        line = (centre if is_radius else _along(centre, u, -radius), _along(centre, u, radius))
+        inner = max(0.0, radius - _LONGEST_RADIUS_LINE_MM) if is_radius else -radius
+        line = (_along(centre, u, inner), _along(centre, u, radius))
         rotation = aligned_text_rotation(*line)
         up = text_up(rotation)
-        if width + 2 * ARROW_ROOM_MM <= radius:
-            for at in (radius / 2,) if is_radius else (radius / 2, -radius / 2):
+        if width + 2 * ARROW_ROOM_MM <= radius - max(inner, 0.0):
+            middle = (inner + radius) / 2
+            for at in (middle,) if is_radius else (radius / 2, -radius / 2):
                 text = _along(_along(centre, u, at), up, DIMENSION_TEXT_GAP)
                 found.append((replace(proto, dimension_line=line, text_rotation_deg=rotation,
                                       text_position=text, strategy=f"{name} inside"), 0.0))
@@ -207,14 +255,14 @@ def _exit(point: Point, u, box: Bounds) -> float:
     return min(reach)
 
 
-def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds
-             ) -> list[tuple[Dimension, float]]:
-    """A note on a leader: from an arrow on the feature (on a circle, radial to it) at
-    each of the angles, out of the view's outline to one of several reaches, then a
-    horizontal shoulder as long as its text, the text on it."""
+def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds,
+             spans: list[tuple[float, float]] | None = None) -> list[tuple[Dimension, float]]:
+    """A note on a leader: from an arrow on the feature (on a circle, radial to it, where
+    the view draws it) at each of the angles, out of the view's outline to one of
+    several reaches, then a horizontal shoulder as long as its text, the text on it."""
     width = proto.text_width()
     found = []
-    for angle in _LEADER_ANGLES:
+    for angle in _directions(_LEADER_ANGLES, spans):
         u = _unit(angle)
         tip = _along(anchor, u, radius)
         out = _exit(tip, u, outline)
@@ -306,7 +354,9 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
         proto = _prototype(item, DimensionKind(item.kind), frame.spec.name)
         if item.leader:
             anchor, radius = _note_anchor(item, frame)
-            notes.append((owner, lambda p=proto, a=anchor, r=radius: _leaders(p, a, r, outline)))
+            spans = frame.spans(anchor, radius) if radius else None
+            notes.append((owner, lambda p=proto, a=anchor, r=radius, w=spans:
+                          _leaders(p, a, r, outline, w)))
         elif isinstance(measure, LinearMeasure):
             along = frame.in_view(measure.axis)
             if np.linalg.norm(along) > 1 - _SQUARE:
@@ -317,8 +367,10 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
             seen_along = abs(float(np.dot(measure.axis, frame.spec.direction)))
             if seen_along > 1 - _SQUARE:
                 centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
-                fixed.append((owner, lambda p=proto, c=centre, r=radius: _on_circle(p, c, r) + [
-                    (d, cost + _LEADER_MM) for d, cost in _leaders(p, c, r, outline)]))
+                spans = frame.spans(centre, radius)
+                fixed.append((owner, lambda p=proto, c=centre, r=radius, w=spans:
+                              _on_circle(p, c, r, w) + [(d, cost + _LEADER_MM) for d, cost
+                                                        in _leaders(p, c, r, outline, w)]))
             elif seen_along < _SQUARE:
                 start, end, _ = _silhouette(measure, frame)
                 slider = _slider(owner, proto, start, end, _silhouette(measure, frame)[2], frame)
@@ -360,7 +412,7 @@ def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tupl
     placed: list[Dimension] = []
     for number, (view, spec) in counted(progress, "placement", list(enumerate(views))):
         frame = _Frame(spec, view.position, view.scale, view.sheet_bounds(),
-                       view.label is not None)
+                       view.label is not None, _arcs(view.curves))
         items = [i for i in scheme_items if i.view == view.name]
         placed += _place_view(items, frame, field, edges[view.name], number * len(scheme_items))
     return tuple(placed)
@@ -412,7 +464,7 @@ def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bound
     under it."""
     x0, y0, x1, y1 = bounds_1to1
     outline = (x0 * scale, y0 * scale, x1 * scale, y1 * scale)
-    frame = _Frame(spec, (0.0, 0.0), scale, outline, titled)
+    frame = _Frame(spec, (0.0, 0.0), scale, outline, titled, _arcs(curves))
     field = Field()
     edges = field.add_curves(curves, lambda p: (scale * p[0], scale * p[1]))
     for box in texts:

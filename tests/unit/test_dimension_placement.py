@@ -401,3 +401,25 @@ def test_a_letter_a_projection_line_runs_through_moves_a_little_to_clear_it():
     legibility = measure_legibility(Drawing(Sheet("A3"), TitleBlock("Plate"), (view,),
                                             tuple(dims.values()), (moved, kept)))
     assert not [s for s in legibility.text_struck if s[0].startswith("text ")]
+
+
+def test_a_radius_meets_its_arc_where_the_view_draws_it_and_a_long_one_starts_short():
+    """A quarter round R10 (drawn from 180 to 270 degrees) and an arc R100 whose centre
+    lies far off: each radius line ends on its arc within the arc's sweep, and the long
+    one runs 40 mm, not 100, from short of its centre."""
+    corner = Arc((10, 10), 10, 180, 270, LineKind.VISIBLE)
+    flank = Arc((50, 150), 100, 250, 290, LineKind.VISIBLE)
+    view = View("Top", ViewKind.EXTERIOR, (0, 0, -1), (0, 1, 0), 1.0, (150.0, 150.0),
+                (corner, flank, Line((10, 0), (100, 0), LineKind.VISIBLE)))
+    fillet = item("fillet", dimension_callout("radius", 10.0), CircleMeasure((10, 10, 0), Z, 10.0))
+    large = item("large", dimension_callout("radius", 100.0),
+                 CircleMeasure((50, 150, 0), Z, 100.0))
+    placed_dims = {d.name: d for d in place_dimensions([fillet, large], [(view, TOP)])}
+    for name, arc in (("fillet", corner), ("large", flank)):
+        dim = placed_dims[name]
+        end = dim.leader[0] if dim.leader else dim.dimension_line[1]
+        centre = view.to_sheet(arc.centre)
+        assert math.dist(end, centre) == pytest.approx(arc.radius)
+        angle = math.degrees(math.atan2(end[1] - centre[1], end[0] - centre[0])) % 360.0
+        assert arc.start_deg < angle < arc.end_deg, name
+    assert math.dist(*placed_dims["large"].dimension_line) == pytest.approx(40.0)

@@ -296,10 +296,12 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
             ) -> Layout:
     """10.2: the sheet, the scale and the views' places, each view's box with the room its
     annotations take. That room is in sheet mm, so it depends on the scale: planned with
-    the room at 1:1 for a first sheet and scale; then, from the largest scale the views
-    alone take on that sheet (an enlargement for a small part, whose dimensions take less
-    of it in model mm the larger it is drawn) down, with the room at each scale, until the
-    views fit: on that sheet, or on a larger one at no more than the first scale.
+    the room at 1:1 for a first sheet and scale; then the largest standard scale, from
+    the largest the views alone take on that sheet (an enlargement for a small part,
+    whose dimensions take less of it in model mm the larger it is drawn) down, at which
+    the views fit with the room at that scale: on that sheet, or on a larger one at no
+    more than the first scale. Fitting gets easier as the scale falls, so the scale is
+    found by halving the candidates, each room planned once.
 
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
     if options.scale:
@@ -310,7 +312,9 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
         largest = max(first.scale, plan_layout(boxes, sheet, None).scale)
     except LayoutError:
         largest = first.scale
-    for scale in sorted((s for s in STANDARD_SCALES if s <= largest), reverse=True):
+    scales = sorted((s for s in STANDARD_SCALES if s <= largest), reverse=True)
+
+    def fitted(scale: float) -> Layout | None:
         boxed = room(views, boxes, scale)
         larger_sheet = options.sheet is None and scale <= first.scale
         for on in (sheet, None) if larger_sheet else (sheet,):
@@ -318,8 +322,27 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
                 return plan_layout(boxed, on, scale)
             except LayoutError:
                 continue
-    raise LayoutError(f"the views with their dimensions fit on no sheet up to A0 at a "
-                      f"standard scale up to {format_scale(first.scale)}")
+        return None
+
+    found = _largest_fitting(scales, fitted)
+    if found is None:
+        raise LayoutError(f"the views with their dimensions fit on no sheet up to A0 at a "
+                          f"standard scale up to {format_scale(first.scale)}")
+    return found
+
+
+def _largest_fitting(scales: list[float], fitted: Callable[[float], Layout | None]
+                     ) -> Layout | None:
+    """The layout at the first of ``scales`` (largest first) that fits, by bisection."""
+    low, high, best = 0, len(scales) - 1, None
+    while low <= high:
+        middle = (low + high) // 2
+        layout = fitted(scales[middle])
+        if layout is None:
+            low = middle + 1
+        else:
+            best, high = layout, middle - 1
+    return best
 
 
 def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,

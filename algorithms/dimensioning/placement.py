@@ -40,21 +40,43 @@ from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
-from .weights import STAGGER_MM, TEXT_BEYOND_MM, clearest
+from .weights import STAGGER_MM, TEXT_BEYOND_MM, Assessment, clearest
 
 __all__ = ["place_dimensions", "dimension_room", "clear_letters", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
 
-#: The directions a circle's dimension may take (degrees), preferred first: a diameter's
-#: lines, a radius's rays; none along a centre line.
-_DIAMETER_ANGLES = (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 15.0, 165.0, 75.0, 105.0)
-_RADIUS_ANGLES = (45.0, 135.0, 315.0, 225.0, 30.0, 150.0, 60.0, 120.0, 330.0, 210.0,
-                  300.0, 240.0)
-#: A leader's directions (degrees from the sheet's x axis), preferred first, and how many
-#: shoulder heights it tries beyond the outline.
-_LEADER_ANGLES = (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 315.0, 225.0, 330.0, 210.0,
-                  300.0, 240.0)
-_LEADER_REACHES = 6
+
+
+@dataclass(frozen=True)
+class _Search:
+    """How widely a dimension's candidates are sought (degrees from the sheet's x axis,
+    preferred first): a diameter's lines, a radius's rays, a leader's directions (none
+    along a centre line, none square), how many shoulder heights a leader tries beyond
+    the outline, how many radii an angle's arc, and where along the arc its text may
+    stand (a fraction of its sweep; the middle and beyond the ends always)."""
+
+    diameter_angles: tuple[float, ...]
+    radius_angles: tuple[float, ...]
+    leader_angles: tuple[float, ...]
+    leader_reaches: int
+    angle_radii: int
+    arc_text_at: tuple[float, ...]
+
+
+def _every(step: float, start: float, stop: float) -> tuple[float, ...]:
+    """Every ``step`` degrees in [start, stop), none square to the sheet's axes."""
+    count = int(round((stop - start) / step))
+    return tuple(a for a in (start + step * i for i in range(count)) if a % 90.0)
+
+
+#: The usual few candidates; when none of them is clear, the many of the wide search.
+_USUAL = _Search((45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 15.0, 165.0, 75.0, 105.0),
+                 (45.0, 135.0, 315.0, 225.0, 30.0, 150.0, 60.0, 120.0, 330.0, 210.0, 300.0,
+                  240.0),
+                 (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 315.0, 225.0, 330.0, 210.0, 300.0,
+                  240.0), 6, 8, (0.25, 0.75))
+_WIDE = _Search(_every(7.5, 7.5, 180.0), _every(7.5, 7.5, 360.0), _every(7.5, 7.5, 360.0),
+                14, 16, (0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9))
 #: What a strategy costs over the plain one (mm of pull): a circle's text outside it, a
 #: circle dimensioned on a leader rather than on itself.
 _OUTSIDE_TEXT_MM = 4.0
@@ -64,8 +86,6 @@ _ARC_END_DEG = 5.0
 #: A radius line longer than this (sheet mm) starts short of its centre (ISO 129-1: a
 #: large radius whose centre need not be shown), as long as its text and arrow need.
 _LONGEST_RADIUS_LINE_MM = 40.0
-#: How many further radii an angle's arc may try.
-_ANGLE_RADII = 8
 #: Tolerance on unit vectors: what counts as parallel or square.
 _SQUARE = 1e-6
 
@@ -213,7 +233,8 @@ def _slider(owner: int, proto: Dimension, start: Point, end: Point, along, frame
 
 
 def _on_circle(proto: Dimension, centre: Point, radius: float,
-               spans: list[tuple[float, float]] | None = None) -> list[tuple[Dimension, float]]:
+               spans: list[tuple[float, float]] | None, search: _Search
+               ) -> list[tuple[Dimension, float]]:
     """Fig. 4.10 on a circle seen along its axis: a diameter across it or a radius from
     its centre, on each of the angles that meet it where the view draws it (``spans``,
     :meth:`_Frame.spans`), its text on the line inside the circle when it fits there, or
@@ -222,7 +243,8 @@ def _on_circle(proto: Dimension, centre: Point, radius: float,
     width, is_radius = proto.text_width(), proto.kind is DimensionKind.RADIUS
     name = "radius" if is_radius else "diameter"
     found = []
-    for angle in _directions(_RADIUS_ANGLES if is_radius else _DIAMETER_ANGLES, spans):
+    for angle in _directions(search.radius_angles if is_radius else search.diameter_angles,
+                             spans):
         if not (is_radius or _on_arc(angle + 180.0, spans)):
             continue
         u = _unit(angle)
@@ -256,18 +278,19 @@ def _exit(point: Point, u, box: Bounds) -> float:
 
 
 def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds,
-             spans: list[tuple[float, float]] | None = None) -> list[tuple[Dimension, float]]:
+             spans: list[tuple[float, float]] | None, search: _Search
+             ) -> list[tuple[Dimension, float]]:
     """A note on a leader: from an arrow on the feature (on a circle, radial to it, where
     the view draws it) at each of the angles, out of the view's outline to one of
     several reaches, then a horizontal shoulder as long as its text, the text on it."""
     width = proto.text_width()
     found = []
-    for angle in _directions(_LEADER_ANGLES, spans):
+    for angle in _directions(search.leader_angles, spans):
         u = _unit(angle)
         tip = _along(anchor, u, radius)
         out = _exit(tip, u, outline)
         side = 1.0 if u[0] > 0 else -1.0
-        for reach in range(_LEADER_REACHES):
+        for reach in range(search.leader_reaches):
             knee = _along(tip, u, out + FIRST_LINE_MM / 2 + LINE_SPACING_MM * reach)
             shoulder = (knee[0] + side * (width + 2 * TEXT_CLEARANCE_MM), knee[1])
             text = (knee[0] + side * (TEXT_CLEARANCE_MM + width / 2), knee[1] + DIMENSION_TEXT_GAP)
@@ -277,7 +300,7 @@ def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds,
     return found
 
 
-def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
+def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Search
             ) -> list[tuple[Dimension, float]]:
     """An arc about the lines' intersection between the rays making the angle: between
     the lines themselves when they are long enough (no projection lines, Fig. 4.4), or
@@ -301,7 +324,7 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
     near = min(reaches) * 0.7
     radii = [(near, "arc inside")] if near > 2 * proto.text_width() else []
     radii += [(max(max(reaches), 0.0) + FIRST_LINE_MM + LINE_SPACING_MM * k, "arc")
-              for k in range(_ANGLE_RADII)]
+              for k in range(search.angle_radii)]
     sweep = (angles[1] - angles[0]) % 360.0
     found = []
     for radius, strategy in radii:
@@ -316,7 +339,7 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame
         found.append((arc, 0.0))
         beyond = math.degrees((proto.text_width() / 2 + OUTSIDE_ARROW_OVERRUN) / radius)
         found += [(replace(arc, text_position=arc.text_beside_arc(angles[0] + sweep * at)),
-                   STAGGER_MM) for at in (0.25, 0.75)]
+                   STAGGER_MM) for at in search.arc_text_at]
         found += [(replace(arc, text_position=arc.text_beside_arc(at)), TEXT_BEYOND_MM)
                   for at in (angles[0] - beyond, angles[0] + sweep + beyond)]
     return found
@@ -337,7 +360,7 @@ def _note_anchor(item: DimensionItem, frame: _Frame) -> tuple[Point, float]:
     return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2), 0.0
 
 
-Candidates = Callable[[], list[tuple[Dimension, float]]]
+Candidates = Callable[[_Search], list[tuple[Dimension, float]]]
 
 
 def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
@@ -355,8 +378,8 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
         if item.leader:
             anchor, radius = _note_anchor(item, frame)
             spans = frame.spans(anchor, radius) if radius else None
-            notes.append((owner, lambda p=proto, a=anchor, r=radius, w=spans:
-                          _leaders(p, a, r, outline, w)))
+            notes.append((owner, lambda search, p=proto, a=anchor, r=radius, w=spans:
+                          _leaders(p, a, r, outline, w, search)))
         elif isinstance(measure, LinearMeasure):
             along = frame.in_view(measure.axis)
             if np.linalg.norm(along) > 1 - _SQUARE:
@@ -368,16 +391,31 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
             if seen_along > 1 - _SQUARE:
                 centre, radius = frame.sheet(measure.centre), measure.radius * frame.scale
                 spans = frame.spans(centre, radius)
-                fixed.append((owner, lambda p=proto, c=centre, r=radius, w=spans:
-                              _on_circle(p, c, r, w) + [(d, cost + _LEADER_MM) for d, cost
-                                                        in _leaders(p, c, r, outline, w)]))
+                fixed.append((owner, lambda search, p=proto, c=centre, r=radius, w=spans:
+                              _on_circle(p, c, r, w, search) + [
+                                  (d, cost + _LEADER_MM)
+                                  for d, cost in _leaders(p, c, r, outline, w, search)]))
             elif seen_along < _SQUARE:
                 start, end, _ = _silhouette(measure, frame)
                 slider = _slider(owner, proto, start, end, _silhouette(measure, frame)[2], frame)
                 sliders += [slider] if slider else []
         elif isinstance(measure, AngleMeasure):
-            fixed.append((owner, lambda p=proto, m=measure: _angles(p, m, frame)))
+            fixed.append((owner, lambda search, p=proto, m=measure: _angles(p, m, frame,
+                                                                            search)))
     return sliders, fixed, notes
+
+
+def _chosen(candidates: Candidates, field: Field) -> tuple[Dimension, Assessment] | None:
+    """The clearest of the usual candidates or, when none of those is clear, of the
+    wide search's too."""
+    def judged(search: _Search):
+        return clearest([(strokes_of(d), penalty, d) for d, penalty in candidates(search)],
+                        field)
+    chosen = judged(_USUAL)
+    if chosen is None or not chosen[1].faults:
+        return chosen
+    wide = judged(_WIDE)
+    return wide if wide is not None and wide[1].key() < chosen[1].key() else chosen
 
 
 def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edges: np.ndarray,
@@ -389,8 +427,7 @@ def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edg
     placed = {owner: replace(dim, strategy=strategy)
               for owner, (dim, strategy) in settle_sliders(sliders, edges, field).items()}
     for owner, candidates in fixed + notes:
-        chosen = clearest([(strokes_of(dim), penalty, dim) for dim, penalty in candidates()],
-                          field)
+        chosen = _chosen(candidates, field)
         if chosen is not None:
             placed[owner] = chosen[0]
             field.add(strokes_of(chosen[0]), owner)

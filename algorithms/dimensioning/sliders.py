@@ -91,20 +91,24 @@ class Slider:
         lo, hi = self.span
         return hi - lo
 
-    def text_slots(self) -> list[tuple[float, float]]:
+    def text_slots(self, wide: bool = False) -> list[tuple[float, float]]:
         """Where its text's centre may go along its line, with what each costs: the
-        middle, staggered along the line, then beyond either end."""
+        middle, staggered along the line, then beyond either end; ``wide``, at every
+        tenth of the room along it and further beyond the ends too."""
         lo, hi = self.span
         width, space = self.proto.text_width(), self.space
         slots = []
+        steps = (0.25, 0.5, 0.75, 1.0) if wide else (0.5, 1.0)
         if width + 2 * TEXT_CLEARANCE_MM <= space:
             middle, room = (lo + hi) / 2, (space - width) / 2 - TEXT_CLEARANCE_MM
             slots.append((middle, 0.0))
-            for step, fraction in enumerate((0.5, 1.0), 1):
+            for step, fraction in enumerate(steps, 1):
                 slots += [(middle + sign * fraction * room, STAGGER_MM * step)
                           for sign in (1.0, -1.0)]
         beyond = OUTSIDE_ARROW_OVERRUN + TEXT_CLEARANCE_MM + width / 2
-        slots += [(hi + beyond, TEXT_BEYOND_MM), (lo - beyond, TEXT_BEYOND_MM + 1.0)]
+        for further in (0.0, width + TEXT_CLEARANCE_MM) if wide else (0.0,):
+            slots += [(hi + beyond + further, TEXT_BEYOND_MM + further),
+                      (lo - beyond - further, TEXT_BEYOND_MM + 1.0 + further)]
         return slots
 
     def arrows_outside(self, text_at: float) -> bool:
@@ -294,11 +298,18 @@ def _internal(slider: Slider, field_now: Field, external_pull: float) -> Dimensi
 
 def _best_text(state: _State, slider: Slider, normal: Vector, field_now: Field
                ) -> tuple[float, Assessment]:
-    """Of its text slots at its level, the clearest (faults first, then cost)."""
+    """Of its text slots at its level, the clearest (faults first, then cost): the usual
+    few, or when none of them is clear, the wide set."""
     level = state.levels[slider.owner]
-    chosen = clearest([(strokes_of(slider.drawn(normal, level, at)), penalty, at)
-                       for at, penalty in slider.text_slots()], field_now)
-    assert chosen is not None  # every slider has slots beyond its ends
+    chosen = None
+    for wide in (False, True):
+        found = clearest([(strokes_of(slider.drawn(normal, level, at)), penalty, at)
+                          for at, penalty in slider.text_slots(wide)], field_now)
+        assert found is not None  # every slider has slots beyond its ends
+        if chosen is None or found[1].key() < chosen[1].key():
+            chosen = found
+        if not chosen[1].faults:
+            break
     return chosen
 
 

@@ -306,7 +306,14 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
     if options.scale:
         return plan_layout(room(views, boxes, options.scale), options.sheet, options.scale)
-    first = plan_layout(room(views, boxes, 1.0), options.sheet, None)
+    rooms: dict[float, list[ViewBox]] = {}
+
+    def room_at(scale: float) -> list[ViewBox]:
+        if scale not in rooms:
+            rooms[scale] = room(views, boxes, scale)
+        return rooms[scale]
+
+    first = plan_layout(room_at(1.0), options.sheet, None)
     sheet = options.sheet or first.sheet.size
     try:
         largest = max(first.scale, plan_layout(boxes, sheet, None).scale)
@@ -315,7 +322,7 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
     scales = sorted((s for s in STANDARD_SCALES if s <= largest), reverse=True)
 
     def fitted(scale: float) -> Layout | None:
-        boxed = room(views, boxes, scale)
+        boxed = room_at(scale)
         larger_sheet = options.sheet is None and scale <= first.scale
         for on in (sheet, None) if larger_sheet else (sheet,):
             try:

@@ -405,29 +405,31 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
     return sliders, fixed, notes
 
 
-def _chosen(candidates: Candidates, field: Field) -> tuple[Dimension, Assessment] | None:
-    """The clearest of the usual candidates or, when none of those is clear, of the
-    wide search's too."""
+def _chosen(candidates: Candidates, field: Field, thorough: bool
+            ) -> tuple[Dimension, Assessment] | None:
+    """The clearest of the usual candidates or, when none of those is clear and the
+    search is ``thorough``, of the wide search's too."""
     def judged(search: _Search):
         return clearest([(strokes_of(d), penalty, d) for d, penalty in candidates(search)],
                         field)
     chosen = judged(_USUAL)
-    if chosen is None or not chosen[1].faults:
+    if chosen is None or not chosen[1].faults or not thorough:
         return chosen
     wide = judged(_WIDE)
     return wide if wide is not None and wide[1].key() < chosen[1].key() else chosen
 
 
 def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edges: np.ndarray,
-                first_owner: int) -> tuple[Dimension, ...]:
+                first_owner: int, thorough: bool = True) -> tuple[Dimension, ...]:
     """One view's dimensions, in the items' order: its sliders settled first, then the
     dimensions on circles and the angles, then the notes on leaders, each against all
-    placed before it."""
+    placed before it. Not ``thorough`` (planning the room), no wide search."""
     sliders, fixed, notes = _classified(items, frame, first_owner)
     placed = {owner: replace(dim, strategy=strategy)
-              for owner, (dim, strategy) in settle_sliders(sliders, edges, field).items()}
+              for owner, (dim, strategy) in settle_sliders(sliders, edges, field,
+                                                           thorough).items()}
     for owner, candidates in fixed + notes:
-        chosen = _chosen(candidates, field)
+        chosen = _chosen(candidates, field, thorough)
         if chosen is not None:
             placed[owner] = chosen[0]
             field.add(strokes_of(chosen[0]), owner)
@@ -498,7 +500,7 @@ def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bound
     ``scale``: the same placement as :func:`place_dimensions` on the view alone (its
     ``curves``, view coordinates, and the boxes of the ``texts`` about it, sheet mm from
     its origin), its sheet mm divided by the scale. ``titled`` for a view with a title
-    under it."""
+    under it. It searches the usual candidates only: a room, not the final sheet."""
     x0, y0, x1, y1 = bounds_1to1
     outline = (x0 * scale, y0 * scale, x1 * scale, y1 * scale)
     frame = _Frame(spec, (0.0, 0.0), scale, outline, titled, _arcs(curves))
@@ -506,6 +508,7 @@ def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bound
     edges = field.add_curves(curves, lambda p: (scale * p[0], scale * p[1]))
     for box in texts:
         field.add_text(box)
-    dims = _place_view([i for i in items if i.view == spec.name], frame, field, edges, 0)
+    dims = _place_view([i for i in items if i.view == spec.name], frame, field, edges, 0,
+                       thorough=False)
     covered = union_bounds([outline] + [dimension_bounds(d) for d in dims])
     return tuple(c / scale for c in covered)  # type: ignore[return-value]

@@ -165,6 +165,7 @@ class _State:
     levels: dict[int, float] = field(default_factory=dict)
     inner: dict[int, Dimension] = field(default_factory=dict)
     crossed_over: set[int] = field(default_factory=set)
+    thorough: bool = True                  # a text no usual slot clears tries the wide set
 
 
 class _Edges:
@@ -302,7 +303,7 @@ def _best_text(state: _State, slider: Slider, normal: Vector, field_now: Field
     few, or when none of them is clear, the wide set."""
     level = state.levels[slider.owner]
     chosen = None
-    for wide in (False, True):
+    for wide in (False, True) if state.thorough else (False,):
         found = clearest([(strokes_of(slider.drawn(normal, level, at)), penalty, at)
                           for at, penalty in slider.text_slots(wide)], field_now)
         assert found is not None  # every slider has slots beyond its ends
@@ -361,12 +362,14 @@ def _redraw(state: _State, slider: Slider, normal: Vector, field_now: Field) -> 
                                           state.text_at[slider.owner])), slider.owner)
 
 
-def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Field
-                   ) -> dict[int, tuple[Dimension, str]]:
+def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Field,
+                   thorough: bool = True) -> dict[int, tuple[Dimension, str]]:
     """Each slider's dimension where it settles, with its strategy (Fig. 10.4's S1-S8),
     by owner. ``edges`` are the view's own segments; ``field_now`` holds everything on
-    the sheet so far and ends holding the sliders too."""
-    state = _State(_Edges(edges), {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {})
+    the sheet so far and ends holding the sliders too. Not ``thorough`` (planning room),
+    a text no usual slot clears is left where the best of them puts it."""
+    state = _State(_Edges(edges), {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {},
+                   thorough=thorough)
     for slider in sliders:
         side = _external_side(state, slider, field_now)
         pull = slider.pull(side.normal, _blocking_level(

@@ -42,7 +42,7 @@ from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIR
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
 from .weights import STAGGER_MM, TEXT_BEYOND_MM, Assessment, clearest
 
-__all__ = ["place_dimensions", "dimension_room", "clear_letters", "FIRST_LINE_MM", "LINE_SPACING_MM",
+__all__ = ["place_dimensions", "dimension_room", "clear_letters", "ROOM_MARGIN_MM", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
 
 
@@ -81,6 +81,12 @@ _WIDE = _Search(_every(7.5, 7.5, 180.0), _every(7.5, 7.5, 360.0), _every(7.5, 7.
 #: circle dimensioned on a leader rather than on itself.
 _OUTSIDE_TEXT_MM = 4.0
 _LEADER_MM = 8.0
+#: The room planned on a view alone keeps this much more (sheet mm) on each side its
+#: dimensions take: the final placement sees the whole sheet and may need a little more.
+ROOM_MARGIN_MM = LINE_SPACING_MM / 2
+#: An angle stated by its vertically opposite angle (the same value, across the vertex,
+#: on projection lines along the lines carried on through it) costs this much more.
+_OPPOSITE_ANGLE_MM = 6.0
 #: How near an arc's end a radius or a leader may meet it (degrees).
 _ARC_END_DEG = 5.0
 #: A radius line longer than this (sheet mm) starts short of its centre (ISO 129-1: a
@@ -305,7 +311,7 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Sea
     """An arc about the lines' intersection between the rays making the angle: between
     the lines themselves when they are long enough (no projection lines, Fig. 4.4), or
     10 mm beyond the farther segment's end and further, on projection lines along the
-    rays; none for parallel lines."""
+    rays; or the same about the vertically opposite angle; none for parallel lines."""
     segments = [tuple(np.asarray(frame.sheet(x)) for x in line) for line in measure.lines]
     (p, q), (r, s) = segments
     d1, d2 = q - p, s - r
@@ -314,6 +320,19 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Sea
         return []
     vertex = p + d1 * ((r - p)[0] * d2[1] - (r - p)[1] * d2[0]) / cross
     rays, reaches = _rays(vertex, segments, measure.value)
+    opposite = [-ray for ray in rays]
+    return _angle_arcs(proto, vertex, rays, reaches, search, 0.0) + _angle_arcs(
+        proto, vertex, opposite,
+        [max(float((end - vertex) @ ray) for end in segment)
+         for ray, segment in zip(opposite, segments)], search, _OPPOSITE_ANGLE_MM)
+
+
+def _angle_arcs(proto: Dimension, vertex: np.ndarray, rays: list, reaches: list[float],
+          search: _Search, penalty: float) -> list[tuple[Dimension, float]]:
+    """The arcs about ``vertex`` between ``rays`` (each line's segment reaching so far
+    along its ray), their texts on the bisector, staggered along the arc or beyond its
+    ends, each with what it costs over ``penalty``."""
+    rays, reaches = list(rays), list(reaches)
     angles = [math.degrees(math.atan2(ray[1], ray[0])) for ray in rays]
     if (angles[1] - angles[0]) % 360.0 > 180.0:
         rays.reverse()
@@ -336,14 +355,13 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Sea
                         text_rotation_deg=rotation, references=proto.references,
                         tolerance=proto.tolerance, arc_centre=tuple(vertex), name=proto.name,
                         strategy=strategy)
-        found.append((arc, 0.0))
+        found.append((arc, penalty))
         beyond = math.degrees((proto.text_width() / 2 + OUTSIDE_ARROW_OVERRUN) / radius)
         found += [(replace(arc, text_position=arc.text_beside_arc(angles[0] + sweep * at)),
-                   STAGGER_MM) for at in search.arc_text_at]
-        found += [(replace(arc, text_position=arc.text_beside_arc(at)), TEXT_BEYOND_MM)
+                   penalty + STAGGER_MM) for at in search.arc_text_at]
+        found += [(replace(arc, text_position=arc.text_beside_arc(at)), penalty + TEXT_BEYOND_MM)
                   for at in (angles[0] - beyond, angles[0] + sweep + beyond)]
     return found
-
 
 
 def _note_anchor(item: DimensionItem, frame: _Frame) -> tuple[Point, float]:
@@ -511,4 +529,6 @@ def dimension_room(items: Sequence[DimensionItem], spec: ViewSpec, curves, bound
     dims = _place_view([i for i in items if i.view == spec.name], frame, field, edges, 0,
                        thorough=False)
     covered = union_bounds([outline] + [dimension_bounds(d) for d in dims])
-    return tuple(c / scale for c in covered)  # type: ignore[return-value]
+    grown = tuple(c + sign * ROOM_MARGIN_MM * (c != o)
+                  for c, o, sign in zip(covered, outline, (-1, -1, 1, 1)))
+    return tuple(c / scale for c in grown)  # type: ignore[return-value]

@@ -17,7 +17,7 @@ import supermodel_wb
 from supermodel_wb.loaders import load_part
 from supermodel_wb.techdraw_page import wait_for_views
 from tests.dimension_expectations import expected_dimensions, missing, stated_twice
-from tests.legibility_recheck import assert_agrees
+from tests.legibility_recheck import assert_agrees, assert_legible
 
 from .conftest import REPO, example_files
 from .page_geometry import POSITION_TOLERANCE_MM, ViewFrame, expected_xy, reference_mismatch
@@ -114,16 +114,22 @@ def test_each_text_sits_where_our_placement_put_it_after_reopening(reopened):
     assert misplaced == {}
 
 
-def test_the_legibility_recheck_finds_what_the_report_says(reopened):
+def test_each_example_is_legible_by_the_report_and_by_the_recheck(reopened):
+    """Issue 14's done-when on the examples: no text on text, no text struck, no crossing
+    dimension lines, no text off the frame (nor a dimension line through an outline),
+    as the report says and as the recheck finds from the report's geometry alone."""
     assert_agrees(reopened.report)
+    assert_legible(reopened.report)
 
 
-def test_the_legibility_recheck_finds_what_the_report_says_on_the_openscad_flange():
+def test_the_openscad_flange_is_legible_by_the_report_and_by_the_recheck():
     part = load_part(os.path.join(EXAMPLES_DIR, "flange.scad"))
     try:
-        assert_agrees(supermodel_wb.build_drawing(part.doc, part.obj).report)
+        report = supermodel_wb.build_drawing(part.doc, part.obj).report
     finally:
         FreeCAD.closeDocument(part.doc.Name)
+    assert_agrees(report)
+    assert_legible(report)
 
 
 @pytest.mark.parametrize("part", ("counterbored_plate", "stepped_block", "ribbed_bracket",

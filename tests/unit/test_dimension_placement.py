@@ -12,7 +12,7 @@ from algorithms.annotation.callouts import (HoleNote, Tolerance, chamfer_callout
 from algorithms.decisions.records import DecisionRecord, Dimensioned
 from algorithms.dimensioning.items import DimensionItem, Source
 from algorithms.dimensioning.placement import (EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM,
-                                               FIRST_LINE_MM, LINE_SPACING_MM,
+                                               FIRST_LINE_MM, LINE_SPACING_MM, ROOM_MARGIN_MM,
                                                dimension_room, place_dimensions)
 from algorithms.drawing.dimension_strokes import dimension_bounds, dimension_strokes
 from algorithms.drawing.primitives import (Arc, Dimension, DimensionKind, Drawing, Line,
@@ -314,9 +314,13 @@ def test_a_titled_view_takes_no_horizontal_dimension_below_it():
 def test_room_is_the_box_of_what_is_placed(scale):
     view, dims = placed(scale)
     room = dimension_room(plate_items(), TOP, view.curves, view.bounds(), scale)
-    drawn = union_bounds([view.sheet_bounds()] + [dimension_bounds(d) for d in dims.values()])
-    assert view.to_sheet(room[:2]) == pytest.approx(drawn[:2])
-    assert view.to_sheet(room[2:]) == pytest.approx(drawn[2:])
+    outline = view.sheet_bounds()
+    drawn = union_bounds([outline] + [dimension_bounds(d) for d in dims.values()])
+    # Half a spacing more on each side the dimensions take, none where they take none.
+    kept = [c + sign * ROOM_MARGIN_MM * (abs(c - o) > 1e-9)
+            for c, o, sign in zip(drawn, outline, (-1, -1, 1, 1))]
+    assert view.to_sheet(room[:2]) == pytest.approx(kept[:2])
+    assert view.to_sheet(room[2:]) == pytest.approx(kept[2:])
 
 
 def test_display_text_adds_a_symbol_only_to_a_bare_number():

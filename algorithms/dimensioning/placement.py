@@ -40,7 +40,7 @@ from .field import Field, strokes_of
 from .items import DimensionItem
 from .sliders import (ARROW_ROOM_MM, EXTENSION_GAP_MM, EXTENSION_OVERRUN_MM, FIRST_LINE_MM,
                       LINE_SPACING_MM, TEXT_CLEARANCE_MM, Slider, settle_sliders, text_up)
-from .weights import STAGGER_MM, TEXT_BEYOND_MM, Assessment, clearest
+from .weights import STAGGER_MM, TEXT_BEYOND_MM, Assessment, assess, clearest
 
 __all__ = ["place_dimensions", "dimension_room", "clear_letters", "ROOM_MARGIN_MM", "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM"]
@@ -446,12 +446,57 @@ def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edg
     placed = {owner: replace(dim, strategy=strategy)
               for owner, (dim, strategy) in settle_sliders(sliders, edges, field,
                                                            thorough).items()}
+    chosen_by = dict(fixed + notes)
     for owner, candidates in fixed + notes:
         chosen = _chosen(candidates, field, thorough)
         if chosen is not None:
             placed[owner] = chosen[0]
             field.add(strokes_of(chosen[0]), owner)
+    if thorough:
+        _interchange_faulted(placed, chosen_by, field)
     return tuple(placed[owner] for owner in sorted(placed))
+
+
+def _faults(owner: int, dim: Dimension, field: Field) -> int:
+    """How many faults ``dim`` (in ``field`` as ``owner``) has against all the rest."""
+    field.remove(owner)
+    found = len(assess(strokes_of(dim), field).faults)
+    field.add(strokes_of(dim), owner)
+    return found
+
+
+def _in_conflict(dim: Dimension, other: Dimension) -> bool:
+    alone = Field()
+    alone.add(strokes_of(other), 0)
+    return bool(assess(strokes_of(dim), alone).faults)
+
+
+def _interchange_faulted(placed: dict[int, Dimension], chosen_by: dict[int, Candidates],
+                         field: Field) -> None:
+    """10.3.5 for what is not a slider: a dimension left at fault by one placed before it
+    changes turns with it (it is placed first, the other after, each the clearest it can
+    then be), kept when the two have fewer faults so."""
+    for owner in sorted(chosen_by):
+        if owner not in placed or not _faults(owner, placed[owner], field):
+            continue
+        for other in sorted(o for o in chosen_by if o != owner and o in placed):
+            if not _in_conflict(placed[owner], placed[other]):
+                continue
+            before = {o: placed[o] for o in (owner, other)}
+            count = _faults(owner, before[owner], field) + _faults(other, before[other], field)
+            for o in before:
+                field.remove(o)
+            for o in (owner, other):
+                chosen = _chosen(chosen_by[o], field, True)
+                placed[o] = chosen[0] if chosen else before[o]
+                field.add(strokes_of(placed[o]), o)
+            if _faults(owner, placed[owner], field) + _faults(other, placed[other], field) \
+                    < count:
+                break
+            for o in before:
+                field.remove(o)
+                placed[o] = before[o]
+                field.add(strokes_of(before[o]), o)
 
 
 def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tuple[View, ViewSpec]],
@@ -476,7 +521,7 @@ def place_dimensions(scheme_items: Sequence[DimensionItem], views: Sequence[tupl
 
 
 #: How far a letter may move to clear a dimension's line (sheet mm), tried nearest first.
-_LETTER_SHIFTS_MM = (2.5, 4.0, 6.0)
+_LETTER_SHIFTS_MM = (2.5, 4.0, 6.0, 9.0, 12.0)
 
 
 def clear_letters(texts: Sequence[Text], dimensions: Sequence[Dimension],

@@ -20,10 +20,11 @@ from ..drawing.primitives import Bounds, Curve, Dimension, LineKind, Point, curv
 
 __all__ = ["Role", "Field", "Strokes", "strokes_of"]
 
-#: How close a line may pass a text's box, and how far from each other two texts keep,
-#: sheet mm: more than the 0.2 mm the legibility measure allows, so that near misses
-#: are not left to rounding.
+#: How close a line may pass a text's box, sheet mm: more than the 0.2 mm the
+#: legibility measure allows, so that near misses are not left to rounding.
 TEXT_MARGIN_MM = 0.4
+#: How far apart two texts keep (sheet mm): nearer, "Ø20" and "Ø36" read as one word.
+TEXT_GAP_MM = 1.5
 #: Two parallel lines nearer than this lie on one another (10.3.6's superposition).
 SUPERPOSED_MM = 0.5
 #: Slack at a segment's ends: lines that meet end to end (an extension line starting at
@@ -178,8 +179,8 @@ class Field:
                                   or box[3] > a[3])
 
     def texts_meeting(self, box: Bounds) -> int:
-        """How many texts lie within the text margin of ``box``."""
-        b, grown = self._boxes, _grown(box, TEXT_MARGIN_MM)
+        """How many texts lie nearer ``box`` than :data:`TEXT_GAP_MM`."""
+        b, grown = self._boxes, _grown(box, TEXT_GAP_MM)
         return int(np.count_nonzero((b[:, 0] < grown[2]) & (grown[0] < b[:, 2])
                                     & (b[:, 1] < grown[3]) & (grown[1] < b[:, 3])))
 

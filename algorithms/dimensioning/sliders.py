@@ -45,12 +45,12 @@ ARROW_ROOM_MM = 3.5
 #: Clear space kept around a text: to the extension lines, to another text.
 TEXT_CLEARANCE_MM = 1.0
 #: How often a side settles again after sliders moved out (each move is one spacing), and
-#: how often one slider may move out: a fault that three spacings do not clear is not
+#: how often one slider may move out: a fault that five spacings do not clear is not
 #: one that distance clears, and is left for the legibility measure to report.
-SETTLING_ROUNDS = 8
+SETTLING_ROUNDS = 10
 #: Two attractors this near along a slider share one projection line.
 _SHARED_MM = 0.05
-MOVES_OUT = 3
+MOVES_OUT = 5
 
 Vector = tuple[float, float]
 

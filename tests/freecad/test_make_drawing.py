@@ -22,9 +22,13 @@ def test_first_angle_page_with_the_chosen_views(doc, plate):
     sm, page = result.supermodel, result.page
     assert sm.Source is plate and sm.Page is page
     assert page.TypeId == "TechDraw::DrawPage"
-    assert os.path.basename(page.Template.Template) == "A4_Landscape_SuperModel_first.svg"
+    # The page's template is the sheet the layout chose (with the room its dimensions
+    # take), first angle, and its title block says the drawing's scale.
+    sheet = result.report["sheet"]
+    assert os.path.basename(page.Template.Template) == \
+        f"{sheet['size']}_Landscape_SuperModel_first.svg"
     assert page.Template.EditableTexts["Title"] == "Plate"
-    assert page.Template.EditableTexts["Scale"] == "1:1"
+    assert page.Template.EditableTexts["Scale"] == sheet["scale_text"] == "1:1"
     views = views_by_label(page)
     # Algorithm B: the hole's axis and the two large faces make Z the first direction; it
     # is vertical, so it is drawn as the plan of the front view along Y'. The end view is

@@ -194,11 +194,14 @@ def ink_across(image, pixels_per_mm, sheet_height, segment, at, reach=1.0):
 
 def black_ink(ink):
     """Whether the ink of a line, antialiased on white, is black: its darkest pixel dark
-    and grey, and none of it coloured (TechDraw's default PAT hatch colour is green)."""
+    and grey, and none of it coloured (TechDraw's default PAT hatch colour is green). A
+    hairline at 45 degrees lying half way between two pixel rows is shared by both all
+    along its length, so black ink can be as light as 215 there (seen on the ribbed
+    bracket's section once the layout moved it by a fraction of a pixel)."""
     if not ink:
         return False
     darkest = min(ink, key=sum)
-    return (sum(darkest) / 3 < 210 and max(darkest) - min(darkest) <= 40
+    return (sum(darkest) / 3 < 225 and max(darkest) - min(darkest) <= 40
             and all(max(c) - min(c) <= 60 for c in ink))
 
 
@@ -421,9 +424,12 @@ def test_our_hatching_and_junction_lines_are_black(gui_run, key):
     image, ppm = page_picture(gui_run, key)
     height = scene_of(gui_run, key)["sheet"][3]
     for line in lines:
-        middle = [(a + b) / 2 for a, b in zip(*line["line"])]
-        ink = ink_near(image, ppm, height, middle, 0.3)
-        assert black_ink(ink), (line, ink)
+        # A quarter, half and three quarters along: where one of them lies under another
+        # line's end or a text, another shows the line's own ink.
+        (x0, y0), (x1, y1) = line["line"]
+        inks = [ink_near(image, ppm, height, [x0 + t * (x1 - x0), y0 + t * (y1 - y0)], 0.3)
+                for t in (0.25, 0.5, 0.75)]
+        assert any(black_ink(ink) for ink in inks), (line, inks)
 
 
 @pytest.mark.xfail(strict=True, reason="FreeCAD 0.20's page window paints every edge, "

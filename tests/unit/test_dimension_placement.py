@@ -128,26 +128,26 @@ def test_sliders_settle_on_the_side_nearer_their_attractors_10_mm_out_then_7_mm_
     assert dims["width"].strategy == "S7"
 
 
+def below_the_view(items) -> dict[str, float]:
+    """How far below the plate each of ``items`` settles, by name."""
+    view, dims = placed(items=items)
+    return {name: view.sheet_bounds()[1] - d.dimension_line[0][1] for name, d in dims.items()}
+
+
 def test_a_smaller_slider_arriving_later_passes_a_larger_one_fig_10_6():
     """10.3.5: the larger arrived first, but the smaller does not cross its projection
     lines, so it changes places with it and ends nearer the view."""
-    large = linear("large", "x", (0, 0, 0), (100, 0, 0))
-    small = linear("small", "x", (20, 0, 0), (50, 0, 0))
-    view, dims = placed(items=[large, small])
-    y0 = view.sheet_bounds()[1]
-    assert y0 - dims["small"].dimension_line[0][1] == pytest.approx(FIRST_LINE_MM)
-    assert y0 - dims["large"].dimension_line[0][1] == pytest.approx(
-        FIRST_LINE_MM + LINE_SPACING_MM)
+    depths = below_the_view([linear("large", "x", (0, 0, 0), (100, 0, 0)),
+                             linear("small", "x", (20, 0, 0), (50, 0, 0))])
+    assert depths == pytest.approx({"small": FIRST_LINE_MM,
+                                    "large": FIRST_LINE_MM + LINE_SPACING_MM})
 
 
 def test_a_slider_that_would_cross_projection_lines_stops_outside_10_4_5_2():
-    first = linear("first", "x", (0, 0, 0), (40, 0, 0))
-    second = linear("second", "x", (20, 0, 0), (80, 0, 0))
-    view, dims = placed(items=[first, second])
-    y0 = view.sheet_bounds()[1]
-    assert y0 - dims["first"].dimension_line[0][1] == pytest.approx(FIRST_LINE_MM)
-    assert y0 - dims["second"].dimension_line[0][1] == pytest.approx(
-        FIRST_LINE_MM + LINE_SPACING_MM)
+    depths = below_the_view([linear("first", "x", (0, 0, 0), (40, 0, 0)),
+                             linear("second", "x", (20, 0, 0), (80, 0, 0))])
+    assert depths == pytest.approx({"first": FIRST_LINE_MM,
+                                    "second": FIRST_LINE_MM + LINE_SPACING_MM})
 
 
 def framed_window():

@@ -18,7 +18,7 @@ import numpy as np
 from ..drawing.dimension_strokes import dimension_strokes
 from ..drawing.primitives import Bounds, Curve, Dimension, LineKind, Point, curve_points
 
-__all__ = ["Role", "Field", "Strokes", "strokes_of"]
+__all__ = ["Role", "Field", "Strokes", "chained", "strokes_of"]
 
 #: How close a line may pass a text's box, sheet mm: more than the 0.2 mm the
 #: legibility measure allows, so that near misses are not left to rounding.
@@ -59,15 +59,27 @@ class Strokes:
         return [(a, b) for role, a, b in self.segments if role in roles]
 
 
+def chained(points) -> list[tuple[Point, Point]]:
+    """A polyline's pieces, each but the last carried on past the joint with the next
+    by twice the end slack: a line crossing the polyline at a joint crosses one piece
+    away from its ends (once), as it crosses the curve the pieces stand for."""
+    pieces = [(a, b) for a, b in zip(points, points[1:]) if math.dist(a, b) > 1e-9]
+    carried = []
+    for index, (a, b) in enumerate(pieces):
+        length = math.dist(a, b)
+        on = 2 * END_SLACK_MM / length if index < len(pieces) - 1 else 0.0
+        carried.append((a, (b[0] + on * (b[0] - a[0]), b[1] + on * (b[1] - a[1]))))
+    return carried
+
+
 def strokes_of(dim: Dimension) -> Strokes:
     """What ``dim`` draws, as the field holds it."""
     drawn = dimension_strokes(dim)
     segments = [(Role.PROJECTION if role == "extension-line" else Role.SLIDER, a, b)
                 for role, a, b in drawn.lines]
-    segments += [(Role.LEADER, a, b) for a, b in zip(drawn.leader, drawn.leader[1:])]
+    segments += [(Role.LEADER, a, b) for a, b in chained(drawn.leader)]
     if drawn.arc is not None:
-        points = curve_points(drawn.arc)
-        segments += [(Role.SLIDER, a, b) for a, b in zip(points, points[1:])]
+        segments += [(Role.SLIDER, a, b) for a, b in chained(curve_points(drawn.arc))]
     return Strokes(tuple(s for s in segments if math.dist(s[1], s[2]) > 1e-9),
                    dim.text_box())
 
@@ -125,11 +137,9 @@ class Field:
         rows, roles = [], []
         for curve in curves:
             role = _CURVE_ROLE.get(getattr(curve, "kind", None), Role.EDGE)
-            points = [to_sheet(p) for p in curve_points(curve)]
-            for a, b in zip(points, points[1:]):
-                if math.dist(a, b) > 1e-9:
-                    rows.append((*a, *b))
-                    roles.append(role)
+            for a, b in chained([to_sheet(p) for p in curve_points(curve)]):
+                rows.append((*a, *b))
+                roles.append(role)
         self._fixed.append(rows, roles, -1)
         return np.asarray(rows, dtype=float).reshape(-1, 4)
 

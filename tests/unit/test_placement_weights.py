@@ -7,7 +7,7 @@ import pytest
 from algorithms.dimensioning.field import Field, Role, strokes_of
 from algorithms.dimensioning.weights import (AVERSION, INTERSECTION_LIMIT, PULL, assess,
                                              pulled_length)
-from algorithms.drawing.primitives import Dimension, DimensionKind, Line, LineKind
+from algorithms.drawing.primitives import Arc, Dimension, DimensionKind, Line, LineKind
 
 
 def horizontal(y: float, x0: float = 0.0, x1: float = 40.0, extension=()) -> Dimension:
@@ -77,3 +77,14 @@ def test_a_dimension_line_crossing_another_is_a_fault_touching_is_not():
     field.add(strokes_of(Dimension(DimensionKind.LINEAR, 20, "20", "V", ((40.0, 0.0),
                                                                          (60.0, 0.0)))), 8)
     assert "crosses a dimension line" not in assess(strokes_of(horizontal(0.0)), field).faults
+
+
+def test_a_line_through_a_joint_of_an_arcs_chords_still_crosses_the_arc():
+    """The arc is held as 10-degree chords; the line crosses it exactly where two meet
+    (at 90 degrees), which the ends' slack must not hide."""
+    arc = Arc((20.0, -30.0), 30.0, 0.0, 180.0, LineKind.VISIBLE)
+    upright = Dimension(DimensionKind.LINEAR, 20, "20", "V", ((20.0, -10.0), (20.0, 10.0)),
+                        name="candidate", text_rotation_deg=90.0, text_position=(20.0, 20.0))
+    verdict = assess(strokes_of(upright), field_of(arc))
+    assert verdict.intersections == 1
+    assert verdict.cost == pytest.approx(AVERSION[Role.EDGE])

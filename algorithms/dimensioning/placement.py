@@ -52,13 +52,16 @@ class _Search:
     """How widely a dimension's candidates are sought (degrees from the sheet's x axis,
     preferred first): a diameter's lines, a radius's rays, a leader's directions (none
     along a centre line, none square), how many shoulder heights a leader tries beyond
-    the outline, how many radii an angle's arc, and where along the arc its text may
-    stand (a fraction of its sweep; the middle and beyond the ends always)."""
+    the outline and how many inside it (a note in a clear space within the view, for a
+    feature the dimensions all round the view leave no way out to), how many radii an
+    angle's arc, and where along the arc its text may stand (a fraction of its sweep;
+    the middle and beyond the ends always)."""
 
     diameter_angles: tuple[float, ...]
     radius_angles: tuple[float, ...]
     leader_angles: tuple[float, ...]
     leader_reaches: int
+    inner_reaches: int
     angle_radii: int
     arc_text_at: tuple[float, ...]
 
@@ -74,9 +77,9 @@ _USUAL = _Search((45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 15.0, 165.0, 75.0, 105.
                  (45.0, 135.0, 315.0, 225.0, 30.0, 150.0, 60.0, 120.0, 330.0, 210.0, 300.0,
                   240.0),
                  (45.0, 135.0, 30.0, 150.0, 60.0, 120.0, 315.0, 225.0, 330.0, 210.0, 300.0,
-                  240.0), 6, 8, (0.25, 0.75))
+                  240.0), 6, 0, 8, (0.25, 0.75))
 _WIDE = _Search(_every(7.5, 7.5, 180.0), _every(7.5, 7.5, 360.0), _every(7.5, 7.5, 360.0),
-                14, 16, (0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9))
+                14, 4, 16, (0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9))
 #: What a strategy costs over the plain one (mm of pull): a circle's text outside it, a
 #: circle dimensioned on a leader rather than on itself.
 _OUTSIDE_TEXT_MM = 4.0
@@ -296,8 +299,12 @@ def _leaders(proto: Dimension, anchor: Point, radius: float, outline: Bounds,
         tip = _along(anchor, u, radius)
         out = _exit(tip, u, outline)
         side = 1.0 if u[0] > 0 else -1.0
-        for reach in range(search.leader_reaches):
-            knee = _along(tip, u, out + FIRST_LINE_MM / 2 + LINE_SPACING_MM * reach)
+        lengths = [out + FIRST_LINE_MM / 2 + LINE_SPACING_MM * k
+                   for k in range(search.leader_reaches)]
+        lengths += [FIRST_LINE_MM / 2 + LINE_SPACING_MM * k
+                    for k in range(search.inner_reaches) if LINE_SPACING_MM * k < out]
+        for length in lengths:
+            knee = _along(tip, u, length)
             shoulder = (knee[0] + side * (width + 2 * TEXT_CLEARANCE_MM), knee[1])
             text = (knee[0] + side * (TEXT_CLEARANCE_MM + width / 2), knee[1] + DIMENSION_TEXT_GAP)
             found.append((replace(proto, dimension_line=(tip, knee),

@@ -55,9 +55,6 @@ class Strokes:
     segments: tuple[tuple[Role, Point, Point], ...]
     text_box: Bounds
 
-    def of(self, *roles: Role) -> list[tuple[Point, Point]]:
-        return [(a, b) for role, a, b in self.segments if role in roles]
-
 
 def chained(points) -> list[tuple[Point, Point]]:
     """A polyline's pieces, each but the last carried on past the joint with the next
@@ -170,18 +167,7 @@ class Field:
         s, roles = self._selected(box)
         if not len(s):
             return np.zeros(0, dtype=int)
-        ax, ay, dx, dy = s[:, 0], s[:, 1], s[:, 2] - s[:, 0], s[:, 3] - s[:, 1]
-        low, high = np.zeros(len(s)), np.ones(len(s))
-        inside = np.ones(len(s), dtype=bool)
-        for p, q in ((-dx, ax - box[0]), (dx, box[2] - ax), (-dy, ay - box[1]),
-                     (dy, box[3] - ay)):
-            parallel = np.abs(p) < 1e-12
-            inside &= ~(parallel & (q < 0))
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
-            low = np.where(~parallel & (p < 0), np.maximum(low, t), low)
-            high = np.where(~parallel & (p > 0), np.minimum(high, t), high)
-        return roles[inside & (low <= high)]
+        return roles[_through_boxes(s, np.asarray([box], dtype=float))[:, 0]]
 
     def outside_area(self, box: Bounds) -> bool:
         a = self.area

@@ -56,8 +56,9 @@ __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations"
            "DRAWING_STAGES"]
 
 #: The stages :func:`draw` runs, in order: the steps of its progress and its timings' keys.
+#: The sheet's legibility is measured inside "layout", which may lay it out again larger.
 DRAWING_STAGES = ("validate", "view_selection", "sectioning", "project", "dimensioning",
-                  "layout", "legibility")
+                  "layout")
 
 
 @dataclass(frozen=True)
@@ -153,6 +154,8 @@ class DrawingPlan:
     timings: dict[str, float]
     warnings: tuple[str, ...]
     legibility: Legibility = Legibility()
+    #: The illegible first sheet drawn again larger (10.2), kept or not; None if not tried.
+    enlargement: DecisionRecord | None = None
 
     @property
     def drawing(self) -> Drawing:
@@ -352,6 +355,45 @@ def _largest_fitting(scales: list[float], fitted: Callable[[float], Layout | Non
     return best
 
 
+def enlarged_layout(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
+                    room: Callable[[ViewsStage, list[ViewBox], float], list[ViewBox]],
+                    layout: Layout) -> Layout | None:
+    """10.2 again, when the sheet on ``layout`` came out illegible: its room was planned
+    with the usual positions only, and a view its dimensions crowd (the text keeps its
+    size in sheet mm) is clearer drawn larger. The next standard scale up, on the same
+    sheet or a larger one; None when the scale or sheet is the user's, or nothing larger
+    fits."""
+    larger = [s for s in STANDARD_SCALES if s > layout.scale]
+    if options.scale or not larger:
+        return None
+    scale = min(larger)
+    boxed = room(views, boxes, scale)
+    for on in (options.sheet,) if options.sheet else (layout.sheet.size, None):
+        try:
+            return plan_layout(boxed, on, scale)
+        except LayoutError:
+            continue
+    return None
+
+
+def _faults(legibility: Legibility) -> tuple[int, int]:
+    """What makes a sheet illegible, the done-when's faults before lines over outlines."""
+    counts = legibility.as_report()
+    return (sum(counts[k] for k in ("text_overlaps", "text_struck", "line_crossings",
+                                    "off_frame")), counts["crossing_outlines"])
+
+
+def _enlargement(drawn, redrawn) -> DecisionRecord:
+    """Whether the sheet drawn larger (``redrawn``) is kept: when it has fewer faults."""
+    (_, layout, _, _, before), (_, larger, _, _, after) = drawn, redrawn
+    clearer = _faults(after) < _faults(before)
+    return DecisionRecord(SpacePlanning.ENLARGED if clearer else
+                          SpacePlanning.NOT_CLEARER_ENLARGED, {
+        "from_scale": format_scale(layout.scale), "to_scale": format_scale(larger.scale),
+        "from_sheet": layout.sheet.size, "to_sheet": larger.sheet.size},
+        {"faults_before": list(_faults(before)), "faults_after": list(_faults(after))})
+
+
 def annotate(stage: ModelStage, views: ViewsStage, placed, layout: Layout,
              scheme: DimensionScheme = DimensionScheme(())) -> Annotations:
     """The centre lines (the scheme's planes of symmetry among them), viewing arrows and
@@ -480,26 +522,40 @@ def draw(part: PartToDraw, options: DrawingOptions,
     scheme = dimension(model, views, lines, options)
     clock.lap("dimensioning")
     boxes = view_boxes(views, lines)
+    room = partial(annotation_room, scheme=scheme, lines=lines, progress=clock.timed)
     with one_step(clock.timed, "sheet_layout"):
-        layout = lay_out(views, boxes, options, partial(annotation_room, scheme=scheme,
-                                                        lines=lines, progress=clock.timed))
-    placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
-    views = replace(views, sections=hatch_alike(views.sections, layout.scale))
-    with one_step(clock.timed, "annotate"):
-        annotations = annotate(model, views, placed, layout, scheme)
-    with one_step(clock.timed, "compose"):
-        sheet = compose_sheet(model, views, lines, layout, annotations, placed,
-                              title_block(layout), scheme, clock.timed)
+        layout = lay_out(views, boxes, options, room)
+
+    def composed(layout: Layout):
+        """The sheet on ``layout``, and how legible it is."""
+        hatched = replace(views, sections=hatch_alike(views.sections, layout.scale))
+        placed = [(s, b) for s, b in zip(views.specs, boxes) if s.name not in layout.omitted]
+        with one_step(clock.timed, "annotate"):
+            annotations = annotate(model, hatched, placed, layout, scheme)
+        with one_step(clock.timed, "compose"):
+            sheet = compose_sheet(model, hatched, lines, layout, annotations, placed,
+                                  title_block(layout), scheme, clock.timed)
+        with one_step(clock.timed, "legibility"):
+            return hatched, layout, annotations, sheet, measure_legibility(sheet.drawing)
+
+    drawn = composed(layout)
+    enlarged, enlargement = None, None
+    if not drawn[-1].legible:
+        with one_step(clock.timed, "sheet_layout"):
+            enlarged = enlarged_layout(views, boxes, options, room, layout)
+    if enlarged is not None:
+        redrawn = composed(enlarged)
+        enlargement = _enlargement(drawn, redrawn)
+        drawn = redrawn if enlargement.code is SpacePlanning.ENLARGED else drawn
+    views, layout, annotations, sheet, legibility = drawn
     clock.lap("layout")
-    legibility = measure_legibility(sheet.drawing)
-    clock.lap("legibility")
     warnings = model.warnings + tuple(
         w if isinstance(w, str) else sentence(w) for w in views.sections.warnings
         + lines.warnings + tuple(DecisionRecord(SpacePlanning.VIEW_LEFT_OUT, {
             "view": name, "sheet": layout.sheet.size}) for name in layout.omitted)
         + _illegible(legibility))
     return DrawingPlan(model, views, lines, scheme, layout, annotations, sheet, clock.timings,
-                       warnings, legibility)
+                       warnings, legibility, enlargement)
 
 
 def _illegible(legibility: Legibility) -> tuple[DecisionRecord, ...]:

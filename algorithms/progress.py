@@ -101,7 +101,7 @@ class OpenStages:
             self.open.append((stage, done, total))
 
     def line(self) -> str:
-        """The stages under way, e.g. ``drawing 5/7 > layout > placement 2/4`` (a stage of
+        """The stages under way, e.g. ``drawing 5/6 > layout > placement 2/4`` (a stage of
         one step without a count)."""
         return " > ".join(stage if total == 1 else f"{stage} {done}/{total}"
                           for stage, done, total in self.open)

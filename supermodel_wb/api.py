@@ -16,7 +16,8 @@ from algorithms.drawing.primitives import Drawing, TitleBlock
 from algorithms.options import DrawingOptions
 from algorithms.output.dimension_report import dimension_entries, dimensioning_record
 from algorithms.output.report import drawing_report
-from algorithms.output.wording import view_decision, worded
+from algorithms.decisions.records import record_dict
+from algorithms.output.wording import sentence, view_decision, worded
 from algorithms.pipeline import DrawingPlan, PartToDraw, draw, section_records
 from algorithms.progress import NO_PROGRESS, Progress, ProgressCallback, one_step
 from algorithms.sheet.layout import LayoutError
@@ -149,6 +150,10 @@ def build_drawing(doc, obj, supermodel=None, progress=None, **options) -> Drawin
                             dimension_entries(plan.scheme, plan.drawing, on_page.added))
     report["dimensioning"] = dimensioning_record(plan.scheme, plan.timings)
     report["legibility"] = plan.legibility.as_report()
+    if plan.enlargement is not None:
+        report["sheet"]["enlarged"] = {**record_dict(plan.enlargement),
+                                       "evidence": dict(plan.enlargement.evidence),
+                                       "sentence": sentence(plan.enlargement)}
     report["view_selection"] = evidence
     report["faces"] = faces
     report["history"] = [r.as_dict() for r in history]

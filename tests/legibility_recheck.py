@@ -18,7 +18,7 @@ piece tested by its middle; an arc is an exact circle, never a polyline. What it
 
 :func:`reported_findings` gives the same categories from the report's own ``legibility``
 details (limited to what this recheck can see), so a test compares the two;
-:func:`assert_legible` is the goal once the placement is done.
+:func:`assert_clear` and :func:`assert_legible` say a drawing is as it should be.
 """
 from __future__ import annotations
 
@@ -29,6 +29,7 @@ __all__ = [
     "CLEARANCE_MM",
     "Findings",
     "assert_agrees",
+    "assert_clear",
     "assert_legible",
     "recheck",
     "reported_findings",
@@ -265,8 +266,18 @@ def assert_agrees(report: dict) -> None:
                                 f"{sorted(mine - theirs)}, only the report {sorted(theirs - mine)}")
 
 
-def assert_legible(report: dict) -> None:
-    """The drawing is legible: the recheck finds nothing and the report says legible."""
+def assert_clear(report: dict) -> None:
+    """No text on a text, no text struck, no crossing dimension lines, no text off the
+    frame: the recheck finds none and the report counts none (a dimension line may still
+    cross an outline)."""
     found = recheck(report).counts()
     assert all(n == 0 for n in found.values()), f"{report['input']}: {found}"
+    counted = {k: report["legibility"][k] for k in found}
+    assert all(n == 0 for n in counted.values()), f"{report['input']}: {counted}"
+
+
+def assert_legible(report: dict) -> None:
+    """The drawing is legible: clear, and the report says legible (no dimension line
+    through an outline either)."""
+    assert_clear(report)
     assert report["legibility"]["legible"], f"{report['input']}: {report['legibility']}"

@@ -191,6 +191,8 @@ class SpacePlanning(Code):
 
     VIEW_LEFT_OUT = auto()          # no room for {view} on {sheet}
     NOT_LEGIBLE = auto()            # {text_overlaps} overlaps, {text_struck} struck, ...
+    ENLARGED = auto()               # illegible at {from_scale}: clearer at {to_scale}, kept
+    NOT_CLEARER_ENLARGED = auto()   # illegible at {from_scale}: no clearer at {to_scale}
 
 
 class Datum(Code):

@@ -448,20 +448,54 @@ def _place_view(items: Sequence[DimensionItem], frame: _Frame, field: Field, edg
                 first_owner: int, thorough: bool = True) -> tuple[Dimension, ...]:
     """One view's dimensions, in the items' order: its sliders settled first, then the
     dimensions on circles and the angles, then the notes on leaders, each against all
-    placed before it. Not ``thorough`` (planning the room), no wide search."""
+    placed before it. A note the view's sliders leave no clear way out (they fence the
+    view on every side) then changes turns with them: it is placed before the sliders,
+    which settle round it, and the view is kept so when it has fewer faults. Not
+    ``thorough`` (planning the room), no wide search and no second turn."""
     sliders, fixed, notes = _classified(items, frame, first_owner)
-    placed = {owner: replace(dim, strategy=strategy)
-              for owner, (dim, strategy) in settle_sliders(sliders, edges, field,
-                                                           thorough).items()}
     chosen_by = dict(fixed + notes)
-    for owner, candidates in fixed + notes:
-        chosen = _chosen(candidates, field, thorough)
-        if chosen is not None:
-            placed[owner] = chosen[0]
-            field.add(strokes_of(chosen[0]), owner)
+    placed = _placed_in_turn(sliders, fixed + notes, [], edges, field, chosen_by, thorough)
+    faulted = [(owner, candidates) for owner, candidates in notes
+               if owner in placed and _faults(owner, placed[owner], field)] if thorough else []
+    if faulted:
+        before = dict(placed)
+        count = sum(_faults(owner, dim, field) for owner, dim in before.items())
+        for owner in before:
+            field.remove(owner)
+        rest = [entry for entry in fixed + notes if entry not in faulted]
+        placed = _placed_in_turn(sliders, rest, faulted, edges, field, chosen_by, thorough)
+        if sum(_faults(owner, dim, field) for owner, dim in placed.items()) >= count:
+            for owner in placed:
+                field.remove(owner)
+            for owner, dim in before.items():
+                field.add(strokes_of(dim), owner)
+            placed = before
+    return tuple(placed[owner] for owner in sorted(placed))
+
+
+def _placed_in_turn(sliders: Sequence[Slider], after: Sequence[tuple[int, Candidates]],
+                    before: Sequence[tuple[int, Candidates]], edges: np.ndarray, field: Field,
+                    chosen_by: dict[int, Candidates], thorough: bool) -> dict[int, Dimension]:
+    """The dimensions chosen ``before`` the sliders settle, the sliders, the dimensions
+    chosen ``after`` them, then (``thorough``) the faulted ones' interchange; each added
+    to ``field`` as it is placed."""
+    placed: dict[int, Dimension] = {}
+
+    def choose(entries: Sequence[tuple[int, Candidates]]) -> None:
+        for owner, candidates in entries:
+            chosen = _chosen(candidates, field, thorough)
+            if chosen is not None:
+                placed[owner] = chosen[0]
+                field.add(strokes_of(chosen[0]), owner)
+
+    choose(before)
+    placed.update({owner: replace(dim, strategy=strategy)
+                   for owner, (dim, strategy) in settle_sliders(sliders, edges, field,
+                                                                thorough).items()})
+    choose(after)
     if thorough:
         _interchange_faulted(placed, chosen_by, field)
-    return tuple(placed[owner] for owner in sorted(placed))
+    return placed
 
 
 def _faults(owner: int, dim: Dimension, field: Field) -> int:

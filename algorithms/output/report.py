@@ -102,7 +102,9 @@ def report_markdown(report: dict) -> str:
         + " x ".join(f"{hi - lo:.1f}" for lo, hi in zip(solid["bbox"][:3], solid["bbox"][3:]))
         + " mm.",
         "",
-        f"Sheet {sheet['size']} at {sheet['scale_text']}, {method} projection.",
+        f"Sheet {sheet['size']} at {sheet['scale_text']}, {method} projection."
+        + (f" {sheet['enlarged']['sentence'][0].upper()}{sheet['enlarged']['sentence'][1:]}."
+           if sheet.get("enlarged") else ""),
         "",
         "## Views",
         "",

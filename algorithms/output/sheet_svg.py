@@ -125,12 +125,17 @@ def _field_value(title_block: TitleBlock, field: TitleBlockField) -> str:
     return values[field]
 
 
-def _text(x: float, y: float, value: str, height: float, *, anchor: str = "start",
+def _text(x: float, y: float, value: str | list[str], height: float, *, anchor: str = "start",
           extra: str = "") -> str:
-    """One SVG text in page coordinates with its value in a tspan (TechDraw's form)."""
+    """One SVG text in page coordinates with its value in a tspan (TechDraw's form), or
+    its lines in one tspan each, 1.5 heights apart."""
     size = svg_number(height * FONT_SIZE_PER_HEIGHT)
+    lines = [value] if isinstance(value, str) else value
+    spans = "".join(f"<tspan>{escape(line)}</tspan>" if row == 0 else
+                    f'<tspan x="{svg_number(x)}" dy="{svg_number(1.5 * height)}">'
+                    f"{escape(line)}</tspan>" for row, line in enumerate(lines))
     return (f'<text x="{svg_number(x)}" y="{svg_number(y)}" font-size="{size}" '
-            f'text-anchor="{anchor}"{extra}><tspan>{escape(value)}</tspan></text>')
+            f'text-anchor="{anchor}"{extra}>{spans}</text>')
 
 
 def _line(x0: float, y0: float, x1: float, y1: float, width: float) -> str:
@@ -211,8 +216,33 @@ def _fitted_height(value: str, cell_width: float, wanted: float) -> float:
     """Shrink a value's text height so it fits its cell, down to ISO 3098's 2.5 mm."""
     if not value:
         return wanted
-    fit = (cell_width - 3.0) / (CHARACTER_WIDTH_RATIO * len(value))
-    return max(_MIN_VALUE_HEIGHT, min(wanted, fit))
+    return max(_MIN_VALUE_HEIGHT, min(wanted, _fitting_height(value, cell_width)))
+
+
+def _fitting_height(value: str, cell_width: float) -> float:
+    return (cell_width - 3.0) / (CHARACTER_WIDTH_RATIO * len(value))
+
+
+def _fitted_lines(value: str, cell_width: float, lines_room: int) -> list[str]:
+    """``value`` as the lines it takes in its cell at no less than 2.5 mm: one if it
+    fits; else broken at the separator (space, underscore, hyphen) nearest its middle
+    when the cell has room for two lines; what is still too long loses its middle to an
+    ellipsis, never running out of the cell over its neighbours."""
+    if not value or _fitting_height(value, cell_width) >= _MIN_VALUE_HEIGHT:
+        return [value]
+    breaks = [i + 1 for i, c in enumerate(value[:-1]) if c in " _-"]
+    if lines_room >= 2 and breaks:
+        cut = min(breaks, key=lambda i: abs(2 * i - len(value)))
+        return [_elided(value[:cut], cell_width), _elided(value[cut:], cell_width)]
+    return [_elided(value, cell_width)]
+
+
+def _elided(value: str, cell_width: float) -> str:
+    fitting = int((cell_width - 3.0) / (CHARACTER_WIDTH_RATIO * _MIN_VALUE_HEIGHT))
+    if len(value) <= fitting:
+        return value
+    head = fitting // 2
+    return value[:head] + "\u2026" + value[len(value) - (fitting - 1 - head):]
 
 
 def _merge_collinear(edges: list[tuple[float, float, float, float]]
@@ -275,14 +305,19 @@ def sheet_svg_fragment(sheet: Sheet, title_block: TitleBlock,
         if editable:
             height = cell.value_height
             extra = f" freecad:editable={quoteattr(cell.field.value)}"
+            shown = [value]
         else:
-            height = _fitted_height(value, x1 - x0, cell.value_height)
+            shown = _fitted_lines(value, x1 - x0, int((y1 - y0 - _LABEL_DROP - 1.0)
+                                                      // (1.5 * _MIN_VALUE_HEIGHT)))
+            height = min(_fitted_height(line, x1 - x0, cell.value_height) for line in shown)
             extra = f" data-field={quoteattr(cell.field.value)}"
         if cell.value_height <= _VALUE_HEIGHT:
             baseline = y0 + _VALUE_RISE
         else:  # centred in the space under the label
             baseline = y0 + (y1 - y0 - _LABEL_DROP - cell.value_height) / 2
-        values.append(_text(x0 + 1.5, h - baseline, value, height, extra=extra))
+        if len(shown) == 2:  # the two lines about where the one would be
+            baseline += 0.75 * height
+        values.append(_text(x0 + 1.5, h - baseline, shown, height, extra=extra))
     lines += [_line(e[0], h - e[1], e[2], h - e[3], TITLE_BLOCK_LINE_WIDTH)
               for e in _merge_collinear(edges)]
     return "".join([

@@ -218,6 +218,10 @@ ENGLISH_SENTENCES: dict[Code, str] = {
                                "{line_crossings} dimension line(s) crossing another, "
                                "{crossing_outlines} crossing the outline, {off_frame} text(s) "
                                "off the frame (report.json legibility)",
+    SpacePlanning.ENLARGED: "the sheet at {from_scale} on {from_sheet} was not legible: "
+                            "drawn at {to_scale} on {to_sheet}, where it is clearer",
+    SpacePlanning.NOT_CLEARER_ENLARGED: "the sheet at {from_scale} on {from_sheet} is not "
+                                        "legible, and no clearer at {to_scale} on {to_sheet}",
 
     Datum.HARD_INTERFACE_PLANE: "datum along {direction}: {faces}, a hard interface, at "
                                 "{position:g} (4.5.1); {symmetry}{scheme}",

@@ -127,12 +127,12 @@ def test_a_terminal_shows_the_progress_on_one_line_cleared_at_the_end(step_file,
     assert "\n" not in terminal and terminal.count("\r") > 20, terminal
     shown = [line.rstrip() for line in terminal.split("\r")]
     assert all(len(line) < 60 for line in shown), max(shown, key=len)
-    for stage in ("supermodel: model", "supermodel: drawing 0/7 > validate",
-                  "supermodel: drawing 3/7 > project", "supermodel: drawing 5/7 > layout",
+    for stage in ("supermodel: model", "supermodel: drawing 0/6 > validate",
+                  "supermodel: drawing 3/6 > project", "supermodel: drawing 5/6 > layout",
                   "supermodel: techdraw_page", "supermodel: svg", "supermodel: save"):
         assert stage in shown, (stage, shown)
     # Views placed one by one, with counts (cut to the terminal's 60 columns).
-    assert any(line.startswith("supermodel: drawing 5/7 > layout > compose > placem")
+    assert any(line.startswith("supermodel: drawing 5/6 > layout > compose > placem")
                for line in shown), shown
     # Cleared at the end: spaces over the last line, the cursor back at its start.
     assert terminal.endswith("\r") and shown[-2] == "" and terminal.rstrip("\r")[-1] == " "

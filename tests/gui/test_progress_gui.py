@@ -40,7 +40,7 @@ def test_the_status_bar_shows_the_bar_and_names_the_stages(gui_run):
     assert any(visible for visible, _, _ in detail["bar"])
     assert not detail["bar_after"]
     messages = " | ".join(detail["messages"])
-    assert "Drawing Plate: drawing 3/7 > project > view_lines" in messages, messages
+    assert "Drawing Plate: drawing 3/6 > project > view_lines" in messages, messages
 
 
 def test_a_screenshot_was_taken_while_the_bar_was_on_screen(gui_run):

@@ -37,10 +37,13 @@ def horizontal(name, y, x0=100.0, x1=200.0):
 
 
 def report(*entries, legible=True, **details):
+    """A report as the measure writes it: each category's details and their count."""
     empty = {"text_overlaps": [], "text_struck": [], "line_crossings": [], "off_frame": []}
+    found = {**empty, **details}
     return {"input": "hand-made", "sheet": {"frame": FRAME, "title_block": TITLE_BLOCK},
             "dimensions": list(entries),
-            "legibility": {"legible": legible, "details": {**empty, **details}}}
+            "legibility": {"legible": legible, "details": found,
+                           **{key: len(pairs) for key, pairs in found.items()}}}
 
 
 def test_a_clean_sheet_has_nothing_and_is_legible():

@@ -10,8 +10,9 @@ from algorithms.hidden_lines.core import HiddenLineCore
 from algorithms.kernel import KernelError, KernelProjection
 from algorithms.options import DrawingOptions
 from algorithms.pipeline import (DRAWING_STAGES, PartToDraw, annotation_room, check_model,
-                                 choose_views, dimension, draw, lay_out, plan_view_sections,
-                                 project_lines, view_boxes)
+                                 choose_views, dimension, draw, enlarged_layout, lay_out,
+                                 plan_view_sections, project_lines, view_boxes)
+from algorithms.standards import SHEET_SIZES, STANDARD_SCALES
 
 
 from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
@@ -55,9 +56,10 @@ def test_the_pipeline_draws_a_block_through_the_kernel_interface():
     assert plan.drawing.title_block.scale == plan.layout.scale
     # The drawing's stages and, inside "layout", the placement's own.
     assert set(plan.timings) == set(DRAWING_STAGES) | {
-        "view_lines", "sheet_layout", "dimension_room", "annotate", "compose", "placement"}
+        "view_lines", "sheet_layout", "dimension_room", "annotate", "compose", "placement",
+        "legibility"}
     assert plan.timings["layout"] >= plan.timings["sheet_layout"] + plan.timings["annotate"] \
-        + plan.timings["compose"]
+        + plan.timings["compose"] + plan.timings["legibility"]
     assert plan.timings["sheet_layout"] >= plan.timings["dimension_room"]
     assert plan.timings["compose"] >= plan.timings["placement"]
 
@@ -89,7 +91,7 @@ def test_the_drawing_reports_each_stage_and_each_view_dimensioned_and_placed():
     room = heard.of("dimension_room")
     assert room[:views + 1] == [(done, views) for done in range(views + 1)]
     assert len(room) % (views + 1) == 0
-    # Inside the layout stage, which is itself inside "drawing" step 5 of 7.
+    # Inside the layout stage, which is itself inside "drawing" step 5 of 6.
     layout = heard.steps.index(("layout", 0, 1))
     assert heard.steps.index(("placement", 0, views)) > layout
     assert heard.steps.index(("placement", views, views)) < heard.steps.index(("layout", 1, 1))
@@ -145,3 +147,31 @@ def test_a_small_part_is_drawn_enlarged_with_room_for_its_dimensions():
                 DrawingOptions(pictorial=False), title)
     assert plan.layout.scale >= 5.0
     assert plan.legibility.legible, plan.legibility.as_report()["details"]
+
+
+def _block_views(options: DrawingOptions):
+    model = check_model(block_part())
+    views = plan_view_sections(model, choose_views(model, options), options)
+    return views, view_boxes(views, project_lines(model, views, options))
+
+
+def test_an_illegible_sheet_is_laid_out_again_at_the_next_standard_scale_up():
+    options = DrawingOptions(pictorial=False)
+    views, boxes = _block_views(options)
+    layout = lay_out(views, boxes, options)
+    larger = enlarged_layout(views, boxes, options, annotation_room, layout)
+    assert larger is not None
+    assert larger.scale == min(s for s in STANDARD_SCALES if s > layout.scale)
+    sizes = list(SHEET_SIZES)
+    assert sizes.index(larger.sheet.size) >= sizes.index(layout.sheet.size)
+
+
+def test_no_enlargement_past_the_users_scale_or_off_the_users_sheet():
+    views, boxes = _block_views(DrawingOptions(pictorial=False))
+    fixed = DrawingOptions(pictorial=False, scale=1.0)
+    assert enlarged_layout(views, boxes, fixed, annotation_room,
+                           lay_out(views, boxes, fixed)) is None
+    on_a4 = DrawingOptions(pictorial=False, sheet="A4")
+    larger = enlarged_layout(views, boxes, on_a4, annotation_room,
+                             lay_out(views, boxes, on_a4))
+    assert larger is None or larger.sheet.size == "A4"

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from algorithms.drawing.primitives import (
+    CHARACTER_WIDTH_RATIO,
     Arc,
     Dimension,
     DimensionKind,
@@ -222,11 +223,41 @@ def test_projection_symbol_per_iso_5456_2(projection, circles_on_right) -> None:
     assert max(right) - min(right) == pytest.approx(2 * radii[1])
 
 
+def _title_block_texts(block: TitleBlock) -> dict[str, ET.Element]:
+    root = ET.fromstring(write_svg(Drawing(Sheet("A4"), block, ())))
+    return {e.get("data-field"): e for e in root.iter(f"{SVG}text") if e.get("data-field")}
+
+
+def _width_in_cell(text: ET.Element) -> float:
+    """The widest line's width (mm) at the text's height, as the boxes measure it."""
+    height = float(text.get("font-size")) * 0.73
+    return max(len(t.text) for t in text.iter(f"{SVG}tspan")) * CHARACTER_WIDTH_RATIO * height
+
+
 def test_long_title_is_shrunk_to_its_cell_but_not_below_2_5_mm() -> None:
-    root = ET.fromstring(write_svg(Drawing(Sheet("A4"), TitleBlock("X" * 60), ())))
-    title = [e for e in root.iter(f"{SVG}text") if e.get("data-field") == "Title"][0]
+    title = _title_block_texts(TitleBlock("X" * 30))["Title"]
     size = float(title.get("font-size"))
     assert 2.5 / 0.73 - 1e-3 <= size < 5.0 / 0.73
+    assert _width_in_cell(title) <= 110 - 3 + 0.01
+
+
+def test_title_too_long_for_one_line_breaks_at_the_separator_nearest_its_middle() -> None:
+    name = "Flange_or_Mounting_bracket__Flange_or_Mounting_bracket_with_a_long_tail"
+    title = _title_block_texts(TitleBlock(name))["Title"]
+    lines = [t.text for t in title.iter(f"{SVG}tspan")]
+    assert len(lines) == 2 and "".join(lines) == name
+    assert lines[0].endswith("_") and abs(len(lines[0]) - len(lines[1])) <= 6
+    assert _width_in_cell(title) <= 110 - 3 + 0.01
+
+
+def test_drawing_number_too_long_for_its_cell_loses_its_middle() -> None:
+    number = "Flange_or_Mounting_bracket__Flange_or_Mounting_bracket"
+    text = _title_block_texts(TitleBlock("T", number))["DrawingNumber"]
+    (shown,) = [t.text for t in text.iter(f"{SVG}tspan")]
+    head, tail = shown.split("\u2026")
+    assert number.startswith(head) and number.endswith(tail) and len(head) > 10
+    assert 2.5 - 1e-3 <= float(text.get("font-size")) * 0.73 < 2.6
+    assert _width_in_cell(text) <= 65 - 3 + 0.01
 
 
 def test_linear_dimension_lines_arrows_and_text() -> None:

@@ -154,7 +154,8 @@ class DrawingPlan:
     timings: dict[str, float]
     warnings: tuple[str, ...]
     legibility: Legibility = Legibility()
-    #: The illegible first sheet drawn again larger (10.2), kept or not; None if not tried.
+    #: The first sheet, a text on it at fault, drawn again larger (10.2), kept or not;
+    #: None if not tried.
     enlargement: DecisionRecord | None = None
 
     @property
@@ -358,11 +359,11 @@ def _largest_fitting(scales: list[float], fitted: Callable[[float], Layout | Non
 def enlarged_layout(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
                     room: Callable[[ViewsStage, list[ViewBox], float], list[ViewBox]],
                     layout: Layout) -> Layout | None:
-    """10.2 again, when the sheet on ``layout`` came out illegible: its room was planned
-    with the usual positions only, and a view its dimensions crowd (the text keeps its
-    size in sheet mm) is clearer drawn larger. The next standard scale up, on the same
-    sheet or a larger one; None when the scale or sheet is the user's, or nothing larger
-    fits."""
+    """10.2 again, when the sheet on ``layout`` came out with a text at fault: its room
+    was planned with the usual positions only, and a view its dimensions crowd (the text
+    keeps its size in sheet mm) is clearer drawn larger. The next standard scale up, on
+    the same sheet or a larger one; None when the scale or sheet is the user's, or
+    nothing larger fits."""
     larger = [s for s in STANDARD_SCALES if s > layout.scale]
     if options.scale or not larger:
         return None
@@ -540,7 +541,10 @@ def draw(part: PartToDraw, options: DrawingOptions,
 
     drawn = composed(layout)
     enlarged, enlargement = None, None
-    if not drawn[-1].legible:
+    # A text a reader cannot read is worth a larger scale or sheet; a dimension line over
+    # an outline alone is not (a draughtsman accepts one before a sheet twice the size).
+    texts_faulted, _ = _faults(drawn[-1])
+    if texts_faulted:
         with one_step(clock.timed, "sheet_layout"):
             enlarged = enlarged_layout(views, boxes, options, room, layout)
     if enlarged is not None:

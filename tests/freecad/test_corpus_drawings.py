@@ -10,13 +10,21 @@ import os
 import pytest
 
 from supermodel_wb.cli import draw_file
-from tests.legibility_recheck import assert_agrees
+from tests.legibility_recheck import assert_agrees, assert_clear
 
 from .conftest import corpus_ids, corpus_parts
 from .test_cli import assert_all_outputs, assert_report_schema
 
 #: ``corpus``: without the corpus, the test fails saying how to get it.
 pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("corpus")]
+
+#: Parts whose drawing is known not to be clear yet, and why. Each must still fail the
+#: check (a strict expected failure), so that a fix shows and the entry is removed.
+NOT_YET_CLEAR = {
+    "nist_ctc_02_asme1_ap242-e2.stp":
+        "the bottom view's 96 baseline location dimensions stack in some 40 rows; they need "
+        "ISO 129-1 running dimensions, and one angle's text is struck, two leaders cross",
+}
 
 
 @pytest.mark.parametrize("path", corpus_parts(), ids=corpus_ids)
@@ -35,3 +43,25 @@ def test_corpus_part_is_drawn(path, tmp_path):
     assert all(v["curves"] > 0 for v in report["views"])
     assert report["solid"]["validation"]["valid"]
     assert_agrees(report)
+    assert_enlargement_kept_only_when_clearer(report)
+    reason = NOT_YET_CLEAR.get(os.path.basename(path))
+    if reason is None:
+        assert_clear(report)
+    else:
+        with pytest.raises(AssertionError):
+            assert_clear(report)
+        pytest.xfail(reason)
+
+
+def assert_enlargement_kept_only_when_clearer(report: dict) -> None:
+    """A drawing laid out again at a larger scale keeps it only with fewer faults, and
+    then the sheet is drawn at that scale."""
+    enlarged = report["sheet"].get("enlarged")
+    if enlarged is None:
+        return
+    evidence = enlarged["evidence"]
+    if enlarged["code"] == "SpacePlanning.ENLARGED":
+        assert report["sheet"]["scale_text"] == enlarged["parameters"]["to_scale"]
+        assert evidence["faults_after"] < evidence["faults_before"]
+    else:
+        assert evidence["faults_after"] >= evidence["faults_before"]

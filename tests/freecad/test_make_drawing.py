@@ -8,6 +8,7 @@ import Part
 import pytest
 
 import supermodel_wb
+from algorithms.pipeline import DRAWING_STAGES
 from algorithms.standards import STANDARD_SCALES
 from supermodel_wb.errors import SuperModelError
 
@@ -58,7 +59,8 @@ def test_a_progress_function_hears_the_model_the_drawing_and_the_page(doc, plate
     result = supermodel_wb.build_drawing(doc, plate, progress=lambda *step: heard.append(step))
     ends = [stage for stage, done, total in heard if done == total]
     assert ends[0] == "model" and ends[-1] == "techdraw_page" and "drawing" in ends
-    assert [step for step in heard if step[0] == "drawing"][-1] == ("drawing", 7, 7)
+    stages = len(DRAWING_STAGES)
+    assert [step for step in heard if step[0] == "drawing"][-1] == ("drawing", stages, stages)
     # The report times the stages the progress names, the layout's parts among them.
     timings = result.report["timings_s"]
     assert {"layout", "sheet_layout", "dimension_room", "annotate", "compose",

@@ -25,7 +25,8 @@ from ..geometry import expand_ranges, point_segment_distance
 
 __all__ = [
     "DEFAULT_TOLERANCE", "Disagreement", "Coverage", "Agreement",
-    "sample_curve", "coverage", "agreement",
+    "sample_curve", "sample_curves", "CurveSamples", "curve_chords", "SegmentGrid",
+    "curve_grid", "points_covered", "true_runs", "coverage", "agreement",
 ]
 
 #: mm at 1:1, as issue 3 asks.
@@ -163,14 +164,14 @@ def sample_curve(curve: Curve, max_step: float, sagitta: float | None = None) ->
 
 
 @dataclass(frozen=True)
-class _Samples:
+class CurveSamples:
     points: np.ndarray   # (n, 2)
     weights: np.ndarray  # (n,) length each sample stands for
     curve: np.ndarray    # (n,) index of its curve
     closed: np.ndarray   # (curves,) whether the curve's ends meet
 
 
-def _samples(curves: list[Curve], spacing: float) -> _Samples:
+def sample_curves(curves: list[Curve], spacing: float) -> CurveSamples:
     points, weights, owner, closed = [], [], [], []
     for index, curve in enumerate(curves):
         pts = sample_curve(curve, spacing)
@@ -183,12 +184,13 @@ def _samples(curves: list[Curve], spacing: float) -> _Samples:
         owner.append(np.full(len(pts), index))
         closed.append(bool(np.hypot(*(pts[-1] - pts[0])) <= spacing * 1e-6))
     if not points:
-        return _Samples(np.zeros((0, 2)), np.zeros(0), np.zeros(0, int), np.zeros(0, bool))
-    return _Samples(np.vstack(points), np.concatenate(weights), np.concatenate(owner),
+        return CurveSamples(np.zeros((0, 2)), np.zeros(0), np.zeros(0, int), np.zeros(0, bool))
+    return CurveSamples(np.vstack(points), np.concatenate(weights), np.concatenate(owner),
                     np.asarray(closed))
 
 
-def _chords(curves: list[Curve], max_length: float, sagitta: float) -> tuple[np.ndarray, ...]:
+def curve_chords(curves: list[Curve], max_length: float,
+                 sagitta: float) -> tuple[np.ndarray, ...]:
     """Starts and ends (m x 2 each) of short chords following ``curves``."""
     starts, ends = [], []
     for curve in curves:
@@ -200,7 +202,7 @@ def _chords(curves: list[Curve], max_length: float, sagitta: float) -> tuple[np.
     return np.vstack(starts), np.vstack(ends)
 
 
-class _GridIndex:
+class SegmentGrid:
     """Chords hashed by their midpoints into square cells of side ``cell``.
 
     A point within ``tolerance`` of a chord no longer than ``max_length`` lies within
@@ -239,7 +241,18 @@ class _GridIndex:
         return np.concatenate(point_parts), np.concatenate(chord_parts)
 
 
-def _covered(points: np.ndarray, index: _GridIndex | None, tolerance: float) -> np.ndarray:
+def curve_grid(curves: list[Curve], tolerance: float) -> SegmentGrid | None:
+    """``curves`` as short chords (well inside ``tolerance`` of the true curves) in a grid
+    for queries within ``tolerance``; None when there are no curves."""
+    starts, ends = curve_chords(curves, CHORD_LENGTH_FRACTION * tolerance,
+                                SAGITTA_FRACTION * tolerance)
+    if not len(starts):
+        return None
+    longest = float(np.hypot(*(ends - starts).T).max())
+    return SegmentGrid(starts, ends, tolerance + longest / 2.0)
+
+
+def points_covered(points: np.ndarray, index: SegmentGrid | None, tolerance: float) -> np.ndarray:
     """Whether each point lies within ``tolerance`` of some chord."""
     covered = np.zeros(len(points), dtype=bool)
     if index is None:
@@ -253,7 +266,7 @@ def _covered(points: np.ndarray, index: _GridIndex | None, tolerance: float) -> 
     return covered
 
 
-def _nearest_distances(points: np.ndarray, index: _GridIndex | None) -> np.ndarray:
+def _nearest_distances(points: np.ndarray, index: SegmentGrid | None) -> np.ndarray:
     """Distance from each point to the nearest chord among its candidates (inf if none)."""
     nearest = np.full(len(points), np.inf)
     if index is None or not len(points):
@@ -265,21 +278,21 @@ def _nearest_distances(points: np.ndarray, index: _GridIndex | None) -> np.ndarr
     return nearest
 
 
-def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+def true_runs(flags: np.ndarray) -> list[tuple[int, int]]:
     """[start, stop) index ranges where ``flags`` is True."""
     padded = np.concatenate([[False], flags, [False]])
     change = np.flatnonzero(padded[1:] != padded[:-1])
     return list(zip(change[0::2].tolist(), change[1::2].tolist()))
 
 
-def _disagreements(curves: list[Curve], samples: _Samples, uncovered: np.ndarray,
-                   index: _GridIndex | None, worst: int) -> tuple[Disagreement, ...]:
+def _disagreements(curves: list[Curve], samples: CurveSamples, uncovered: np.ndarray,
+                   index: SegmentGrid | None, worst: int) -> tuple[Disagreement, ...]:
     distance = np.full(len(uncovered), np.inf)
     distance[uncovered] = _nearest_distances(samples.points[uncovered], index)
     found = []
     for index in np.unique(samples.curve[uncovered]).tolist():
         rows = np.flatnonzero(samples.curve == index)
-        runs = [(rows[a:b]) for a, b in _runs(uncovered[rows])]
+        runs = [(rows[a:b]) for a, b in true_runs(uncovered[rows])]
         if samples.closed[index] and len(runs) > 1 and runs[0][0] == rows[0] \
                 and runs[-1][-1] == rows[-1]:
             runs = [np.concatenate([runs[-1], runs[0]])] + runs[1:-1]
@@ -312,14 +325,10 @@ def coverage(a: list[Curve] | tuple[Curve, ...], b: list[Curve] | tuple[Curve, .
         raise ValueError(f"tolerance must be positive, got {tolerance!r}")
     a, b = list(a), list(b)
     spacing = spacing or SPACING_FRACTION * tolerance
-    samples = _samples(a, spacing)
+    samples = sample_curves(a, spacing)
     total = float(samples.weights.sum())
-    starts, ends = _chords(b, CHORD_LENGTH_FRACTION * tolerance, SAGITTA_FRACTION * tolerance)
-    index = None
-    if len(starts):
-        longest = float(np.hypot(*(ends - starts).T).max())
-        index = _GridIndex(starts, ends, tolerance + longest / 2.0)
-    covered = _covered(samples.points, index, tolerance)
+    index = curve_grid(b, tolerance)
+    covered = points_covered(samples.points, index, tolerance)
     return Coverage(
         total_length=total,
         covered_length=float(samples.weights[covered].sum()),

@@ -1,0 +1,141 @@
+"""What the hidden-line oracle is fed, built from a FreeCAD solid with exact OCCT geometry.
+
+:mod:`algorithms.hidden_lines.oracle` judges a view from plain arrays; this builds them,
+independently of our core and of its neutral model: a mesh of the whole solid with the
+oracle's own deflection (:func:`oracle_deflection`, finer than the core's), the exact unit
+normals of every curved face at its mesh nodes (``Surface.parameter`` and ``normalAt``),
+and every edge discretised by FreeCAD to well inside the tolerance, classed sharp or smooth
+from the exact normals of its two faces (seams and degenerate edges left out). Per view
+the outlines of the curved faces are found on the mesh
+(:func:`~algorithms.hidden_lines.oracle.silhouette_crossings`) and each crossing is put
+onto the exact surface (its nearest point there), so an outline's rays start on the true
+surface.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import Part
+
+from algorithms.drawing.views import ViewSpec
+from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE
+from algorithms.hidden_lines.oracle import (
+    ModelLine,
+    RayCaster,
+    SourceKind,
+    ViewOracle,
+    resample_polyline,
+    silhouette_crossings,
+)
+
+__all__ = ["OracleSolid", "oracle_deflection", "SMOOTH_DEGREES"]
+
+#: Two faces whose exact normals along their edge differ by less than this meet smoothly
+#: (a tangent edge, which a drawing leaves out).
+SMOOTH_DEGREES = 0.5
+#: Points along an edge at which its two faces' normals are compared.
+_SMOOTH_SAMPLES = 5
+#: Points of curved edges and outlines lie on the exact curve or surface this fraction of
+#: the tolerance apart: a ray from a chord between them that grazes the surface stays
+#: within a quarter of the tolerance of it (half the chord), inside the depth tolerance.
+_EXACT_STEP_FRACTION = 0.5
+
+
+def oracle_deflection(solid: Part.Shape) -> float:
+    """The oracle's mesh deflection: 1/10000 of the part's size, kept within
+    0.005-0.02 mm (at least twice as fine as the core's 1/5000 within 0.01-0.1 mm). It sets
+    the depth tolerance; outline and edge positions are exact whatever it is."""
+    return min(0.02, max(0.005, solid.BoundBox.DiagonalLength * 1e-4))
+
+
+def _array(vectors) -> np.ndarray:
+    return np.array([(v.x, v.y, v.z) for v in vectors], dtype=float).reshape(-1, 3)
+
+
+class OracleSolid:
+    """One solid, ready for the oracle's views: mesh, face normals, edges (built once)."""
+
+    def __init__(self, solid: Part.Shape, deflection: float | None = None,
+                 tolerance: float = DEFAULT_TOLERANCE) -> None:
+        started = time.perf_counter()
+        self.shape = solid.copy()       # its mesh must not be the caller's
+        self.deflection = deflection or oracle_deflection(solid)
+        self.tolerance = tolerance
+        self.size = float(solid.BoundBox.DiagonalLength)
+        self.shape.tessellate(self.deflection)
+        vertices, triangles, self.curved = [], [], []
+        offset = 0
+        for index, face in enumerate(self.shape.Faces):
+            points, facets = face.tessellate(self.deflection)
+            verts = _array(points)
+            tris = np.array(facets, dtype=np.int64).reshape(-1, 3)
+            vertices.append(verts)
+            triangles.append(tris + offset)
+            offset += len(verts)
+            if not isinstance(face.Surface, Part.Plane) and len(tris):
+                surface = face.Surface
+                normals = _array(face.normalAt(*surface.parameter(p)) for p in points)
+                self.curved.append((index, face, verts, tris, normals))
+        self.caster = RayCaster(np.vstack(vertices) if vertices else np.zeros((0, 3)),
+                                np.vstack(triangles) if triangles else np.zeros((0, 3)))
+        self.edges = self._edges()
+        self.setup_s = time.perf_counter() - started
+
+    def _edges(self) -> list[ModelLine]:
+        """Every edge but seams and degenerate ones, as a fine polyline with its kind."""
+        lines = []
+        step = self.tolerance * _EXACT_STEP_FRACTION
+        for index, edge in enumerate(self.shape.Edges):
+            if edge.Degenerated:
+                continue
+            faces = self.shape.ancestorsOfType(edge, Part.Face)
+            if len(faces) < 2:
+                continue                 # a seam (or a free edge, not of a closed solid)
+            if isinstance(edge.Curve, (Part.Line, Part.LineSegment)):
+                points = _array([edge.Vertexes[0].Point, edge.Vertexes[-1].Point])
+            else:
+                points = _array(edge.discretize(Distance=step))
+            if len(points) < 2:
+                continue
+            kind = SourceKind.SMOOTH if _smooth(edge, faces[0], faces[1]) else SourceKind.SHARP
+            lines.append(ModelLine(points, kind, f"Edge{index + 1}"))
+        return lines
+
+    def outlines(self, spec: ViewSpec) -> list[ModelLine]:
+        """The outlines of the curved faces seen along ``spec``, on the exact surfaces."""
+        lines = []
+        for index, face, verts, tris, normals in self.curved:
+            points, chains = silhouette_crossings(verts, tris, normals, spec.direction)
+            if not chains:
+                continue
+            surface = face.Surface
+            for chain in chains:
+                dense = resample_polyline(points[chain], self.tolerance * _EXACT_STEP_FRACTION)
+                exact = _array(surface.value(*surface.parameter(p)) for p in _vectors(dense))
+                lines.append(ModelLine(exact, SourceKind.OUTLINE, f"Face{index + 1} outline"))
+        return lines
+
+    def view(self, spec: ViewSpec) -> ViewOracle:
+        """The oracle of one view (its outlines found and rays cast now)."""
+        return ViewOracle(spec, self.edges + self.outlines(spec), self.caster,
+                          self.deflection, self.size, self.tolerance)
+
+
+def _vectors(points: np.ndarray):
+    import FreeCAD
+
+    return [FreeCAD.Vector(*p) for p in points.tolist()]
+
+
+def _smooth(edge: Part.Edge, first: Part.Face, second: Part.Face) -> bool:
+    """Whether the two faces' exact normals agree along the edge (within SMOOTH_DEGREES)."""
+    limit = np.cos(np.radians(SMOOTH_DEGREES))
+    span = edge.LastParameter - edge.FirstParameter
+    for k in range(_SMOOTH_SAMPLES):
+        point = edge.valueAt(edge.FirstParameter + span * (k + 0.5) / _SMOOTH_SAMPLES)
+        a = first.normalAt(*first.Surface.parameter(point))
+        b = second.normalAt(*second.Surface.parameter(point))
+        if a.dot(b) < limit:
+            return False
+    return True

@@ -230,7 +230,7 @@ def _crosscheck_command(args) -> int:
     try:
         solid, _ = largest_solid(part.obj.Shape)
         ours, label = default_ours()
-        checks = crosscheck(solid, crosscheck_views(), ours)
+        checks = crosscheck(solid, crosscheck_views(), ours, oracle=True)
         out_dir = args.out or os.path.join("out", "crosscheck", part.name)
         write_overlays(checks, out_dir, label or "ours")
     finally:
@@ -253,7 +253,16 @@ def _crosscheck_command(args) -> int:
             print(f"{view['name']:<10} {kind:<8} " + " ".join(
                 f"{'-' if c is None else f'{100 * c:.2f}%':>11}" for c in cells)
                 + (f"  {times}" if kind == "visible" else ""))
+        print(f"{'':<10} oracle   " + "; ".join(
+            f"{name}: visible {_percent(found['visible_correct'])}, hidden "
+            f"{_percent(found['hidden_correct'])}, missing {found['missing']:.2f} mm"
+            for name, found in view["oracle"].items()
+            if name in ("ours", "techdraw") and found is not None))
     return 0
+
+
+def _percent(share: float | None) -> str:
+    return "-" if share is None else f"{100 * share:.2f}%"
 
 
 def main(argv: list[str] | None = None) -> int:

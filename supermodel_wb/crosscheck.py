@@ -12,6 +12,10 @@ tangent edges left out), which is also how the drawing decides whose lines to dr
 * *DrawViewPart*: a real TechDraw view on a throwaway page, exact hidden-line removal at
   scale 1, read back with ``getVisibleEdges``/``getHiddenEdges``.
 
+With ``oracle``, each view's ours and projectEx (as drawn) are also judged by the
+independent oracle (:mod:`algorithms.hidden_lines.oracle`): the share of each one's visible
+and hidden length it confirms and the length of model lines it misses (issue 15).
+
 DrawViewPart's edges are centred on the centre of the shape's box in the view and have y
 pointing down (FreeCAD 0.20). Where the model origin lands is asked of TechDraw itself: a
 cosmetic vertex made at the origin (``makeCosmeticVertex3d``) reads back as the origin's
@@ -33,8 +37,10 @@ from algorithms.drawing.primitives import Arc, Curve, Line, LineKind, Polyline, 
 from algorithms.drawing.views import ViewSpec, standard_views, view_frame
 from algorithms.hidden_lines.view_lines import as_drawn
 from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE, Agreement, agreement
+from algorithms.hidden_lines.oracle import ProjectionVerdict
 from algorithms.output.overlay import OverlayLayer, overlay_svg
 
+from .oracle_input import OracleSolid
 from .projection import project_view
 from .techdraw_page import model_origin_in_view, template_path
 
@@ -216,6 +222,9 @@ class ViewCheck:
     time_drawviewpart_s: float | None
     agreements: dict[str, dict[str, Agreement]] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    #: The oracle's verdict on "ours" and "techdraw" (projectEx); empty when not asked.
+    oracle: dict[str, ProjectionVerdict | None] = field(default_factory=dict)
+    oracle_figures: dict = field(default_factory=dict)
 
     def _shares(self, pair: str, a: str, b: str) -> dict:
         result = {}
@@ -256,6 +265,11 @@ class ViewCheck:
                                                       "drawviewpart"),
             "largest_disagreements": self.largest_disagreements(),
         }
+        if self.oracle:
+            record["oracle"] = {
+                name: None if verdict is None else verdict.as_dict()
+                for name, verdict in self.oracle.items()}
+            record["oracle"].update(self.oracle_figures)
         if self.warnings:
             record["warnings"] = list(self.warnings)
         return record
@@ -274,13 +288,19 @@ def _compare(a: list[Curve] | None, b: list[Curve] | None,
 
 def crosscheck(solid: Part.Shape, specs: list[ViewSpec], ours: OursFactory | None = None,
                tolerance: float = DEFAULT_TOLERANCE, drawviewpart: bool = True,
-               projected: dict[str, list[Curve]] | None = None) -> list[ViewCheck]:
+               projected: dict[str, list[Curve]] | None = None,
+               oracle: bool = False) -> list[ViewCheck]:
     """Project every view three ways and compare them (see the module docstring).
 
     ``ours`` is a factory (e.g. :func:`core_projector`); None leaves ours out.
     ``projected`` gives projectEx curves already made (by view name), whose time is then
     not measured. ``drawviewpart`` False skips TechDraw's page view (the slow one).
+    ``oracle`` also judges ours and projectEx (as drawn) with the independent oracle
+    (:mod:`algorithms.hidden_lines.oracle`, fed by :mod:`.oracle_input`).
     """
+    judge, oracle_setup_s = None, None
+    if oracle:
+        judge, oracle_setup_s = _timed(OracleSolid, solid, None, tolerance)
     projector = None
     if ours is not None:
         try:
@@ -324,11 +344,24 @@ def crosscheck(solid: Part.Shape, specs: list[ViewSpec], ours: OursFactory | Non
                 "projectex-drawviewpart": _compare(theirs, dvp, tolerance),
             }
             check.agreements = {k: v for k, v in check.agreements.items() if v}
+            if judge is not None:
+                _judge_view(check, judge, oracle_setup_s / len(specs))
             checks.append(check)
     finally:
         if session is not None:
             session.__exit__(None, None, None)
     return checks
+
+
+def _judge_view(check: ViewCheck, judge: OracleSolid, setup_share_s: float) -> None:
+    """The oracle's verdict on both projections of ``check``'s view, and its own figures
+    (its seconds for the view, with its share of the solid's set-up)."""
+    started = time.perf_counter()
+    view = judge.view(check.spec)
+    check.oracle = {"ours": None if check.ours is None else view.judge(check.ours),
+                    "techdraw": view.judge(check.projectex)}
+    check.oracle_figures = dict(view.figures(), time_s=round(
+        time.perf_counter() - started + setup_share_s, 4), deflection_mm=judge.deflection)
 
 
 def hlr_summary(solid: Part.Shape, specs: list[ViewSpec],
@@ -388,6 +421,35 @@ def write_overlays(checks: list[ViewCheck], out_dir: str, ours_label: str = "our
         for suffix, pair, layers, names in pictures:
             written += _write_overlay(check, os.path.join(out_dir, check.spec.name + suffix),
                                       pair, layers, names, png, svg_to_png)
+        for name, verdict in check.oracle.items():
+            if verdict is not None:
+                written += _write_oracle_overlay(check, name, verdict, out_dir, png, svg_to_png)
+    return written
+
+
+def _write_oracle_overlay(check: ViewCheck, name: str, verdict: ProjectionVerdict,
+                          out_dir: str, png: bool, svg_to_png) -> list[str]:
+    """NAME-oracle-ours / NAME-oracle-techdraw: the projection, with the runs the oracle
+    contradicts and the model lines it does not draw ringed."""
+    curves = check.ours if name == "ours" else check.projectex
+    colour = OURS_COLOUR if name == "ours" else THEIRS_COLOUR
+    label = "ours" if name == "ours" else "TechDraw projectEx"
+    notes = [f"oracle: visible {_share_text(verdict.visible_correct)} confirmed, hidden "
+             f"{_share_text(verdict.hidden_correct)} confirmed, missing "
+             f"{verdict.missing:.2f} mm (visible {verdict.missing_visible:.2f}, hidden "
+             f"{verdict.missing_hidden:.2f})",
+             "ringed: drawn lines the oracle finds wrong, and model lines not drawn "
+             "(kind = what the oracle says)", "hidden lines dashed"]
+    highlights = sorted(verdict.wrong + verdict.missed, key=lambda d: -d.length)
+    svg = overlay_svg([OverlayLayer(label, colour, tuple(curves))],
+                      f"{check.spec.name}: the oracle on {label}", notes, highlights[:12])
+    stem = os.path.join(out_dir, f"{check.spec.name}-oracle-{name}")
+    with open(stem + ".svg", "w", encoding="utf-8") as handle:
+        handle.write(svg)
+    written = [stem + ".svg"]
+    if png:
+        svg_to_png(stem + ".svg", stem + ".png")
+        written.append(stem + ".png")
     return written
 
 

@@ -2,9 +2,9 @@
 
 Run: ``./supermodel run tests/bench/hlr.py [--quick] [--max-holes N] [--no-corpus]
 [--no-drawviewpart] [--no-coarse] [--dvp-timeout S] [--stand-in] [--agreement]
-[--corpus DIR]`` (``--max-holes 0``: the corpus only). A CoarseView that times out keeps
-computing in TechDraw's thread and makes the next ones time out too: on the corpus, run
-with ``--no-coarse``.
+[--no-oracle] [--corpus DIR]`` (``--max-holes 0``: the corpus only). A CoarseView that
+times out keeps computing in TechDraw's thread and makes the next ones time out too: on the
+corpus, run with ``--no-coarse``.
 
 Parts: every part of the shared corpus (the two assemblies that reference other files are
 skipped) and a generated plate with 50, 100, 200, 400 and 800 filleted through holes. Views:
@@ -15,6 +15,10 @@ summary gives the median view's ratios and each method's growth exponent in the 
 faces (least-squares slope of log time over log faces, 100 to 800 holes, summed over the
 four views). "ours model s" is the one-off cost of our neutral model (adapter, face meshes,
 the core's view-independent set-up); "ours_with_model" spreads it over the four views.
+
+The oracle (``algorithms.hidden_lines.oracle``, independent of our core) judges ours and
+projectEx as a drawing compares them: the share of each one's visible and hidden length it
+confirms, the model lines it finds that each lacks (mm), and its own seconds per view.
 
 "ours" is our core (``algorithms.hidden_lines.core.project``) when it is there; until then the
 column is blank, or with ``--stand-in`` projectEx stands in and the column says so.
@@ -43,9 +47,11 @@ from supermodel_wb.crosscheck import (  # noqa: E402
     default_ours,
     projectex_stand_in,
 )
+from algorithms.hidden_lines.view_lines import as_drawn  # noqa: E402
 from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
+from supermodel_wb.oracle_input import OracleSolid  # noqa: E402
 from supermodel_wb.projection import project_view  # noqa: E402
 from tests.corpus import corpus_folder_or_exit, is_assembly, step_files  # noqa: E402
 
@@ -54,6 +60,8 @@ QUICK_HOLE_COUNTS = (50, 100, 200)
 GROWTH_RANGE = (100, 800)
 METHODS = ("ours", "projectex", "dvp_exact", "dvp_coarse")
 HOLE_RADIUS, FILLET_RADIUS, PITCH, THICKNESS = 3.0, 1.0, 10.0, 8.0
+#: The issue's bar for a view: the oracle confirms this share of its visible and hidden length.
+ORACLE_GOOD = 0.995
 
 
 def holed_plate(holes: int) -> Part.Shape:
@@ -93,18 +101,26 @@ def _min_share(a, b) -> float:
 
 
 def bench_solid(name: str, solid: Part.Shape, ours_factory, args) -> list[dict]:
-    """One row per view: seconds per method (None when not run)."""
+    """One row per view: seconds per method (None when not run), and the oracle's shares."""
     specs = standard_views(Projection.FIRST_ANGLE, pictorial=True)
     projector, model_s = None, None
     if ours_factory is not None:
         projector, model_s = _timed(ours_factory, solid)
+    judge, oracle_setup_s = (_timed(OracleSolid, solid) if args.oracle else (None, None))
     rows = []
     with DrawViewPartSession(solid, wait_s=args.dvp_timeout) as session:
         for spec in specs:
             row = {"part": name, "faces": len(solid.Faces), "view": spec.name,
                    "model_s": model_s}
             theirs, row["projectex"] = _timed(project_view, solid, spec, True)
-            row["ours"] = _timed(projector, spec)[1] if projector else None
+            mine = None
+            if projector:
+                mine, row["ours"] = _timed(projector, spec)
+            else:
+                row["ours"] = None
+            if judge is not None:
+                row.update(_oracle_columns(judge, spec, mine, theirs.curves,
+                                           oracle_setup_s / len(specs)))
             row["dvp_exact"] = row["dvp_coarse"] = row["agreement"] = None
             if args.drawviewpart:
                 exact, row["dvp_exact"] = _drawviewpart(session, spec, False)
@@ -117,6 +133,26 @@ def bench_solid(name: str, solid: Part.Shape, ours_factory, args) -> list[dict]:
             rows.append(row)
             print(_row_text(row), flush=True)
     return rows
+
+
+def _oracle_columns(judge: OracleSolid, spec, mine, theirs: list, setup_share_s: float) -> dict:
+    """The oracle's shares and missing length for ours and projectEx, as drawn (superposed
+    lines merged, TechDraw's lines on our tangent edges left out), and its seconds."""
+    started = time.perf_counter()
+    ours_curves = list(getattr(mine, "curves", mine or []))
+    tangent = list(getattr(mine, "tangent_curves", ()))
+    drawn_ours, drawn_theirs = as_drawn(ours_curves, tangent, theirs)
+    view = judge.view(spec)
+    columns = {}
+    for name, curves in (("ours", drawn_ours if mine is not None else None),
+                         ("pex", drawn_theirs)):
+        verdict = None if curves is None else view.judge(curves)
+        columns[f"{name}_visible_ok"] = None if verdict is None else verdict.visible_correct
+        columns[f"{name}_hidden_ok"] = None if verdict is None else verdict.hidden_correct
+        columns[f"{name}_missing"] = None if verdict is None else verdict.missing
+    columns["oracle_s"] = time.perf_counter() - started + setup_share_s
+    columns["oracle_rays"] = view.rays
+    return columns
 
 
 def _drawviewpart(session: DrawViewPartSession, spec, coarse: bool):
@@ -142,7 +178,42 @@ def _row_text(row: dict) -> str:
     cells += [_ratio(row["projectex"], row["ours"]), _ratio(row["dvp_exact"], row["ours"])]
     if row.get("agreement") is not None:
         cells.append(f"{100 * row['agreement']:.2f}%")
+    if "oracle_s" in row:
+        for name in ("ours", "pex"):
+            cells += [_percent(row[f"{name}_visible_ok"]), _percent(row[f"{name}_hidden_ok"]),
+                      "-" if row[f"{name}_missing"] is None else f"{row[f'{name}_missing']:.2f}"]
+        cells.append(_seconds(row["oracle_s"]))
     return "| " + " | ".join(cells) + " |"
+
+
+def _percent(share: float | None) -> str:
+    return "-" if share is None else f"{100 * share:.2f}%"
+
+
+def oracle_summary(rows: list[dict]) -> list[str]:
+    """Median over views of each oracle share, and the views where both shares (those
+    that exist) are at least ORACLE_GOOD."""
+    judged = [r for r in rows if "oracle_s" in r]
+    if not judged:
+        return []
+    lines = ["", f"| oracle on | median visible confirmed | median hidden confirmed | "
+             f"median missing mm | views >= {100 * ORACLE_GOOD:g}% (of judged) |",
+             "|---|---:|---:|---:|---:|"]
+    for name, label in (("ours", "ours"), ("pex", "TechDraw projectEx")):
+        present = [r for r in judged if r[f"{name}_missing"] is not None]
+        medians = []
+        for key in ("visible_ok", "hidden_ok", "missing"):
+            values = [r[f"{name}_{key}"] for r in present if r[f"{name}_{key}"] is not None]
+            medians.append(statistics.median(values) if values else None)
+        good = sum(all(r[f"{name}_{k}"] is None or r[f"{name}_{k}"] >= ORACLE_GOOD
+                       for k in ("visible_ok", "hidden_ok")) for r in present)
+        lines.append(f"| {label} | {_percent(medians[0])} | {_percent(medians[1])} | "
+                     f"{'-' if medians[2] is None else f'{medians[2]:.2f}'} | "
+                     f"{good} of {len(present)} |")
+    times = [r["oracle_s"] for r in judged]
+    lines.append(f"\noracle seconds per view (its set-up shared over the views): median "
+                 f"{statistics.median(times):.2f}, max {max(times):.2f}")
+    return lines
 
 
 def growth_exponent(faces: list[int], seconds: list[float]) -> float | None:
@@ -188,6 +259,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="seconds to wait for one DrawViewPart before giving it up")
     parser.add_argument("--stand-in", action="store_true",
                         help="time projectEx in the ours column when our core is missing")
+    parser.add_argument("--no-oracle", dest="oracle", action="store_false",
+                        help="leave out the oracle's verdict on ours and projectEx")
     parser.add_argument("--agreement", action="store_true",
                         help="add the smallest projectEx/DrawViewPart share per view")
     args = parser.parse_args(argv)
@@ -196,9 +269,13 @@ def main(argv: list[str] | None = None) -> int:
     if ours_factory is None and args.stand_in:
         ours_factory, label = projectex_stand_in, "STAND-IN: projectEx, not our core"
     print(f"ours = {label or 'none (algorithms.hidden_lines.project is not there yet)'}")
+    oracle_head = (" ours vis ok | ours hid ok | ours missing mm | pEx vis ok | pEx hid ok | "
+                   "pEx missing mm | oracle s |") if args.oracle else ""
     print("| part | faces | view | ours model s | ours s | projectEx s | DVP exact s | "
-          "DVP coarse s | pEx/ours | DVP/ours |" + (" pEx~DVP |" if args.agreement else ""))
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if args.agreement else ""))
+          "DVP coarse s | pEx/ours | DVP/ours |" + (" pEx~DVP |" if args.agreement else "")
+          + oracle_head)
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if args.agreement else "")
+          + ("---:|" * 7 if args.oracle else ""))
     rows, hole_rows = [], {}
     counts = QUICK_HOLE_COUNTS if args.quick else HOLE_COUNTS
     for holes in [n for n in counts if n <= args.max_holes]:
@@ -220,7 +297,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"| {part.name} | failed: {type(error).__name__}: {error} |")
             finally:
                 FreeCAD.closeDocument(part.doc.Name)
-    print("\n".join(summary(rows, hole_rows)))
+    print("\n".join(summary(rows, hole_rows) + oracle_summary(rows)))
     return 0
 
 

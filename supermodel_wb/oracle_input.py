@@ -19,7 +19,7 @@ import numpy as np
 import Part
 
 from algorithms.drawing.views import ViewSpec
-from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE
+from algorithms.hidden_lines.agreement import DEFAULT_TOLERANCE, true_runs
 from algorithms.hidden_lines.oracle import (
     ModelLine,
     RayCaster,
@@ -40,6 +40,8 @@ _SMOOTH_SAMPLES = 5
 #: the tolerance apart: a ray from a chord between them that grazes the surface stays
 #: within a quarter of the tolerance of it (half the chord), inside the depth tolerance.
 _EXACT_STEP_FRACTION = 0.5
+#: A normal within this (its cosine with the view) of the view plane is seen edge on.
+_EDGE_ON = 1e-6
 
 
 def oracle_deflection(solid: Part.Shape) -> float:
@@ -79,6 +81,7 @@ class OracleSolid:
                 self.curved.append((index, face, verts, tris, normals))
         self.caster = RayCaster(np.vstack(vertices) if vertices else np.zeros((0, 3)),
                                 np.vstack(triangles) if triangles else np.zeros((0, 3)))
+        self.smooth: list[tuple[ModelLine, np.ndarray]] = []
         self.edges = self._edges()
         self.setup_s = time.perf_counter() - started
 
@@ -98,8 +101,28 @@ class OracleSolid:
                 points = _array(edge.discretize(Distance=step))
             if len(points) < 2:
                 continue
-            kind = SourceKind.SMOOTH if _smooth(edge, faces[0], faces[1]) else SourceKind.SHARP
-            lines.append(ModelLine(points, kind, f"Edge{index + 1}"))
+            if _smooth(edge, faces[0], faces[1]):
+                normals = _array(faces[0].normalAt(*faces[0].Surface.parameter(p))
+                                 for p in _vectors(points))
+                self.smooth.append((ModelLine(points, SourceKind.SMOOTH, f"Edge{index + 1}"),
+                                    normals))
+            else:
+                lines.append(ModelLine(points, SourceKind.SHARP, f"Edge{index + 1}"))
+        return lines
+
+    def smooth_edges(self, spec: ViewSpec) -> list[ModelLine]:
+        """The smooth edges, each part of one where its faces are seen edge on (their common
+        normal perpendicular to the view) an outline: a fillet running into a face that
+        the view sees edge on has its outline on that edge, and its mesh none."""
+        lines = []
+        for line, normals in self.smooth:
+            outline = np.abs(normals @ np.asarray(spec.direction, dtype=float)) < _EDGE_ON
+            for start, stop in true_runs(outline):
+                if stop - start >= 2:
+                    lines.append(ModelLine(line.points[start:stop], SourceKind.OUTLINE,
+                                           line.source + " outline"))
+            if not outline.all():
+                lines.append(line)
         return lines
 
     def outlines(self, spec: ViewSpec) -> list[ModelLine]:
@@ -118,7 +141,8 @@ class OracleSolid:
 
     def view(self, spec: ViewSpec) -> ViewOracle:
         """The oracle of one view (its outlines found and rays cast now)."""
-        return ViewOracle(spec, self.edges + self.outlines(spec), self.caster,
+        return ViewOracle(spec, self.edges + self.smooth_edges(spec) + self.outlines(spec),
+                          self.caster,
                           self.deflection, self.size, self.tolerance)
 
 

@@ -12,7 +12,8 @@ whose points lie exactly on the surface), and a triangle mesh of the whole solid
 the oracle with its own linear deflection ``deflection``. :func:`silhouette_crossings`
 finds where a curved face's exact normals turn perpendicular to the view on that mesh.
 
-**How a model point is judged.** Every line is resampled every ``tolerance`` (model mm);
+**How a model point is judged.** Every line is resampled every ``MODEL_STEP_FRACTION`` x
+``tolerance`` (model mm, in the view plane);
 a sample is *hidden* when the ray from it towards the viewer hits any triangle further
 than the depth tolerance ``depth_tolerance`` (default ``DEPTH_FRACTION`` x the
 deflection, and at least ``MIN_DEPTH_TOLERANCE``) from it, else *visible*: VTK's cell
@@ -83,7 +84,8 @@ from .agreement import (
 
 __all__ = [
     "SourceKind", "ModelLine", "Verdict", "silhouette_crossings", "RayCaster",
-    "ViewOracle", "ProjectionVerdict", "tangents", "resample_polyline", "PARALLEL_DEGREES",
+    "ViewOracle", "ProjectionVerdict", "tangents", "resample_polyline",
+    "thinned_polyline", "PARALLEL_DEGREES",
     "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE",
 ]
 
@@ -93,6 +95,10 @@ __all__ = [
 DEPTH_FRACTION = 5.0
 #: ... and at least this (mm), for the exact planar faces of a finely meshed small part.
 MIN_DEPTH_TOLERANCE = 0.01
+#: Model lines are resampled this often in the view (a multiple of the tolerance); a
+#: sample's verdict holds half-way to the next, so a change of visibility is placed to
+#: within the tolerance.
+MODEL_STEP_FRACTION = 2.0
 #: Rays are cast at least this often along a line (a fraction of the part's size).
 RAY_STEP_FRACTION = 0.01
 #: A normal this close to perpendicular to the view counts as facing it (a cylinder seen
@@ -264,6 +270,20 @@ def resample_polyline(points: np.ndarray, step: float,
     return np.vstack([points[seg] + t * (points[seg + 1] - points[seg]), points[-1:]])
 
 
+def thinned_polyline(points: np.ndarray, step: float, basis: np.ndarray) -> np.ndarray:
+    """:func:`resample_polyline` on the images, then only the points where the image has
+    gone another ``step`` (and both ends) kept: points at most ``step`` apart in the view
+    and not much closer, each one of the line's own where they were dense (the exact
+    points of a curve stay exact)."""
+    dense = resample_polyline(points, step, basis)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm((dense[1:] - dense[:-1]) @ basis,
+                                                          axis=1))])
+    bucket = np.floor(arc / step)
+    keep = np.append(True, bucket[1:] != bucket[:-1])
+    keep[-1] = True
+    return dense[keep]
+
+
 def _unit(vectors: np.ndarray) -> np.ndarray:
     """Rows scaled to unit length; rows shorter than 1e-12 become zero."""
     length = np.linalg.norm(vectors, axis=1)
@@ -401,6 +421,7 @@ class ViewOracle:
         self.depth_tolerance = depth_tolerance if depth_tolerance is not None else max(
             DEPTH_FRACTION * deflection, MIN_DEPTH_TOLERANCE)
         self.direction = np.asarray(spec.direction, dtype=float)
+        self.step = MODEL_STEP_FRACTION * tolerance
         self.ray_step = max(RAY_STEP_FRACTION * size, tolerance)
         rays_before = caster.rays
         self.samples = self._sample()
@@ -417,7 +438,7 @@ class ViewOracle:
             pts = np.asarray(line.points, dtype=float).reshape(-1, 3)
             if len(pts) < 2:
                 continue
-            parts.append(resample_polyline(pts, self.tolerance, basis))
+            parts.append(thinned_polyline(pts, self.step, basis))
             owners.append(np.full(len(parts[-1]), index))
         points3d = np.vstack(parts) if parts else np.zeros((0, 3))
         line = np.concatenate(owners) if owners else np.zeros(0, np.int64)
@@ -454,7 +475,7 @@ class ViewOracle:
             s.cast = coarse
             return
         a, b = s.points[segments], s.points[segments + 1]
-        radius = 2.0 * self.tolerance
+        radius = self.tolerance + self.step / 2.0
         grid = SegmentGrid(a, b, radius + float(np.hypot(*(b - a).T).max()) / 2.0)
         # A line's image near a point of its own (a line seen steeply) neither hides nor
         # masks it; a part of it whose image folds back there does (a circle seen edge on).

@@ -451,9 +451,10 @@ class ViewOracle:
             joined=np.append(line[1:] == line[:-1], False) if len(line) else np.zeros(0, bool))
 
     def _segments(self, keep: np.ndarray) -> np.ndarray:
-        """Start indices of the segments (i, i + 1) whose both ends are kept."""
+        """Start indices of the segments (i, i + 1) with an end kept: where a line comes out
+        from under a nearer one, its image goes on right from the junction."""
         s = self.samples
-        return np.flatnonzero(s.joined & keep & np.append(keep[1:], False))
+        return np.flatnonzero(s.joined & (keep | np.append(keep[1:], False)))
 
     def _mask_and_mark(self) -> None:
         """Masked samples, and those whose ray must be cast (a nearer line close by)."""
@@ -519,13 +520,16 @@ class ViewOracle:
             # The nearest cast sample before and after each sample on its line.
             before = np.maximum.accumulate(np.where(done, index, -1))
             after = np.minimum.accumulate(np.where(done, index, n)[::-1])[::-1]
-            valid = (before >= 0) & (after < n)
             b, a = np.clip(before, 0, n - 1), np.clip(after, 0, n - 1)
-            same_line = valid & (s.line[b] == s.line[a])
-            differ = same_line & (s.hidden[b] != s.hidden[a])
+            # A line's end may be masked and never cast: its last cast sample then holds.
+            from_before = (before >= 0) & (s.line[b] == s.line)
+            from_after = (after < n) & (s.line[a] == s.line)
+            differ = from_before & from_after & (s.hidden[b] != s.hidden[a])
             todo = differ & ~done & live
-            fill = same_line & ~done & ~differ
-            s.hidden[fill] = s.hidden[b[fill]]
+            fill = ~done & ~differ
+            s.hidden[fill & from_before] = s.hidden[b[fill & from_before]]
+            only_after = fill & ~from_before & from_after
+            s.hidden[only_after] = s.hidden[a[only_after]]
 
     def _active_grid(self) -> None:
         """The unmasked segments, for the projections' queries."""

@@ -272,15 +272,21 @@ def resample_polyline(points: np.ndarray, step: float,
 
 def thinned_polyline(points: np.ndarray, step: float, basis: np.ndarray) -> np.ndarray:
     """:func:`resample_polyline` on the images, then only the points where the image has
-    gone another ``step`` (and both ends) kept: points at most ``step`` apart in the view
-    and not much closer, each one of the line's own where they were dense (the exact
-    points of a curve stay exact)."""
+    entered another ``step`` (and both ends) kept, and the one before such a point where
+    it lies more than ``step`` from the last kept one: no two points more than ``step``
+    apart in the view and at most two per step, each one of the line's own where they
+    were dense (the exact points of a curve stay exact)."""
     dense = resample_polyline(points, step, basis)
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm((dense[1:] - dense[:-1]) @ basis,
                                                           axis=1))])
     bucket = np.floor(arc / step)
     keep = np.append(True, bucket[1:] != bucket[:-1])
     keep[-1] = True
+    kept = np.flatnonzero(keep)
+    # Dense points are at most a step apart, so the one before a far kept point lies in
+    # the same step as the last kept one.
+    far = kept[1:][arc[kept[1:]] - arc[kept[:-1]] > step]
+    keep[far - 1] = True
     return dense[keep]
 
 
@@ -486,7 +492,10 @@ class ViewOracle:
         for pi, si, t, beyond in _segment_pairs(s.points, grid, a, b, radius):
             seg = segments[si]
             depth = (1.0 - t) * s.depth[seg] + t * s.depth[seg + 1]
-            own = (s.line[seg] == s.line[pi]) & (np.abs(arc2d[seg] - arc2d[pi]) <= radius)
+            # Along the line to the segment's nearest point, not to its start: a short
+            # piece of a line receding steeply ends within the radius of the next samples.
+            at = (1.0 - t) * arc2d[seg] + t * arc2d[seg + 1]
+            own = (s.line[seg] == s.line[pi]) & (np.abs(at - arc2d[pi]) <= radius)
             nearer = (depth > s.depth[pi] + self.depth_tolerance) & ~own
             near[pi[nearer]] = True
             gap = np.linalg.norm(s.points[pi] - ((1.0 - t)[:, None] * s.points[seg]

@@ -1,0 +1,173 @@
+"""The hidden-line oracle on real solids whose answer is known by construction (issue 15).
+
+Each part is built so that where a line is visible or hidden follows from its dimensions
+alone; the oracle must say so, confirm TechDraw's projectEx there, and catch a projection
+made wrong on purpose with the right figures.
+"""
+from __future__ import annotations
+
+import math
+
+import FreeCAD
+import Part
+import pytest
+
+from algorithms.drawing.primitives import Line, LineKind
+from algorithms.drawing.views import ViewKind, view_spec
+from algorithms.hidden_lines.oracle import DEPTH_FRACTION, MIN_DEPTH_TOLERANCE, Verdict
+from algorithms.hidden_lines.view_lines import as_drawn
+from supermodel_wb.oracle_input import OracleSolid
+from supermodel_wb.projection import project_view
+
+V = FreeCAD.Vector
+FRONT = view_spec("Front", ViewKind.EXTERIOR, (0.0, -1.0, 0.0))     # x right, z up
+TOP = view_spec("Top", ViewKind.EXTERIOR, (0.0, 0.0, 1.0))          # x right, y up
+ISOMETRIC = view_spec("Isometric", ViewKind.PICTORIAL, (1.0, -1.0, 1.0))
+
+
+def verdict_at(oracle, point, along=(1.0, 0.0)) -> Verdict:
+    """The oracle's word at one view point, on a line running ``along``."""
+    import numpy as np
+
+    return Verdict(int(oracle.verdicts(np.array([point], float), np.array([along], float))[0]))
+
+
+def box_behind_box() -> Part.Shape:
+    """A slab carrying a low wide box in front (x 10-30, z 5-20) and a tall narrow one
+    behind it (x 15-25, y 30-40, z 5-35): seen from the front, the tall box's vertical
+    edges are hidden up to z = 20 and visible above it."""
+    slab = Part.makeBox(40, 40, 5)
+    near = Part.makeBox(20, 10, 15, V(10, 0, 5))
+    far = Part.makeBox(10, 10, 30, V(15, 30, 5))
+    return slab.fuse([near, far]).removeSplitter().Solids[0]
+
+
+def bored_plate() -> Part.Shape:
+    """A 40 x 10 x 30 plate with a dia 10 bore along y through (20, z 15)."""
+    plate = Part.makeBox(40, 10, 30)
+    return plate.cut(Part.makeCylinder(5, 10, V(20, 0, 15), V(0, 1, 0))).Solids[0]
+
+
+def sphere_before_bar() -> Part.Shape:
+    """A sphere of radius 10 at the origin in front of a bar (x -30..30, y 20-25, z -4..4),
+    joined to it by a dia 6 rod along y: seen from the front the bar's long edges at
+    z = +-4 pass behind the sphere for |x| < sqrt(100 - 16)."""
+    bar = Part.makeBox(60, 5, 8, V(-30, 20, -4))
+    rod = Part.makeCylinder(3, 20, V(0, 0, 0), V(0, 1, 0))
+    return bar.fuse([Part.makeSphere(10), rod]).removeSplitter().Solids[0]
+
+
+def projectex(solid, spec):
+    return as_drawn([], [], project_view(solid, spec, True).curves)[1]
+
+
+@pytest.fixture(scope="module")
+def boxes():
+    return box_behind_box(), OracleSolid(box_behind_box())
+
+
+def test_the_far_box_s_edges_are_hidden_where_the_near_box_covers_them(boxes):
+    _, solid = boxes
+    oracle = solid.view(FRONT)
+    for x in (15.0, 25.0):
+        assert verdict_at(oracle, (x, 12.0), (0.0, 1.0)) is Verdict.HIDDEN
+        assert verdict_at(oracle, (x, 28.0), (0.0, 1.0)) is Verdict.VISIBLE
+    assert verdict_at(oracle, (20.0, 35.0)) is Verdict.VISIBLE       # its top edge
+    assert verdict_at(oracle, (20.0, 20.0)) is Verdict.VISIBLE       # the near box's top
+    assert verdict_at(oracle, (20.0, 5.0)) is Verdict.HIDDEN         # ... its back, at the foot
+    assert verdict_at(oracle, (5.0, 12.0), (0.0, 1.0)) is Verdict.NONE
+
+
+def test_projectex_of_the_boxes_is_confirmed_and_complete(boxes):
+    part, solid = boxes
+    for spec in (FRONT, TOP, ISOMETRIC):
+        verdict = solid.view(spec).judge(projectex(part, spec))
+        assert verdict.visible_correct >= 0.995, spec.name
+        assert verdict.hidden_correct is None or verdict.hidden_correct >= 0.995, spec.name
+        assert verdict.missing < 0.5, spec.name
+    hidden = solid.view(FRONT).judge(projectex(part, FRONT))
+    # The far box's verticals, x = 15 and 25, z 5-20, and the near box's back edge on the
+    # slab (z = 5, x 10-30: the near box's front face is flush with the slab's, so no
+    # visible line lies over it), and nothing else is hidden.
+    assert hidden.hidden_length == pytest.approx(15.0 + 15.0 + 20.0, abs=0.1)
+
+
+def test_a_flipped_a_spurious_and_a_dropped_line_are_caught_with_their_lengths(boxes):
+    part, solid = boxes
+    oracle = solid.view(FRONT)
+    drawn = projectex(part, FRONT)
+    right = oracle.judge(drawn)
+    hidden_line = max((c for c in drawn if c.kind is LineKind.HIDDEN), key=lambda c: c.length())
+    flipped = [Line(c.start, c.end, LineKind.VISIBLE) if c is hidden_line else c for c in drawn]
+    verdict = oracle.judge(flipped)
+    flipped_length = hidden_line.length()             # the near box's back edge, 20 mm
+    assert flipped_length == pytest.approx(20.0)
+    assert verdict.visible_length == pytest.approx(right.visible_length + flipped_length)
+    assert verdict.visible_confirmed == pytest.approx(right.visible_confirmed, abs=0.05)
+    # Missing but within a tolerance of where the two hidden verticals cross it and of its
+    # ends, where the near box's visible sides meet it.
+    tolerance = oracle.tolerance
+    assert flipped_length - 6.5 * tolerance <= verdict.missing_hidden <= flipped_length
+    assert verdict.wrong[0].length == pytest.approx(flipped_length, abs=2 * tolerance)
+
+    spurious = drawn + [Line((2.0, 3.0), (8.0, 3.0), LineKind.VISIBLE)]   # on the slab's face
+    verdict = oracle.judge(spurious)
+    assert verdict.visible_length == pytest.approx(right.visible_length + 6.0)
+    assert verdict.visible_confirmed == pytest.approx(right.visible_confirmed)
+    assert verdict.missing == pytest.approx(right.missing, abs=0.01)
+
+    top_edge = [c for c in drawn if c.kind is LineKind.VISIBLE and c.length() > 9.9
+                and min(c.start[1], c.end[1]) > 34.9]
+    assert len(top_edge) == 1
+    verdict = oracle.judge([c for c in drawn if c is not top_edge[0]])
+    assert verdict.missing_visible == pytest.approx(10.0, abs=0.15)
+    assert verdict.visible_correct == pytest.approx(right.visible_correct, abs=1e-3)
+    assert verdict.missed[0].kind is LineKind.VISIBLE
+
+
+def test_a_bore_end_on_shows_its_circles_and_side_on_hides_its_generators():
+    part = bored_plate()
+    solid = OracleSolid(part)
+    front = solid.view(FRONT)
+    for angle in range(0, 360, 30):
+        a = math.radians(angle)
+        on_circle = (20.0 + 5.0 * math.cos(a), 15.0 + 5.0 * math.sin(a))
+        assert verdict_at(front, on_circle, (-math.sin(a), math.cos(a))) is Verdict.VISIBLE
+    top = solid.view(TOP)
+    for x in (15.0, 25.0):                      # the bore's outlines seen from above
+        assert verdict_at(top, (x, 5.0), (0.0, 1.0)) is Verdict.HIDDEN
+    for spec in (FRONT, TOP, ISOMETRIC):
+        verdict = solid.view(spec).judge(projectex(part, spec))
+        assert verdict.visible_correct >= 0.995, spec.name
+        assert verdict.hidden_correct is None or verdict.hidden_correct >= 0.995, spec.name
+        assert verdict.missing < 0.5, spec.name
+
+
+def test_a_sphere_in_front_of_a_bar_hides_its_edges_and_shows_its_outline():
+    part = sphere_before_bar()
+    solid = OracleSolid(part)
+    front = solid.view(FRONT)
+    reach = math.sqrt(100.0 - 16.0)
+    for z in (4.0, -4.0):
+        assert verdict_at(front, (0.0, z)) is Verdict.HIDDEN
+        assert verdict_at(front, (reach - 1.0, z)) is Verdict.HIDDEN
+        assert verdict_at(front, (reach + 1.0, z)) is Verdict.VISIBLE
+        assert verdict_at(front, (-20.0, z)) is Verdict.VISIBLE
+    for angle in (30, 90, 150, 210, 270, 330):   # the outline, clear of the bar's edges
+        a = math.radians(angle)
+        assert verdict_at(front, (10 * math.cos(a), 10 * math.sin(a)),
+                          (-math.sin(a), math.cos(a))) is Verdict.VISIBLE
+    verdict = front.judge(projectex(part, FRONT))
+    assert verdict.visible_correct >= 0.995 and verdict.hidden_correct >= 0.995
+    # The bar's long edges behind the sphere, and the rod's circle on the bar.
+    assert verdict.hidden_length == pytest.approx(4 * reach + 2 * math.pi * 3.0, abs=0.2)
+    assert verdict.missing < 0.5
+
+
+def test_the_oracle_s_figures_name_its_tolerances():
+    solid = OracleSolid(bored_plate())
+    figures = solid.view(ISOMETRIC).figures()
+    assert figures["tolerance_mm"] == 0.05
+    assert figures["depth_tolerance_mm"] == pytest.approx(
+        max(DEPTH_FRACTION * solid.deflection, MIN_DEPTH_TOLERANCE), abs=1e-6)
+    assert 0 < figures["rays"] <= figures["model_samples"]

@@ -1,9 +1,11 @@
 """The one interface through which the core asks a CAD kernel for what it cannot do itself.
 
-The drawing pipeline (:mod:`algorithms.pipeline`) is pure Python; three things need the
+The drawing pipeline (:mod:`algorithms.pipeline`) is pure Python; four things need the
 kernel the part lives in: cutting the solid for a section (a boolean), projecting a view
-with the kernel's own exact hidden-line removal (the oracle our core is checked against),
-and building the neutral model of a cut solid (tessellation). ``supermodel_wb.kernel``
+with the kernel's own exact hidden-line removal (the projection our core is checked
+against), building the neutral model of a cut solid (tessellation), and the independent
+hidden-line oracle's input (exact edges and outlines, a mesh of its own) that judges the
+two projections where they disagree. ``supermodel_wb.kernel``
 implements :class:`Kernel` for FreeCAD; a test or another CAD system can implement it too.
 The kernel's shapes stay opaque here (``handle``): the core never looks inside them, it
 only hands them back to the page builder.
@@ -15,6 +17,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from .drawing.views import ViewSpec
+from .hidden_lines.oracle import ViewOracle
 from .model.brep import BRepModel
 
 __all__ = ["Removal", "CutPlane", "CutSolid", "KernelProjection", "Kernel", "KernelError"]
@@ -82,3 +85,8 @@ class Kernel(Protocol):
 
     def project(self, spec: ViewSpec, hidden: bool) -> KernelProjection:
         """The kernel's projection of the whole solid along ``spec``."""
+
+    def oracle(self, spec: ViewSpec) -> ViewOracle:
+        """The independent hidden-line oracle of the whole solid along ``spec``
+        (:mod:`algorithms.hidden_lines.oracle`). Raises :class:`KernelError` when the
+        kernel has none."""

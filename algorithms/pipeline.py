@@ -35,7 +35,7 @@ from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
 from .features.measures import CircleMeasure
 from .hidden_lines.core import HiddenLineCore
-from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
+from .decisions.line_policy import TimeBudget, ViewLines, clarified, own_or_techdraw
 from .kernel import Kernel
 from .model.brep import BRepModel
 from .model.history_records import HistoryRecord
@@ -199,9 +199,10 @@ def plan_view_sections(stage: ModelStage, selection: ViewSelection,
 def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions,
                   progress: Progress = NO_PROGRESS) -> LinesStage:
     """8.2: each view's lines from our core, checked against the kernel's projection (a
-    section's from the core on the cut solid); the kernel's where they disagree or our
-    core has spent its time budget. ``progress`` hears of each view projected (on a
-    large part most of the drawing's time)."""
+    section's from the core on the cut solid); the kernel's where they disagree and the
+    oracle finds ours wrong where the kernel's are right, or our core has spent its time
+    budget. Why the kernel's are drawn is a warning. ``progress`` hears of each view
+    projected (on a large part most of the drawing's time)."""
     budget = TimeBudget()
     budget.spend(stage.core_seconds)
     sectioned = views.sectioned
@@ -214,22 +215,11 @@ def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions,
     if skipped:
         warnings.append(DecisionRecord(Lines.CORE_OUT_OF_BUDGET, {
             "seconds": budget.seconds, "views": ", ".join(skipped)}))
-    for name, view in lines.items():
+    for view in lines.values():
         warnings += view.warnings
-        warnings += [r for r in (_kernel_drawn_because(name, view.record),) if r]
+        if view.source == "techdraw" and "skipped" not in view.record:
+            warnings.append(view.decision)
     return LinesStage(lines, tuple(warnings))
-
-
-def _kernel_drawn_because(view: str, record: dict) -> DecisionRecord | None:
-    """Why the kernel's lines are drawn for ``view`` (our core failed, or agrees too
-    little), or None (ours are drawn, or the budget was spent: said once for all)."""
-    if "error" in record:
-        return DecisionRecord(Lines.CORE_FAILED, {"view": view, "error": record["error"]})
-    if record.get("drawn") != "techdraw" or "skipped" in record:
-        return None
-    shares = [v for kind in ("visible", "hidden") if kind in record
-              for v in record[kind].values() if v is not None]
-    return DecisionRecord(Lines.CORE_DISAGREES, {"view": view, "percent": 100 * min(shares)})
 
 
 def dimension(stage: ModelStage, views: ViewsStage, lines: LinesStage,

@@ -159,7 +159,11 @@ def build_drawing(doc, obj, supermodel=None, progress=None, **options) -> Drawin
     report["history"] = [r.as_dict() for r in history]
     report["history_note"] = history_note(obj)
     for view in report["views"]:
-        view["hlr"] = plan.sheet.lines[view["name"]].record
+        lines = plan.sheet.lines[view["name"]]
+        view["hlr"] = dict(lines.record)
+        if lines.decision is not None:
+            view["hlr"]["drawn_because"] = {**record_dict(lines.decision),
+                                            "sentence": sentence(lines.decision)}
         view.update(section_records(plan, view["name"], view["scale"]))
     return DrawingResult(supermodel, page, plan.drawing, report)
 

@@ -444,6 +444,11 @@ def _write_oracle_overlay(check: ViewCheck, name: str, verdict: ProjectionVerdic
     svg = overlay_svg([OverlayLayer(label, colour, tuple(curves))],
                       f"{check.spec.name}: the oracle on {label}", notes, highlights[:12])
     stem = os.path.join(out_dir, f"{check.spec.name}-oracle-{name}")
+    return _written(stem, svg, png, svg_to_png)
+
+
+def _written(stem: str, svg: str, png: bool, svg_to_png) -> list[str]:
+    """STEM.svg written (and STEM.png from it with ``png``): the paths written."""
     with open(stem + ".svg", "w", encoding="utf-8") as handle:
         handle.write(svg)
     written = [stem + ".svg"]
@@ -468,10 +473,4 @@ def _write_overlay(check: ViewCheck, stem: str, pair: str, layers: list[OverlayL
     highlights.sort(key=lambda d: -d.length)
     svg = overlay_svg(layers, f"{check.spec.name}: {names[0]} vs {names[1]}", notes,
                       highlights[:12])
-    with open(stem + ".svg", "w", encoding="utf-8") as handle:
-        handle.write(svg)
-    written = [stem + ".svg"]
-    if png:
-        svg_to_png(stem + ".svg", stem + ".png")
-        written.append(stem + ".png")
-    return written
+    return _written(stem, svg, png, svg_to_png)

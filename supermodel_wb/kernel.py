@@ -2,7 +2,9 @@
 
 Bound to one solid, it cuts it for sections (``sections.cut_away``: OCCT booleans), builds
 the neutral model of what is left (``adapter.model_for_hidden_lines``: tessellation) and
-projects it with TechDraw's exact hidden-line removal (``projection.project_view``).
+projects it with TechDraw's exact hidden-line removal (``projection.project_view``); the
+hidden-line oracle's input is built once, the first time a view asks for it
+(``oracle_input.OracleSolid``: its own mesh, exact edges and outlines).
 """
 from __future__ import annotations
 
@@ -11,9 +13,11 @@ from collections.abc import Sequence
 import Part
 
 from algorithms.drawing.views import ViewSpec
+from algorithms.hidden_lines.oracle import ViewOracle
 from algorithms.kernel import CutPlane, CutSolid, KernelProjection, Removal
 
 from .adapter import model_for_hidden_lines
+from .oracle_input import OracleSolid
 from .projection import project_view
 from .sections import cut_away, cut_faces, view_loops
 
@@ -30,6 +34,7 @@ class FreeCADKernel:
 
     def __init__(self, solid: Part.Shape) -> None:
         self.solid = solid
+        self._oracle: OracleSolid | None = None
 
     def cut(self, spec: ViewSpec, removals: Sequence[Removal]) -> CutSolid:
         cut = cut_away(self.solid, spec, removals)
@@ -59,3 +64,8 @@ class FreeCADKernel:
     def project(self, spec: ViewSpec, hidden: bool) -> KernelProjection:
         projected = project_view(self.solid, spec, hidden)
         return KernelProjection(tuple(projected.curves), projected.warning)
+
+    def oracle(self, spec: ViewSpec) -> ViewOracle:
+        if self._oracle is None:
+            self._oracle = OracleSolid(self.solid)
+        return self._oracle.view(spec)

@@ -179,11 +179,18 @@ class Hatching(Code):
 
 
 class Lines(Code):
-    """Whose lines a view is drawn with (8.2): our core's, checked against the kernel's."""
+    """Whose lines a view is drawn with (8.2): our core's, checked against the kernel's and,
+    where they disagree, judged by the oracle (issue 15)."""
 
     CORE_FAILED = auto()            # our core raised on {view}: {error}; the kernel's drawn
     CORE_DISAGREES = auto()         # agreement {percent} % on {view}, below the bar
     CORE_OUT_OF_BUDGET = auto()     # the core's {seconds} s spent; the kernel's for {views}
+    # Issue 15: the oracle decides where the two disagree (ADR 0013).
+    CORE_AGREES = auto()            # {percent} % on {view}: ours drawn, the oracle not asked
+    ORACLE_CONFIRMS_CORE = auto()   # {ours_confirmed} % of ours confirmed: ours drawn
+    ORACLE_PREFERS_KERNEL = auto()  # ours faulted, the kernel's confirmed: the kernel's drawn
+    ORACLE_FAULTS_BOTH_OURS_LESS = auto()     # {ours_wrong} <= {kernel_wrong} mm: ours drawn
+    ORACLE_FAULTS_BOTH_KERNEL_LESS = auto()   # {kernel_wrong} < {ours_wrong} mm: the kernel's
 
 
 class SpacePlanning(Code):

@@ -5,59 +5,19 @@ by the kernel (TechDraw's ``projectEx`` in FreeCAD: :meth:`algorithms.kernel.Ker
 and the lines a drawing would show compared length for length
 (within 0.05 mm at 1:1): both sets first go through the merge of superposed lines (8.3.1),
 because the two projections differ most in which hidden duplicates they keep under visible
-outlines, and no drawing shows those. Our lines are drawn when they agree to 99.5% both
-ways for visible and for hidden lines; otherwise TechDraw's are, and the record says why. Either way
-the agreement and both times go into the report. Algorithm F (8.3) runs on our lines once
-the scale is known (:func:`clarified`).
+outlines, and no drawing shows those. Which one is drawn is decided by
+:mod:`algorithms.decisions.line_policy` (where they disagree, the independent oracle
+judges both); this module holds what it compares them with.
 """
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass, replace
-
 from ..drawing.primitives import LineKind
-from ..drawing.views import ViewSpec
-from ..kernel import Kernel
-from ..model.brep import BRepModel
 from .agreement import agreement
-from .clarification import clarify, merge_superposed, remove_covered
-from .core import HiddenLineCore
+from .clarification import merge_superposed, remove_covered
 
-__all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "as_drawn",
-           "AGREEMENT_NEEDED",
-           "TOLERANCE_MM", "TIME_BUDGET_S"]
+__all__ = ["as_drawn", "agreement_shares", "TOLERANCE_MM"]
 
-AGREEMENT_NEEDED = 0.995
 TOLERANCE_MM = 0.05
-#: Seconds our core may spend on one drawing (its set-up and every view). On the corpus it
-#: needs well under a second per view (tests/bench/hlr.py), but a model of thousands of
-#: B-spline faces could take longer: beyond this budget the remaining views are drawn
-#: from TechDraw's projection and say so.
-TIME_BUDGET_S = 8.0
-
-
-class TimeBudget:
-    """Seconds left for our core in one drawing."""
-
-    def __init__(self, seconds: float = TIME_BUDGET_S):
-        self.seconds = seconds
-        self.left = seconds
-
-    def spend(self, seconds: float) -> None:
-        self.left -= seconds
-
-
-@dataclass(frozen=True)
-class ViewLines:
-    """The curves chosen for a view, where they came from, and the record for the report
-    (why the kernel's lines were drawn is read from it: ``error``, ``skipped``, the shares);
-    ``warnings`` are the kernel's own."""
-
-    curves: tuple
-    source: str
-    record: dict
-    warnings: tuple[str, ...] = ()
-    tangent_curves: tuple = ()
 
 
 def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...]:
@@ -72,7 +32,8 @@ def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...
     return (merge_superposed(ours, TOLERANCE_MM)[0], *drawn)
 
 
-def _shares(ours, theirs, kind: LineKind) -> dict:
+def agreement_shares(ours, theirs, kind: LineKind) -> dict:
+    """The share of ours within the tolerance of theirs and the other way, of ``kind``."""
     result = agreement(ours, theirs, kind, TOLERANCE_MM)
     return {"ours_in_theirs": _share(result.a_in_b), "theirs_in_ours": _share(result.b_in_a)}
 
@@ -81,51 +42,3 @@ def _share(coverage) -> float | None:
     """The share, or None when there is too little length (ten tolerances) to judge by:
     a 0.02 mm remnant must not decide a view."""
     return None if coverage.total_length < 10 * TOLERANCE_MM else round(coverage.share, 6)
-
-
-def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden: bool,
-                    budget: TimeBudget) -> ViewLines:
-    """Project ``spec`` both ways and choose (see the module docstring)."""
-    started = time.perf_counter()
-    theirs = kernel.project(spec, hidden)
-    time_theirs = time.perf_counter() - started
-    warnings = [theirs.warning] if theirs.warning else []
-    if budget.left <= 0:
-        record = {"time_ours_s": None, "time_projectex_s": round(time_theirs, 4),
-                  "tolerance_mm": TOLERANCE_MM, "drawn": "techdraw",
-                  "skipped": f"our core used up its {budget.seconds:.0f} s for this drawing"}
-        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
-    started = time.perf_counter()
-    try:
-        result = core.project(spec, hidden)
-        ours, tangent, error = list(result.curves), list(result.tangent_curves), None
-    except Exception as failure:  # noqa: BLE001  (fall back to TechDraw, say why)
-        ours, tangent, error = None, [], f"{type(failure).__name__}: {failure}"
-    time_ours = time.perf_counter() - started
-    budget.spend(time_ours)
-    record = {"time_ours_s": round(time_ours, 4), "time_projectex_s": round(time_theirs, 4),
-              "tolerance_mm": TOLERANCE_MM}
-    if ours is None:
-        record.update(drawn="techdraw", error=error)
-        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
-    kinds = [("visible", LineKind.VISIBLE)] + ([("hidden", LineKind.HIDDEN)] if hidden else [])
-    drawn_ours, drawn_theirs = as_drawn(ours, tangent, theirs.curves)
-    for name, kind in kinds:
-        record[name] = _shares(drawn_ours, drawn_theirs, kind)
-    shares = [v for name, _ in kinds for v in record[name].values() if v is not None]
-    agreed = all(v >= AGREEMENT_NEEDED for v in shares)
-    record["drawn"] = "ours" if agreed else "techdraw"
-    if not agreed:
-        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
-    return ViewLines(tuple(ours), "ours", record, tuple(warnings), tuple(tangent))
-
-
-def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> ViewLines:
-    """Algorithm F on our core's lines at the view's scale, its counts in the record;
-    TechDraw's lines as they are."""
-    if lines.source != "ours":
-        return lines
-    result = clarify(list(lines.curves), model, spec, scale,
-                     tangent_curves=list(lines.tangent_curves))
-    return replace(lines, curves=tuple(result.curves),
-                   record={**lines.record, "clarification": result.counts()})

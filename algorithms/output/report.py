@@ -177,7 +177,9 @@ def _hlr_sentence(hlr: dict) -> str:
             parts.append(f"{kind} {100 * min(known):.1f}%")
     agreement = f"; our core and TechDraw agree on {', '.join(parts)} of the length" \
         if parts else ""
-    return f"{source}{agreement} (within {hlr.get('tolerance_mm', 0.05)} mm)."
+    why = hlr.get("drawn_because")
+    because = f" Why: {why['sentence']}." if why else ""
+    return f"{source}{agreement} (within {hlr.get('tolerance_mm', 0.05)} mm).{because}"
 
 
 def _dimension_lines(report: dict) -> list[str]:

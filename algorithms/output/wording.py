@@ -212,6 +212,29 @@ ENGLISH_SENTENCES: dict[Code, str] = {
                           "the {view} view's lines; TechDraw's projection is drawn",
     Lines.CORE_OUT_OF_BUDGET: "our hidden-line core ran out of its {seconds:.0f} s budget; "
                               "TechDraw's projection is drawn for {views}",
+    Lines.CORE_AGREES: "our hidden-line core and TechDraw agree on {percent:.1f}% of the "
+                       "{view} view's lines; ours are drawn",
+    Lines.ORACLE_CONFIRMS_CORE: "our hidden-line core agrees with TechDraw on only "
+                                "{percent:.1f}% of the {view} view's lines; the oracle confirms "
+                                "{ours_confirmed:.1f}% of ours ({ours_missing:.1f} mm missing) "
+                                "and {kernel_confirmed:.1f}% of TechDraw's ({kernel_missing:.1f} "
+                                "mm missing): ours are drawn",
+    Lines.ORACLE_PREFERS_KERNEL: "our hidden-line core agrees with TechDraw on only "
+                                 "{percent:.1f}% of the {view} view's lines; the oracle confirms "
+                                 "only {ours_confirmed:.1f}% of ours ({ours_missing:.1f} mm "
+                                 "missing) but {kernel_confirmed:.1f}% of TechDraw's "
+                                 "({kernel_missing:.1f} mm missing): TechDraw's projection is "
+                                 "drawn",
+    Lines.ORACLE_FAULTS_BOTH_OURS_LESS: "our hidden-line core agrees with TechDraw on only "
+                                        "{percent:.1f}% of the {view} view's lines and the "
+                                        "oracle faults both, {ours_wrong:.1f} mm of ours wrong "
+                                        "or missing against {kernel_wrong:.1f} mm of "
+                                        "TechDraw's: ours are drawn",
+    Lines.ORACLE_FAULTS_BOTH_KERNEL_LESS: "our hidden-line core agrees with TechDraw on only "
+                                          "{percent:.1f}% of the {view} view's lines and the "
+                                          "oracle faults both, {ours_wrong:.1f} mm of ours "
+                                          "wrong or missing against {kernel_wrong:.1f} mm of "
+                                          "TechDraw's: TechDraw's projection is drawn",
     SpacePlanning.VIEW_LEFT_OUT: "no room for the {view} view on {sheet}; it is left out",
     SpacePlanning.NOT_LEGIBLE: "the sheet is not yet legible: {text_overlaps} text(s) on "
                                "another, {text_struck} text(s) crossed by a line, "

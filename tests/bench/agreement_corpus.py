@@ -30,7 +30,7 @@ from supermodel_wb.crosscheck import crosscheck_views  # noqa: E402
 from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
-from algorithms.hidden_lines.view_lines import TimeBudget, own_or_techdraw  # noqa: E402
+from algorithms.decisions.line_policy import TimeBudget, own_or_techdraw  # noqa: E402
 from supermodel_wb.kernel import FreeCADKernel  # noqa: E402
 from tests.corpus import corpus_folder_or_exit, step_files  # noqa: E402
 

@@ -13,7 +13,7 @@ from algorithms.hidden_lines.core import HiddenLineCore
 from supermodel_wb.adapter import model_for_hidden_lines
 from supermodel_wb.crosscheck import crosscheck_views
 from supermodel_wb.kernel import FreeCADKernel
-from algorithms.hidden_lines.view_lines import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
+from algorithms.decisions.line_policy import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
 
 
 def cone_frustum():

@@ -252,7 +252,7 @@ def test_out_of_budget_views_fall_back_to_techdraw(plate):
     from algorithms.drawing.primitives import Projection
     from algorithms.drawing.views import standard_views
     from supermodel_wb.adapter import model_for_hidden_lines
-    from algorithms.hidden_lines.view_lines import TimeBudget, own_or_techdraw
+    from algorithms.decisions.line_policy import TimeBudget, own_or_techdraw
     from supermodel_wb.kernel import FreeCADKernel
 
     spec = standard_views(Projection.FIRST_ANGLE)[0]

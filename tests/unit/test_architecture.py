@@ -25,8 +25,9 @@ ALGORITHMS = REPO / "algorithms"
 LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(names) for names in (
     ("geometry", "standards", "progress"),
     ("model", "drawing"),
-    ("features", "kernel", "options"),
+    ("features", "options"),
     ("hidden_lines",),
+    ("kernel",),
     ("decisions",),
     ("sections",),
     ("annotation",),

@@ -19,7 +19,7 @@ from .polyhedra import BOX_FACES, box_points, polyhedron, with_meshes
 
 
 class CoreAsKernel:
-    """A kernel whose projection is our own core's and which cannot cut."""
+    """A kernel whose projection is our own core's, which cannot cut and has no oracle."""
 
     def __init__(self, model):
         self.core = HiddenLineCore(model)
@@ -33,6 +33,9 @@ class CoreAsKernel:
     def project(self, spec, hidden):
         self.projected.append(spec.name)
         return KernelProjection(tuple(self.core.project(spec, hidden).curves))
+
+    def oracle(self, spec):
+        raise KernelError("this kernel has no oracle")
 
 
 def block_part() -> PartToDraw:

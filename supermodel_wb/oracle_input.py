@@ -76,9 +76,7 @@ class OracleSolid:
             triangles.append(tris + offset)
             offset += len(verts)
             if not isinstance(face.Surface, Part.Plane) and len(tris):
-                surface = face.Surface
-                normals = _array(face.normalAt(*surface.parameter(p)) for p in points)
-                self.curved.append((index, face, verts, tris, normals))
+                self.curved.append((index, face, verts, tris, _normals(face, verts, points)))
         self.caster = RayCaster(np.vstack(vertices) if vertices else np.zeros((0, 3)),
                                 np.vstack(triangles) if triangles else np.zeros((0, 3)))
         self.smooth: list[tuple[ModelLine, np.ndarray]] = []
@@ -144,6 +142,39 @@ class OracleSolid:
         return ViewOracle(spec, self.edges + self.smooth_edges(spec) + self.outlines(spec),
                           self.caster,
                           self.deflection, self.size, self.tolerance)
+
+
+def _normals(face: Part.Face, verts: np.ndarray, points) -> np.ndarray:
+    """Unit normals of ``face``'s surface at its mesh nodes ``verts``, in either sense
+    (only where they turn perpendicular to a view matters): in closed form on cylinders,
+    cones, spheres and tori (the mesh of a filleted part has hundreds of thousands of
+    nodes), else from OCCT at each node's parameters."""
+    surface = face.Surface
+    if isinstance(surface, Part.Sphere):
+        return _unit(verts - _point(surface.Center))
+    if isinstance(surface, (Part.Cylinder, Part.Cone, Part.Toroid)):
+        axis = _point(surface.Axis)
+        axis = axis / np.linalg.norm(axis)
+        base = _point(surface.Apex if isinstance(surface, Part.Cone) else surface.Center)
+        offset = verts - base
+        along = offset @ axis
+        radial = _unit(offset - along[:, None] * axis)
+        if isinstance(surface, Part.Cylinder):
+            return radial
+        if isinstance(surface, Part.Toroid):
+            return _unit(offset - surface.MajorRadius * radial)
+        # A cone's normal is square to its generator and to the circle round its axis.
+        return _unit(np.cross(offset, np.cross(axis, radial)))
+    return _array(face.normalAt(*surface.parameter(p)) for p in points)
+
+
+def _point(vector) -> np.ndarray:
+    return np.array([vector.x, vector.y, vector.z], dtype=float)
+
+
+def _unit(rows: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(rows, axis=1, keepdims=True)
+    return rows / np.where(length > 1e-12, length, 1.0)
 
 
 def _vectors(points: np.ndarray):

@@ -18,7 +18,11 @@ the core's view-independent set-up); "ours_with_model" spreads it over the four 
 
 The oracle (``algorithms.hidden_lines.oracle``, independent of our core) judges ours and
 projectEx as a drawing compares them: the share of each one's visible and hidden length it
-confirms, the model lines it finds that each lacks (mm), and its own seconds per view.
+confirms, the model lines it finds that each lacks (mm), and its own seconds per view;
+"ours~pEx" is the two projections' agreement (the least share both ways) and "drawn" whose
+lines the drawing's policy (``algorithms.decisions.line_policy``) would draw. The oracle's
+summary counts the corpus views and the plates apart, and lists, for every view where it
+confirms less than 99.5% of ours, the longest runs it finds wrong or missing.
 
 "ours" is our core (``algorithms.hidden_lines.core.project``) when it is there; until then the
 column is blank, or with ``--stand-in`` projectEx stands in and the column says so.
@@ -39,6 +43,7 @@ ensure_module_paths()
 import FreeCAD  # noqa: E402
 import Part  # noqa: E402
 
+from algorithms.decisions.line_policy import CONFIRMED_NEEDED, choose_lines  # noqa: E402
 from algorithms.drawing.primitives import LineKind, Projection  # noqa: E402
 from algorithms.drawing.views import standard_views  # noqa: E402
 from algorithms.hidden_lines.agreement import agreement  # noqa: E402
@@ -47,7 +52,7 @@ from supermodel_wb.crosscheck import (  # noqa: E402
     default_ours,
     projectex_stand_in,
 )
-from algorithms.hidden_lines.view_lines import as_drawn  # noqa: E402
+from algorithms.hidden_lines.view_lines import agreement_shares, as_drawn  # noqa: E402
 from supermodel_wb.errors import SuperModelError  # noqa: E402
 from supermodel_wb.loaders import load_part  # noqa: E402
 from supermodel_wb.objects import largest_solid  # noqa: E402
@@ -60,8 +65,8 @@ QUICK_HOLE_COUNTS = (50, 100, 200)
 GROWTH_RANGE = (100, 800)
 METHODS = ("ours", "projectex", "dvp_exact", "dvp_coarse")
 HOLE_RADIUS, FILLET_RADIUS, PITCH, THICKNESS = 3.0, 1.0, 10.0, 8.0
-#: The issue's bar for a view: the oracle confirms this share of its visible and hidden length.
-ORACLE_GOOD = 0.995
+#: Runs listed per view where the oracle faults ours.
+FINDINGS_PER_VIEW = 4
 
 
 def holed_plate(holes: int) -> Part.Shape:
@@ -144,14 +149,25 @@ def _oracle_columns(judge: OracleSolid, spec, mine, theirs: list, setup_share_s:
     drawn_ours, drawn_theirs = as_drawn(ours_curves, tangent, theirs)
     view = judge.view(spec)
     columns = {}
+    verdicts = {}
     for name, curves in (("ours", drawn_ours if mine is not None else None),
                          ("pex", drawn_theirs)):
-        verdict = None if curves is None else view.judge(curves)
+        verdict = verdicts[name] = None if curves is None else view.judge(curves)
         columns[f"{name}_visible_ok"] = None if verdict is None else verdict.visible_correct
         columns[f"{name}_hidden_ok"] = None if verdict is None else verdict.hidden_correct
         columns[f"{name}_missing"] = None if verdict is None else verdict.missing
     columns["oracle_s"] = time.perf_counter() - started + setup_share_s
     columns["oracle_rays"] = view.rays
+    if mine is not None:
+        shares = [v for kind in (LineKind.VISIBLE, LineKind.HIDDEN)
+                  for v in agreement_shares(drawn_ours, drawn_theirs, kind).values()
+                  if v is not None]
+        columns["agree"] = min(shares, default=1.0)
+        decision = choose_lines(spec.name, columns["agree"], verdicts["ours"],
+                                verdicts["pex"], True)
+        columns["drawn"] = decision.evidence["drawn"]
+        columns["ours_runs"] = [("wrong", d) for d in verdicts["ours"].wrong] \
+            + [("missed", d) for d in verdicts["ours"].missed]
     return columns
 
 
@@ -183,6 +199,8 @@ def _row_text(row: dict) -> str:
             cells += [_percent(row[f"{name}_visible_ok"]), _percent(row[f"{name}_hidden_ok"]),
                       "-" if row[f"{name}_missing"] is None else f"{row[f'{name}_missing']:.2f}"]
         cells.append(_seconds(row["oracle_s"]))
+        if "agree" in row:
+            cells += [_percent(row["agree"]), row["drawn"]]
     return "| " + " | ".join(cells) + " |"
 
 
@@ -190,29 +208,57 @@ def _percent(share: float | None) -> str:
     return "-" if share is None else f"{100 * share:.2f}%"
 
 
+def _confirmed(row: dict, name: str) -> bool:
+    """Whether the oracle confirms CONFIRMED_NEEDED of the visible and hidden length."""
+    return all(row[f"{name}_{k}"] is None or row[f"{name}_{k}"] >= CONFIRMED_NEEDED
+               for k in ("visible_ok", "hidden_ok"))
+
+
 def oracle_summary(rows: list[dict]) -> list[str]:
-    """Median over views of each oracle share, and the views where both shares (those
-    that exist) are at least ORACLE_GOOD."""
+    """Per group of views (the corpus, the plates): median over views of each oracle
+    figure, and the views where both shares (those that exist) are at least
+    CONFIRMED_NEEDED; then the longest runs where the oracle faults ours."""
     judged = [r for r in rows if "oracle_s" in r]
     if not judged:
         return []
-    lines = ["", f"| oracle on | median visible confirmed | median hidden confirmed | "
-             f"median missing mm | views >= {100 * ORACLE_GOOD:g}% (of judged) |",
-             "|---|---:|---:|---:|---:|"]
-    for name, label in (("ours", "ours"), ("pex", "TechDraw projectEx")):
-        present = [r for r in judged if r[f"{name}_missing"] is not None]
-        medians = []
-        for key in ("visible_ok", "hidden_ok", "missing"):
-            values = [r[f"{name}_{key}"] for r in present if r[f"{name}_{key}"] is not None]
-            medians.append(statistics.median(values) if values else None)
-        good = sum(all(r[f"{name}_{k}"] is None or r[f"{name}_{k}"] >= ORACLE_GOOD
-                       for k in ("visible_ok", "hidden_ok")) for r in present)
-        lines.append(f"| {label} | {_percent(medians[0])} | {_percent(medians[1])} | "
-                     f"{'-' if medians[2] is None else f'{medians[2]:.2f}'} | "
-                     f"{good} of {len(present)} |")
+    lines = ["", f"| views | oracle on | median visible confirmed | median hidden confirmed | "
+             f"median missing mm | views >= {100 * CONFIRMED_NEEDED:g}% | drawn by the policy |",
+             "|---|---|---:|---:|---:|---:|---:|"]
+    groups = (("corpus", [r for r in judged if not r["part"].startswith("plate ")]),
+              ("plates", [r for r in judged if r["part"].startswith("plate ")]))
+    for group, members in groups:
+        for name, label in (("ours", "ours"), ("pex", "TechDraw projectEx")):
+            present = [r for r in members if r[f"{name}_missing"] is not None]
+            if not present:
+                continue
+            medians = []
+            for key in ("visible_ok", "hidden_ok", "missing"):
+                values = [r[f"{name}_{key}"] for r in present if r[f"{name}_{key}"] is not None]
+                medians.append(statistics.median(values) if values else None)
+            good = sum(_confirmed(r, name) for r in present)
+            drawn = sum(r.get("drawn") == ("ours" if name == "ours" else "techdraw")
+                        for r in present)
+            lines.append(f"| {group} | {label} | {_percent(medians[0])} | "
+                         f"{_percent(medians[1])} | "
+                         f"{'-' if medians[2] is None else f'{medians[2]:.2f}'} | "
+                         f"{good} of {len(present)} | {drawn} |")
     times = [r["oracle_s"] for r in judged]
     lines.append(f"\noracle seconds per view (its set-up shared over the views): median "
                  f"{statistics.median(times):.2f}, max {max(times):.2f}")
+    faulted = [r for r in judged if r.get("ours_runs") is not None and not _confirmed(r, "ours")]
+    if faulted:
+        lines += ["", "Where the oracle faults ours (longest runs: wrong = drawn but "
+                  "contradicted, missed = a model line not drawn; kind as drawn or as the "
+                  "oracle says; view-plane mm):", "",
+                  "| part | view | ours vis ok | ours hid ok | run | kind | mm | source | "
+                  "middle (view mm) |", "|---|---|---:|---:|---|---|---:|---|---|"]
+        for r in faulted:
+            runs = sorted(r["ours_runs"], key=lambda pair: -pair[1].length)
+            for what, run in runs[:FINDINGS_PER_VIEW]:
+                lines.append(f"| {r['part'][:44]} | {r['view']} | "
+                             f"{_percent(r['ours_visible_ok'])} | {_percent(r['ours_hidden_ok'])}"
+                             f" | {what} | {run.kind.value} | {run.length:.2f} | {run.source} | "
+                             f"({run.middle[0]:.1f}, {run.middle[1]:.1f}) |")
     return lines
 
 
@@ -270,12 +316,12 @@ def main(argv: list[str] | None = None) -> int:
         ours_factory, label = projectex_stand_in, "STAND-IN: projectEx, not our core"
     print(f"ours = {label or 'none (algorithms.hidden_lines.project is not there yet)'}")
     oracle_head = (" ours vis ok | ours hid ok | ours missing mm | pEx vis ok | pEx hid ok | "
-                   "pEx missing mm | oracle s |") if args.oracle else ""
+                   "pEx missing mm | oracle s | ours~pEx | drawn |") if args.oracle else ""
     print("| part | faces | view | ours model s | ours s | projectEx s | DVP exact s | "
           "DVP coarse s | pEx/ours | DVP/ours |" + (" pEx~DVP |" if args.agreement else "")
           + oracle_head)
     print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if args.agreement else "")
-          + ("---:|" * 7 if args.oracle else ""))
+          + ("---:|" * 8 + "---|" if args.oracle else ""))
     rows, hole_rows = [], {}
     counts = QUICK_HOLE_COUNTS if args.quick else HOLE_COUNTS
     for holes in [n for n in counts if n <= args.max_holes]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import FreeCAD
+import numpy as np
 import Part
 import pytest
 
@@ -16,7 +17,7 @@ from algorithms.drawing.primitives import Line, LineKind
 from algorithms.drawing.views import ViewKind, view_spec
 from algorithms.hidden_lines.oracle import DEPTH_FRACTION, MIN_DEPTH_TOLERANCE, Verdict
 from algorithms.hidden_lines.view_lines import as_drawn
-from supermodel_wb.oracle_input import OracleSolid
+from supermodel_wb.oracle_input import OracleSolid, _array, _normals
 from supermodel_wb.projection import project_view
 
 V = FreeCAD.Vector
@@ -27,8 +28,6 @@ ISOMETRIC = view_spec("Isometric", ViewKind.PICTORIAL, (1.0, -1.0, 1.0))
 
 def verdict_at(oracle, point, along=(1.0, 0.0)) -> Verdict:
     """The oracle's word at one view point, on a line running ``along``."""
-    import numpy as np
-
     return Verdict(int(oracle.verdicts(np.array([point], float), np.array([along], float))[0]))
 
 
@@ -171,3 +170,21 @@ def test_the_oracle_s_figures_name_its_tolerances():
     assert figures["depth_tolerance_mm"] == pytest.approx(
         max(DEPTH_FRACTION * solid.deflection, MIN_DEPTH_TOLERANCE), abs=1e-6)
     assert 0 < figures["rays"] <= figures["model_samples"]
+
+
+def test_the_closed_form_normals_are_occt_s_on_every_analytic_surface():
+    shapes = [Part.makeCylinder(3, 5, V(1, 2, 3), V(0.3, 0.2, 1)),
+              Part.makeCone(4, 1, 6, V(1, 0, 0), V(1, 1, 0)), Part.makeCone(1, 4, 6),
+              Part.makeSphere(5, V(1, 1, 1)), Part.makeTorus(10, 2, V(0, 1, 0), V(0, 0.5, 1))]
+    checked = set()
+    for shape in shapes:
+        for face in shape.Faces:
+            if isinstance(face.Surface, Part.Plane):
+                continue
+            points, _ = face.tessellate(0.05)
+            exact = _array(face.normalAt(*face.Surface.parameter(p)) for p in points)
+            found = _normals(face, _array(points), points)
+            cosines = np.abs(np.einsum("ij,ij->i", exact, found))
+            assert cosines.min() == pytest.approx(1.0, abs=1e-9), type(face.Surface).__name__
+            checked.add(type(face.Surface).__name__)
+    assert checked == {"Cylinder", "Cone", "Sphere", "Toroid"}

@@ -242,6 +242,9 @@ def test_views_are_drawn_from_our_core_when_it_agrees_with_techdraw(doc, plate):
         assert hlr["visible"]["ours_in_theirs"] >= 0.995
         assert hlr["visible"]["theirs_in_ours"] >= 0.995
         assert hlr["time_ours_s"] > 0 and hlr["time_projectex_s"] > 0
+        # Why: they agree, so the oracle was not asked.
+        assert hlr["drawn_because"]["code"] == "Lines.CORE_AGREES" and "oracle" not in hlr
+        assert hlr["drawn_because"]["sentence"].endswith("; ours are drawn")
     front = next(v for v in report["views"] if v["name"] == "Front")
     assert front["hlr"]["hidden"]["theirs_in_ours"] >= 0.995
     # Algorithm F dropped the hidden back edges lying under the visible outline.

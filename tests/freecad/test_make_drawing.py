@@ -244,6 +244,9 @@ def test_views_are_drawn_from_our_core_when_it_agrees_with_techdraw(doc, plate):
         assert hlr["visible"]["ours_in_theirs"] >= 0.995
         assert hlr["visible"]["theirs_in_ours"] >= 0.995
         assert hlr["time_ours_s"] > 0 and hlr["time_projectex_s"] > 0
+        # Why: they agree, so the oracle was not asked.
+        assert hlr["drawn_because"]["code"] == "Lines.CORE_AGREES" and "oracle" not in hlr
+        assert hlr["drawn_because"]["sentence"].endswith("; ours are drawn")
     front = next(v for v in report["views"] if v["name"] == "Front")
     assert front["hlr"]["hidden"]["theirs_in_ours"] >= 0.995
     # Algorithm F dropped the hidden back edges lying under the visible outline.
@@ -254,7 +257,7 @@ def test_out_of_budget_views_fall_back_to_techdraw(plate):
     from algorithms.drawing.primitives import Projection
     from algorithms.drawing.views import standard_views
     from supermodel_wb.adapter import model_for_hidden_lines
-    from algorithms.hidden_lines.view_lines import TimeBudget, own_or_techdraw
+    from algorithms.decisions.line_policy import TimeBudget, own_or_techdraw
     from supermodel_wb.kernel import FreeCADKernel
 
     spec = standard_views(Projection.FIRST_ANGLE)[0]

@@ -4,7 +4,8 @@ TechDraw's writer is the first choice for the page (it is the page the user edit
 one writes the same views from our drawing model when TechDraw's cannot. One layer per
 line meaning (ISO 128: VISIBLE, HIDDEN, CENTRE, ...) with the R12 line types CONTINUOUS,
 DASHED and CENTER, so any CAD program shows the line styles. R12 has no ellipse entity:
-ellipse arcs become polylines, fine enough at the drawing's scale.
+ellipse arcs become polylines, fine enough at the drawing's scale. Curves too short to
+render are left out, as from the SVG (:mod:`.drawable`).
 
 The dimensions go on the layer DIMENSIONS as the strokes every writer draws (LINEs, an
 ARC for an angle, SOLID arrowheads) and a TEXT 3.5 mm high along the line, not as R12
@@ -20,6 +21,7 @@ import math
 from ..drawing.dimension_strokes import dimension_strokes
 from ..drawing.primitives import (Arc, Dimension, Drawing, Ellipse, Line, LineKind, Polyline,
                                   View)
+from .drawable import is_drawable
 
 __all__ = ["write_dxf", "LAYERS", "DIMENSION_LAYER"]
 
@@ -109,8 +111,9 @@ def _dimension_entities(dim: Dimension) -> list[str]:
     segments += list(zip(strokes.leader, strokes.leader[1:]))
     out: list[str] = []
     for (x0, y0), (x1, y1) in segments:
-        out += _pairs(0, "LINE", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1)
-    if strokes.arc is not None:
+        if is_drawable(Line((x0, y0), (x1, y1), LineKind.THIN)):
+            out += _pairs(0, "LINE", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1)
+    if strokes.arc is not None and is_drawable(strokes.arc):
         arc = strokes.arc
         out += _pairs(0, "ARC", 8, layer, 10, arc.centre[0], 20, arc.centre[1], 40, arc.radius,
                       50, arc.start_deg % 360, 51, arc.end_deg % 360)
@@ -136,7 +139,8 @@ def write_dxf(drawing: Drawing) -> str:
     out += _pairs(0, "SECTION", 2, "ENTITIES")
     for view in drawing.views:
         for curve in view.curves:
-            out += _entity(curve, view)
+            if is_drawable(curve, view.scale):
+                out += _entity(curve, view)
     for dimension in drawing.dimensions:
         out += _dimension_entities(dimension)
     out += _pairs(0, "ENDSEC", 0, "EOF")

@@ -12,7 +12,9 @@ cutting plane is type 04 narrow, wide (thick) at its ends and at changes of dire
 Each curve's dash array comes from :func:`.line_types.fitted_dash_array`: compensated for
 round caps and stretched so that the curve starts and ends with a dash. Visible lines are
 wide (thick), every other kind narrow (thin): the thesis's 8.3.2 thick/thin distinction,
-done with the stroke width instead of the thesis's parallel pen strokes.
+done with the stroke width instead of the thesis's parallel pen strokes. Curves too short
+to render are left out and arcs are written in pieces of at most half a turn, a full
+circle as two halves, so that every element written renders (:mod:`.drawable`).
 
 Each curve element carries ``class`` (the :class:`~.drawing.LineKind` value) and, when it
 has one, ``data-source``; views are ``<g id="view-NAME">`` groups; dimensions are ``<g
@@ -42,6 +44,7 @@ from ..annotation.viewing_arrows import cutting_plane_ends
 from ..drawing.dimension_strokes import (ARROW_ANGLE_DEG, ARROW_LENGTH, Arrow,
                                          dimension_strokes)
 from ..sheet.layout import VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT
+from .drawable import arc_piece_ends, is_drawable
 from .line_types import fitted_dash_array
 from .sheet_svg import FONT_FAMILY, FONT_SIZE_PER_HEIGHT, sheet_svg_fragment, svg_number
 
@@ -74,19 +77,15 @@ def _stroke_attrs(kind: LineKind, weights: LineWeights, length: float, closed: b
     return attrs
 
 
-def _arc_path(canvas: _Canvas, centre: Point, rx: float, ry: float, rotation_deg: float,
-              point_at, start_deg: float, sweep_deg: float) -> str:
-    """SVG path of an elliptical (or circular) arc; CCW on the sheet is sweep-flag 0 in SVG."""
-    rot = svg_number(-rotation_deg)
-    radii = f"{svg_number(rx)} {svg_number(ry)}"
-    start = point_at(start_deg)
-    if sweep_deg >= 360.0:
-        mid = point_at(start_deg + 180.0)
-        return (f"M {canvas.xy(start)} A {radii} {rot} 0 0 {canvas.xy(mid)} "
-                f"A {radii} {rot} 0 0 {canvas.xy(start)}")
-    large = 1 if sweep_deg > 180.0 else 0
-    end = point_at(start_deg + sweep_deg)
-    return f"M {canvas.xy(start)} A {radii} {rot} {large} 0 {canvas.xy(end)}"
+def _arc_path(canvas: _Canvas, rx: float, ry: float, rotation_deg: float, point_at,
+              start_deg: float, sweep_deg: float) -> str:
+    """SVG path of an elliptical (or circular) arc in pieces of at most half a turn, so
+    that no piece's ends coincide (a full circle is two halves); CCW on the sheet is
+    sweep-flag 0 in SVG."""
+    arc = f"A {svg_number(rx)} {svg_number(ry)} {svg_number(-rotation_deg)} 0 0"
+    pieces = " ".join(f"{arc} {canvas.xy(point_at(end))}"
+                      for end in arc_piece_ends(start_deg, sweep_deg))
+    return f"M {canvas.xy(point_at(start_deg))} {pieces}"
 
 
 def _sheet_curve(curve: Curve, view: View) -> Curve:
@@ -114,12 +113,12 @@ def _curve_svg(canvas: _Canvas, curve: Curve, weights: LineWeights) -> str:
     attrs = _stroke_attrs(curve.kind, weights, curve.length(),
                           isinstance(curve, (Arc, Ellipse)) and curve.is_full, curve.source)
     if isinstance(curve, Arc):
-        d = _arc_path(canvas, curve.centre, curve.radius, curve.radius, 0.0, curve.point_at,
+        d = _arc_path(canvas, curve.radius, curve.radius, 0.0, curve.point_at,
                       curve.start_deg, curve.sweep_deg)
         return f'<path d="{d}"{attrs}/>'
     if isinstance(curve, Ellipse):
-        d = _arc_path(canvas, curve.centre, curve.major_radius, curve.minor_radius,
-                      curve.rotation_deg, curve.point_at, curve.start_deg, curve.sweep_deg)
+        d = _arc_path(canvas, curve.major_radius, curve.minor_radius, curve.rotation_deg,
+                      curve.point_at, curve.start_deg, curve.sweep_deg)
         return f'<path d="{d}"{attrs}/>'
     points = (curve.start, curve.end) if isinstance(curve, Line) else curve.points
     if isinstance(curve, Line):
@@ -149,7 +148,8 @@ def _text_svg(canvas: _Canvas, position: Point, text: str, height: float, rotati
 
 
 def _view_svg(canvas: _Canvas, view: View, weights: LineWeights) -> str:
-    body = "".join(_curve_svg(canvas, _sheet_curve(c, view), weights) for c in view.curves)
+    body = "".join(_curve_svg(canvas, _sheet_curve(c, view), weights) for c in view.curves
+                   if is_drawable(c, view.scale))
     label = ""
     if view.label and view.curves:
         x0, y0, x1, _ = view.sheet_bounds()
@@ -185,14 +185,15 @@ def _dimension_text_svg(canvas: _Canvas, dim: Dimension) -> str:
 
 def _dimension_svg(canvas: _Canvas, dim: Dimension, weights: LineWeights) -> str:
     strokes = dimension_strokes(dim)
-    parts = [_thin_line(canvas, p, q, weights, role) for role, p, q in strokes.lines]
-    if strokes.arc is not None:
+    parts = [_thin_line(canvas, p, q, weights, role) for role, p, q in strokes.lines
+             if is_drawable(Line(p, q, LineKind.THIN))]
+    if strokes.arc is not None and is_drawable(strokes.arc):
         arc = strokes.arc
-        d = _arc_path(canvas, arc.centre, arc.radius, arc.radius, 0.0, arc.point_at,
-                      arc.start_deg, arc.sweep_deg)
+        d = _arc_path(canvas, arc.radius, arc.radius, 0.0, arc.point_at, arc.start_deg,
+                      arc.sweep_deg)
         parts.append(f'<path class="thin dimension-line" d="{d}" '
                      f'stroke-width="{svg_number(weights.thin)}"/>')
-    if strokes.leader:
+    if strokes.leader and is_drawable(Polyline(strokes.leader, LineKind.THIN)):
         points = _points_svg(canvas, strokes.leader)
         parts.append(f'<polyline class="thin leader" points="{points}" '
                      f'stroke-width="{svg_number(weights.thin)}"/>')

@@ -109,6 +109,18 @@ def test_dxf_has_layers_line_types_and_entities_in_sheet_mm():
     assert float(dict(pairs[circle + 1:circle + 5])["40"]) == 10
 
 
+def test_dxf_leaves_out_curves_too_short_to_render():
+    """As the SVG: a zero-length line or polyline, an arc of no sweep, is no entity."""
+    drawing = sample_drawing()
+    empty = (Line((3, 3), (3, 3), LineKind.VISIBLE), Polyline(((1, 1), (1, 1)), LineKind.HIDDEN),
+             Arc((0, 0), 4, 45, 45, LineKind.HIDDEN))
+    view = drawing.views[0]
+    padded = Drawing(drawing.sheet, drawing.title_block,
+                     (View(view.name, view.kind, view.direction, view.up, view.scale,
+                           view.position, view.curves + empty),))
+    assert write_dxf(padded) == write_dxf(drawing)
+
+
 def test_report_has_the_stable_keys_and_reads_as_text():
     drawing = sample_drawing()
     decision = ViewDecision("standard arrangement", "Front", "the principal view.")

@@ -167,9 +167,51 @@ def test_ellipse_is_an_elliptical_arc_path() -> None:
     start = ellipse.point_at(0)
     assert numbers[:2] == pytest.approx([200 + start[0], 147 - start[1]], abs=1e-3)
     h = path_numbers(half_path.get("d"))
-    assert h[5:7] == [1, 0]  # large arc (240 degrees), counter-clockwise on the sheet
-    end = half.point_at(240)
-    assert h[7:9] == pytest.approx([200 + end[0], 147 - end[1]], abs=1e-3)
+    # 240 degrees: two pieces of 120, neither a large arc, counter-clockwise on the sheet.
+    assert half_path.get("d").count("A") == 2 and h[5:7] == [0, 0] and h[12:14] == [0, 0]
+    middle, end = half.point_at(120), half.point_at(240)
+    assert h[7:9] == pytest.approx([200 + middle[0], 147 - middle[1]], abs=1e-3)
+    assert h[14:16] == pytest.approx([200 + end[0], 147 - end[1]], abs=1e-3)
+
+
+def arc_pieces(d: str) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """(start, end) of each elliptical arc segment of a path of one M and A segments."""
+    numbers = path_numbers(d)
+    points = [tuple(numbers[:2])] + [tuple(numbers[k + 5:k + 7])
+                                     for k in range(2, len(numbers), 7)]
+    return list(zip(points, points[1:]))
+
+
+@pytest.mark.parametrize("curve", [
+    Arc((0, 0), 14, 90.00036, 449.99963, LineKind.HIDDEN, "Face43"),  # ends 0.0002 mm apart
+    Arc((0, 0), 14, 30, 30 + 360, LineKind.HIDDEN),
+    Ellipse((0, 0), 45, 26, 180, 10, 9.99999, LineKind.VISIBLE, "Edge12"),
+])
+def test_a_whole_or_almost_whole_arc_is_written_so_that_it_renders(curve) -> None:
+    """SVG draws nothing for an arc whose ends coincide (F.6.2), as the ends of a 359.999
+    degree arc do once rounded to 0.001 mm: every piece written spans half a turn at
+    most, so its ends stay apart, and the pieces together are the whole curve."""
+    (path,) = elements_of(parse(one_view_drawing([curve])), curve.kind.value)
+    pieces = arc_pieces(path.get("d"))
+    assert len(pieces) == 2
+    assert all(math.dist(a, b) > 1.0 for a, b in pieces)
+    start, end = curve.point_at(curve.start_deg), curve.point_at(curve.start_deg + curve.sweep_deg)
+    assert pieces[0][0] == pytest.approx((100 + start[0], 197 - start[1]), abs=1e-3)
+    assert pieces[-1][1] == pytest.approx((100 + end[0], 197 - end[1]), abs=1e-3)
+
+
+def test_curves_too_short_to_render_are_not_written() -> None:
+    """A zero-length line or polyline, or an arc of no sweep, renders as nothing (or a
+    stray dot): none is written; a short but visible piece still is."""
+    empty = [Line((5, 5), (5, 5), LineKind.VISIBLE, "Face102"),
+             Polyline(((1, 2), (1, 2)), LineKind.HIDDEN, "Edge153"),
+             Polyline(((1, 2), (1.000001, 2), (1, 2.000001)), LineKind.VISIBLE, "Face14"),
+             Arc((0, 0), 10, 30, 30, LineKind.VISIBLE),
+             Ellipse((0, 0), 0.5, 0.3, 35, 180, 180.00004, LineKind.VISIBLE)]
+    short = Line((0, 0), (0.05, 0), LineKind.VISIBLE, "Edge7")
+    root = parse(one_view_drawing(empty + [short], scale=0.5))
+    view = root.find(f".//{SVG}g[@id='view-Front']")
+    assert [e.get("data-source") for e in view] == ["Edge7"]
 
 
 def test_view_label_is_written_under_the_view() -> None:

@@ -6,6 +6,9 @@ named in a report is the face the user picks in the 3D view.
 """
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import FreeCAD
 import numpy as np
 import Part
@@ -21,6 +24,7 @@ from algorithms.model.brep import (
     SurfaceKind,
     Vertex,
 )
+from algorithms.hidden_lines.core import SMOOTH_ANGLE_DEG
 
 __all__ = ["model_from_solid", "model_for_hidden_lines", "mesh_deflection_for",
            "SAMPLES_PER_CURVE"]
@@ -81,7 +85,7 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
                   in enumerate(zip(solid.Faces, meshes)))
     return BRepModel(
         faces=faces,
-        edges=edges,
+        edges=_with_measured_smoothness(edges, faces, solid.Faces),
         vertices=vertices,
         volume=float(solid.Volume),
         shells=len(solid.Shells),
@@ -112,6 +116,42 @@ def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int], deflection:
                     radius=float(curve.MajorRadius), minor_radius=float(curve.MinorRadius),
                     major_direction=_vec(curve.XAxis), **common)
     return Edge(edge_id, kind, vertex_ids, **common)
+
+
+def _with_measured_smoothness(edges: tuple[Edge, ...], faces: tuple[Face, ...],
+                              shape_faces: list) -> tuple[Edge, ...]:
+    """``edges`` with ``smooth`` measured from OCCT's exact normals where one of the two
+    faces is of no analytic kind: the model's normals of such a face come from its mesh,
+    whose triangles tilt by up to its angular deflection (0.1 rad), far more than the
+    :data:`SMOOTH_ANGLE_DEG` that tells a tangent edge (a B-spline fillet meeting its
+    neighbour) from a sharp one. Measured where :func:`~algorithms.hidden_lines.core.edge_classes`
+    samples: a quarter, half and three quarters along the edge."""
+    around: dict[str, list[int]] = {}
+    for index, face in enumerate(faces):
+        for edge_id in face.edge_ids():  # each distinct edge once: a seam has one face
+            around.setdefault(edge_id, []).append(index)
+    limit = math.cos(math.radians(SMOOTH_ANGLE_DEG))
+    measured = []
+    for edge in edges:
+        pair = around.get(edge.id, [])
+        if edge.degenerate or len(pair) != 2 \
+                or all(faces[i].kind is not SurfaceKind.OTHER for i in pair):
+            measured.append(edge)
+            continue
+        n = len(edge.points)
+        samples = edge.points[[n // 4, n // 2, (3 * n) // 4]]
+        first, second = ([_outward_normal(shape_faces[i], p) for p in samples] for i in pair)
+        smooth = all(float(np.dot(a, b)) > limit for a, b in zip(first, second))
+        measured.append(replace(edge, smooth=smooth))
+    return tuple(measured)
+
+
+def _outward_normal(face: Part.Face, point: np.ndarray) -> np.ndarray:
+    """The unit normal of ``face`` out of the material at the surface point nearest
+    ``point`` (``normalAt`` follows the face's orientation in the solid)."""
+    u, v = face.Surface.parameter(FreeCAD.Vector(*map(float, point)))
+    normal = np.array(_vec(face.normalAt(u, v)))
+    return normal / np.linalg.norm(normal)
 
 
 def _sample_count(edge: Part.Edge, deflection: float) -> int:

@@ -185,10 +185,16 @@ def edge_continuity(model: BRepModel) -> dict[str, Continuity]:
     The hidden-line core's :func:`~.hidden_lines.edge_classes` finds seams (an edge used
     twice by one face) and smooth edges (outward normals agreeing along the edge); a smooth
     edge between two faces on one surface (the halves of a split cylinder) is a seam here
-    too, and every other smooth edge is tangent. Degenerate edges are left out.
+    too, and every other smooth edge is tangent. Where the kernel measured an edge's
+    smoothness exactly (``Edge.smooth``: beside a B-spline face, whose normals the model
+    knows only from its mesh) that decides between sharp and smooth. Degenerate edges are
+    left out.
     """
     result: dict[str, Continuity] = {}
     for edge_id, cls in edge_classes(model).items():
+        measured = model.edge(edge_id).smooth
+        if cls in ("smooth", "sharp") and measured is not None:
+            cls = "smooth" if measured else "sharp"
         if cls == "seam":
             result[edge_id] = Continuity.SEAM
         elif cls == "smooth":

@@ -7,8 +7,8 @@ and the lines a drawing would show compared length for length
 because the two projections differ most in which hidden duplicates they keep under visible
 outlines, and no drawing shows those. Our lines are drawn when they agree to 99.5% both
 ways for visible and for hidden lines; otherwise TechDraw's are, and the record says why. Either way
-the agreement and both times go into the report. Algorithm F (8.3) runs on our lines once
-the scale is known (:func:`clarified`).
+the agreement and both times go into the report. Algorithm F (8.3) runs on the lines drawn,
+ours or TechDraw's, once the scale is known (:func:`clarified`).
 """
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from ..drawing.views import ViewSpec
 from ..kernel import Kernel
 from ..model.brep import BRepModel
 from .agreement import agreement
-from .clarification import clarify, merge_superposed, remove_covered
+from .clarification import Continuity, clarify, edge_continuity, merge_superposed, remove_covered
 from .core import HiddenLineCore
 
 __all__ = ["ViewLines", "TimeBudget", "own_or_techdraw", "clarified", "as_drawn",
@@ -51,13 +51,16 @@ class TimeBudget:
 class ViewLines:
     """The curves chosen for a view, where they came from, and the record for the report
     (why the kernel's lines were drawn is read from it: ``error``, ``skipped``, the shares);
-    ``warnings`` are the kernel's own."""
+    ``warnings`` are the kernel's own. ``tangent_curves`` are our core's spans of tangent
+    edges and, where the kernel's curves are drawn, ``ours`` our core's other curves: they
+    tell which of the kernel's lines lie on tangent edges (:func:`clarified`)."""
 
     curves: tuple
     source: str
     record: dict
     warnings: tuple[str, ...] = ()
     tangent_curves: tuple = ()
+    ours: tuple = ()
 
 
 def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...]:
@@ -66,10 +69,16 @@ def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...
     tangent edges. OCCT calls a tangent edge sharp unless the shape records its continuity
     (booleans of tangent faces do not), but a drawing leaves tangent edges out. An other
     that is None stays None."""
-    tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
+    tangent_only = _off_other_lines(tangent, ours)
     drawn = [None if other is None else merge_superposed(
         remove_covered(other, tangent_only, TOLERANCE_MM), TOLERANCE_MM)[0] for other in others]
     return (merge_superposed(ours, TOLERANCE_MM)[0], *drawn)
+
+
+def _off_other_lines(tangent: list, others: list) -> list:
+    """The parts of tangent edges' spans that lie on none of ``others``: where a line on
+    a tangent edge is one a drawing leaves out."""
+    return remove_covered(tangent, others, TOLERANCE_MM, same_kind=False)
 
 
 def _shares(ours, theirs, kind: LineKind) -> dict:
@@ -116,16 +125,35 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
     agreed = all(v >= AGREEMENT_NEEDED for v in shares)
     record["drawn"] = "ours" if agreed else "techdraw"
     if not agreed:
-        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings))
+        return ViewLines(tuple(theirs.curves), "techdraw", record, tuple(warnings),
+                         tuple(tangent), tuple(ours))
     return ViewLines(tuple(ours), "ours", record, tuple(warnings), tuple(tangent))
 
 
 def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> ViewLines:
-    """Algorithm F on our core's lines at the view's scale, its counts in the record;
-    TechDraw's lines as they are."""
-    if lines.source != "ours":
+    """Algorithm F at the view's scale on the lines drawn, whichever projection they come
+    from, its counts in the record. The kernel's lines carry no edge names: those lying
+    on a tangent edge (8.3: left out, whatever their visibility) are known by where they
+    lie, on our core's spans of tangent edges off its other lines (their length left out
+    in the record), and then merged as ours are (8.3.1: no hidden line under a visible
+    one). A removed section's cut faces are drawn as they are."""
+    if lines.source == "ours":
+        result = clarify(list(lines.curves), model, spec, scale,
+                         tangent_curves=list(lines.tangent_curves))
+        return replace(lines, curves=tuple(result.curves),
+                       record={**lines.record, "clarification": result.counts()})
+    if lines.source != "techdraw":
         return lines
-    result = clarify(list(lines.curves), model, spec, scale,
-                     tangent_curves=list(lines.tangent_curves))
+    continuity = edge_continuity(model)
+    tangent, others = list(lines.tangent_curves), []
+    for curve in lines.ours:
+        is_tangent = continuity.get(curve.source or "") is Continuity.TANGENT
+        (tangent if is_tangent else others).append(curve)
+    kept = remove_covered(list(lines.curves),
+                          _off_other_lines(tangent, others),
+                          TOLERANCE_MM, same_kind=False)
+    result = clarify(kept, model, spec, scale)
+    left_out = sum(c.length() for c in lines.curves) - sum(c.length() for c in kept)
     return replace(lines, curves=tuple(result.curves),
-                   record={**lines.record, "clarification": result.counts()})
+                   record={**lines.record, "clarification": result.counts(),
+                           "tangent_left_out_mm": round(left_out, 3)})

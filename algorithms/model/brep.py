@@ -91,7 +91,9 @@ class Edge:
     ``points`` is a polyline sample of the curve (n x 3), exact at the ends, used by
     the hidden-line core and for curves of kind ``OTHER``. Degenerate edges (the poles
     of a sphere) keep their id so that numbering stays the CAD system's, but are not
-    counted as edges by the Euler check.
+    counted as edges by the Euler check. ``smooth`` is whether its two faces meet
+    tangentially, as the CAD kernel's exact normals tell, where the model's own normals
+    cannot (a B-spline face's come from its coarse mesh); None where not measured.
     """
 
     id: str
@@ -106,6 +108,7 @@ class Edge:
     major_direction: Vector3 | None = None
     closed: bool = False
     degenerate: bool = False
+    smooth: bool | None = None
 
     @property
     def start(self) -> np.ndarray:

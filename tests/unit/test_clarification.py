@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -37,6 +38,8 @@ from algorithms.model.brep import (
     Surface,
     SurfaceKind,
 )
+
+from algorithms.hidden_lines.view_lines import ViewLines, clarified
 
 from .polyhedra import unit_cube
 
@@ -253,6 +256,48 @@ def test_tangent_curves_flagged_by_the_core_are_tangent_whatever_the_model_says(
     assert result.curves == (outline, Line((4.0, 5.0), (10.0, 5.0), T, "Edge9"))
     with pytest.raises(ValueError, match="tangent_edges"):
         ClarifyOptions(tangent_edges="dashed")
+
+
+def test_the_kernels_measure_of_smoothness_decides_where_it_was_taken():
+    """A B-spline face's normals come from its mesh: the kernel's exact measure
+    (``Edge.smooth``) decides between sharp and tangent; seams stay seams."""
+    model = filleted_corner()
+    measured = {"Edge1": False, "Edge2": True, "Edge3": False}
+    edges = tuple(replace(e, smooth=measured[e.id]) for e in model.edges)
+    model = BRepModel(model.faces, edges, (), 1.0)
+    assert edge_continuity(model) == {
+        "Edge1": Continuity.SHARP, "Edge2": Continuity.TANGENT, "Edge3": Continuity.SEAM}
+
+
+def test_the_kernels_lines_are_clarified_where_they_are_drawn():
+    """Where TechDraw's projection is drawn, Algorithm F still runs: its hidden line under
+    a visible one goes (ISO 128: the visible line alone), and so does its line on a
+    tangent edge, known by where it lies (on our core's span of the tangent edge, not on
+    another of our lines), whatever visibility either gives it."""
+    outline = Line((0.0, 0.0), (0.0, 10.0), V)        # Edge2, sharp
+    under = Line((0.0, 2.0), (0.0, 8.0), H)           # a hidden edge behind it
+    on_tangent = Line((0.0, 0.0), (10.0, 0.0), V)     # Edge1, tangent: ours says hidden
+    elsewhere = Line((0.0, 20.0), (10.0, 20.0), H)
+    ours = (Line((0, 0), (0, 10), V, "Edge2"), Line((0, 0), (10, 0), H, "Edge1"))
+    lines = ViewLines((outline, under, on_tangent, elsewhere), "techdraw", {"drawn": "techdraw"},
+                      ours=ours)
+    drawn = clarified(lines, filleted_corner(), VIEWS["Top"], 1.0)
+    assert drawn.curves == (outline, elsewhere)
+    assert drawn.record["tangent_left_out_mm"] == pytest.approx(10.0)
+    assert drawn.record["clarification"] == {"dropped_under_nearer": 1}
+    assert drawn.record["drawn"] == "techdraw"
+
+
+def test_the_kernels_lines_keep_what_lies_on_our_other_lines():
+    """A tangent edge's span under one of our sharp lines tells nothing: the kernel's line
+    there is that sharp line, and stays; so does everything when our core gave nothing."""
+    outline = Line((0.0, 0.0), (0.0, 10.0), V)
+    ours = (Line((0, 0), (0, 10), V, "Edge2"),)
+    tangent_span = (Line((0, 0), (0, 10), H, "Edge1"),)
+    lines = ViewLines((outline,), "techdraw", {}, tangent_curves=tangent_span, ours=ours)
+    assert clarified(lines, filleted_corner(), VIEWS["Top"], 1.0).curves == (outline,)
+    alone = ViewLines((outline, outline), "techdraw", {})
+    assert clarified(alone, filleted_corner(), VIEWS["Top"], 1.0).curves == (outline,)
 
 
 # --- 8.3.2 weights ----------------------------------------------------------------------

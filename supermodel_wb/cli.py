@@ -91,11 +91,11 @@ def draw_file(path: str, out_dir: str, progress: Progress = NO_PROGRESS, **optio
     how far the drawing and the files have got."""
     import FreeCAD
 
+    from algorithms.output.dxf_writer import write_dxf
     from algorithms.output.report import report_markdown
     from algorithms.output.svg_writer import write_svg
 
     from .api import build_drawing
-    from .dxf_export import export_dxf
     from .loaders import load_part
     from .rendering import svg_to_pdf, svg_to_png
 
@@ -118,10 +118,8 @@ def draw_file(path: str, out_dir: str, progress: Progress = NO_PROGRESS, **optio
                 handle.write(_timed(timings, progress, "svg", write_svg, result.drawing))
             _timed(timings, progress, "pdf", svg_to_pdf, svg, stem + ".pdf")
             _timed(timings, progress, "png", svg_to_png, svg, stem + ".png")
-            dxf_warning = _timed(timings, progress, "dxf", export_dxf, result.page,
-                                 result.drawing, stem + ".dxf")
-            if dxf_warning:
-                report["warnings"].append(dxf_warning)
+            with open(stem + ".dxf", "w", encoding="ascii", errors="replace") as handle:
+                handle.write(_timed(timings, progress, "dxf", write_dxf, result.drawing))
             _timed(timings, progress, "save", part.doc.saveAs, stem + ".FCStd")
             timings["total"] = time.perf_counter() - started
             report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}

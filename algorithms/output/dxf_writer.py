@@ -1,7 +1,8 @@
 """Our own DXF writer: the drawing model as AutoCAD R12 ASCII DXF, in sheet millimetres.
 
-TechDraw's writer is the first choice for the page (it is the page the user edits); this
-one writes the same views from our drawing model when TechDraw's cannot. One layer per
+The DXF of a drawing is this writer's, from the drawing model as the SVG (TechDraw's writer
+puts a view's visible and hidden lines on one layer with one line type, and leaves out the
+cosmetic centre lines and the hatching). One layer per
 line meaning (ISO 128: VISIBLE, HIDDEN, CENTRE, ...) with the R12 line types CONTINUOUS,
 DASHED and CENTER, so any CAD program shows the line styles. R12 has no ellipse entity:
 ellipse arcs become polylines, fine enough at the drawing's scale. Curves too short to

@@ -58,6 +58,7 @@ def _view_entry(view: View, decision: ViewDecision) -> dict:
         "scale": view.scale,
         "sheet_position": _rounded(((x0 + x1) / 2, (y0 + y1) / 2), 3),
         "sheet_bounds": _rounded((x0, y0, x1, y1), 3),
+        "origin_on_sheet": _rounded(view.position, 6),
         "curves": len(view.curves),
         "decision": decision.as_dict(),
     }
@@ -71,6 +72,14 @@ def drawing_report(input_name: str, solid: dict, drawing: Drawing,
     ``solid`` holds ``faces``, ``edges``, ``volume``, ``bbox`` and may add more (the
     validation); ``decisions`` maps each view name to its :class:`ViewDecision`;
     ``dimensions`` are the entries of :func:`.dimension_report.dimension_entries`.
+
+    A view's ``sheet_bounds`` is the box of everything drawn in it (its lines, centre
+    lines, cutting planes, viewing arrows and hatching; not its dimensions or title) and
+    ``sheet_position`` that box's centre, so a centre line running further past one side
+    of the part than the other, or a cutting plane's arrow, moves it off the part's own
+    centre. ``origin_on_sheet`` is exact: where the model origin projects to, so that a
+    model point P lies at ``origin_on_sheet + scale * (P·x, P·up)`` with ``x = up ×
+    direction``. All in sheet mm from the sheet's bottom-left corner, y up.
     """
     return {
         "input": input_name,

@@ -134,6 +134,14 @@ def test_report_has_the_stable_keys_and_reads_as_text():
     x0, y0, x1, y1 = drawing.views[0].sheet_bounds()
     assert view["sheet_position"] == pytest.approx([(x0 + x1) / 2, (y0 + y1) / 2], abs=1e-3)
     assert view["decision"]["algorithm"] == "standard arrangement"
+    # The view looks along -y with z up: x = up × direction = +x. A model point P lands at
+    # origin_on_sheet + scale * (P·x, P·up), where the writers put it.
+    assert view["origin_on_sheet"] == [100, 100]
+    x_axis = np.cross(view["up"], view["direction"])
+    model_point = np.array([20.0, -7.0, 10.0])  # view coordinates (20, 10): the arc's centre
+    on_sheet = np.array(view["origin_on_sheet"]) + view["scale"] * np.array(
+        [model_point @ x_axis, model_point @ np.array(view["up"])])
+    assert tuple(on_sheet) == pytest.approx(drawing.views[0].to_sheet((20, 10)))
     assert report["timings_s"]["total"] == 1.2346
     text = report_markdown(report)
     assert "Sheet A4 at 2:1, first-angle projection" in text

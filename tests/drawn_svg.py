@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["DrawnElement", "view_elements", "empty_elements", "hidden_under_visible_mm",
-           "distance_to_drawn", "sheet_height"]
+           "densified", "distance_to_drawn", "sheet_height"]
 
 SVG = "{http://www.w3.org/2000/svg}"
 #: Samples along a drawn element at most this far apart, sheet mm.
@@ -134,7 +134,7 @@ def _page_pieces(element: ET.Element) -> list[np.ndarray]:
     return []
 
 
-def _densified(points: np.ndarray) -> np.ndarray:
+def densified(points: np.ndarray) -> np.ndarray:
     """A polyline with points inserted so that none is more than the sample spacing apart."""
     if len(points) < 2:
         return points
@@ -172,7 +172,7 @@ def view_elements(svg_text: str, view: str) -> list[DrawnElement]:
         raise KeyError(f"the SVG has no view {view!r}")
     found = []
     for element in group.iter():
-        pieces = [_densified(p) for p in _page_pieces(element) if len(p) > 1]
+        pieces = [densified(p) for p in _page_pieces(element) if len(p) > 1]
         if pieces:
             kind = (element.get("class") or "").split()[0]
             found.append(DrawnElement(kind, element.get("data-source"), tuple(

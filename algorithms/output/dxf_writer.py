@@ -22,7 +22,7 @@ import math
 from ..drawing.dimension_strokes import dimension_strokes
 from ..drawing.primitives import (Arc, Dimension, Drawing, Ellipse, Line, LineKind, Polyline,
                                   View)
-from .drawable import is_drawable
+from .drawable import arc_piece_ends, is_drawable
 
 __all__ = ["write_dxf", "LAYERS", "DIMENSION_LAYER"]
 
@@ -76,6 +76,18 @@ def _polyline(points, layer: str) -> list[str]:
     return out + _pairs(0, "SEQEND", 8, layer)
 
 
+def _arc(layer: str, centre, radius: float, start_deg: float, sweep_deg: float) -> list[str]:
+    """ARCs in pieces as the SVG's (:func:`.drawable.arc_piece_ends`): an arc of almost a
+    whole turn in one piece would have its start and end angles equal once written, which
+    readers take for no arc at all (or for a whole circle)."""
+    out: list[str] = []
+    for end_deg in arc_piece_ends(start_deg, sweep_deg):
+        out += _pairs(0, "ARC", 8, layer, 10, centre[0], 20, centre[1], 40, radius,
+                      50, start_deg % 360, 51, end_deg % 360)
+        start_deg = end_deg
+    return out
+
+
 def _entity(curve, view: View) -> list[str]:
     layer = LAYERS[curve.kind][0]
     scale = view.scale
@@ -86,8 +98,7 @@ def _entity(curve, view: View) -> list[str]:
         cx, cy = view.to_sheet(curve.centre)
         if curve.is_full:
             return _pairs(0, "CIRCLE", 8, layer, 10, cx, 20, cy, 40, curve.radius * scale)
-        return _pairs(0, "ARC", 8, layer, 10, cx, 20, cy, 40, curve.radius * scale,
-                      50, curve.start_deg % 360, 51, curve.end_deg % 360)
+        return _arc(layer, (cx, cy), curve.radius * scale, curve.start_deg, curve.sweep_deg)
     if isinstance(curve, Ellipse):
         steps = max(8, math.ceil(_ELLIPSE_SEGMENTS_PER_TURN * curve.sweep_deg / 360))
         points = [view.to_sheet(curve.point_at(curve.start_deg + curve.sweep_deg * i / steps))
@@ -116,8 +127,7 @@ def _dimension_entities(dim: Dimension) -> list[str]:
             out += _pairs(0, "LINE", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1)
     if strokes.arc is not None and is_drawable(strokes.arc):
         arc = strokes.arc
-        out += _pairs(0, "ARC", 8, layer, 10, arc.centre[0], 20, arc.centre[1], 40, arc.radius,
-                      50, arc.start_deg % 360, 51, arc.end_deg % 360)
+        out += _arc(layer, arc.centre, arc.radius, arc.start_deg, arc.sweep_deg)
     for arrow in strokes.arrows:
         (x0, y0), (x1, y1), (x2, y2) = arrow.outline()
         # A triangle is a SOLID with its third corner given twice.

@@ -13,8 +13,9 @@ Each curve's dash array comes from :func:`.line_types.fitted_dash_array`: compen
 round caps and stretched so that the curve starts and ends with a dash. Visible lines are
 wide (thick), every other kind narrow (thin): the thesis's 8.3.2 thick/thin distinction,
 done with the stroke width instead of the thesis's parallel pen strokes. Curves too short
-to render are left out and arcs are written in pieces of at most half a turn, a full
-circle as two halves, so that every element written renders (:mod:`.drawable`).
+to render are left out and arcs are written in pieces of at most a third of a turn, a
+full circle as three, so that every element written renders where it should
+(:mod:`.drawable`).
 
 Each curve element carries ``class`` (the :class:`~.drawing.LineKind` value) and, when it
 has one, ``data-source``; views are ``<g id="view-NAME">`` groups; dimensions are ``<g
@@ -79,9 +80,9 @@ def _stroke_attrs(kind: LineKind, weights: LineWeights, length: float, closed: b
 
 def _arc_path(canvas: _Canvas, rx: float, ry: float, rotation_deg: float, point_at,
               start_deg: float, sweep_deg: float) -> str:
-    """SVG path of an elliptical (or circular) arc in pieces of at most half a turn, so
-    that no piece's ends coincide (a full circle is two halves); CCW on the sheet is
-    sweep-flag 0 in SVG."""
+    """SVG path of an elliptical (or circular) arc in pieces of at most a third of a turn
+    (:func:`.drawable.arc_piece_ends`), so that no piece's ends coincide and rounding them
+    cannot move the arc; CCW on the sheet is sweep-flag 0 in SVG."""
     arc = f"A {svg_number(rx)} {svg_number(ry)} {svg_number(-rotation_deg)} 0 0"
     pieces = " ".join(f"{arc} {canvas.xy(point_at(end))}"
                       for end in arc_piece_ends(start_deg, sweep_deg))

@@ -121,6 +121,22 @@ def test_dxf_leaves_out_curves_too_short_to_render():
     assert write_dxf(padded) == write_dxf(drawing)
 
 
+def test_dxf_writes_an_almost_whole_arc_so_that_it_renders():
+    """An arc of 359.9999 degrees as one ARC would have equal start and end angles once
+    written (nothing, or a whole circle, to a reader): it is ARCs of at most a third of a
+    turn, end to end, whose angles sweep the whole arc."""
+    arc = Arc((0, 0), 14, 90.00004, 449.99996, LineKind.HIDDEN)
+    view = View("Front", ViewKind.EXTERIOR, (0, -1, 0), (0, 0, 1), 1.0, (100, 100), (arc,))
+    pairs = dxf_pairs(write_dxf(Drawing(Sheet("A4"), TitleBlock("Part"), (view,))))
+    starts = [i for i, pair in enumerate(pairs) if pair == ("0", "ARC")]
+    angles = [(float(dict(pairs[i + 1:i + 7])["50"]), float(dict(pairs[i + 1:i + 7])["51"]))
+              for i in starts]
+    sweeps = [(end - start) % 360 for start, end in angles]
+    assert len(angles) == 3 and all(0 < sweep <= 120 for sweep in sweeps)
+    assert all(a[1] == b[0] for a, b in zip(angles, angles[1:]))
+    assert sum(sweeps) == pytest.approx(arc.sweep_deg, abs=1e-5)
+
+
 def test_report_has_the_stable_keys_and_reads_as_text():
     drawing = sample_drawing()
     decision = ViewDecision("standard arrangement", "Front", "the principal view.")

@@ -8,6 +8,7 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from algorithms.drawing.primitives import (
@@ -38,6 +39,7 @@ from algorithms.output.sheet_svg import (
 )
 from algorithms.output.svg_writer import ARROW_LENGTH, write_svg
 from algorithms.standards import SHEET_SIZES
+from tests.drawn_svg import view_elements
 
 REPO = Path(__file__).resolve().parents[2]
 SVG = "{http://www.w3.org/2000/svg}"
@@ -162,7 +164,7 @@ def test_ellipse_is_an_elliptical_arc_path() -> None:
     half = Ellipse((0, 0), 20, 8, 30, 0, 240, LineKind.HIDDEN, "Edge6")
     root = parse(one_view_drawing([ellipse, half], position=(200.0, 150.0)))
     full_path, half_path = elements_of(root, "visible")[0], elements_of(root, "hidden")[0]
-    assert full_path.tag == f"{SVG}path" and full_path.get("d").count("A") == 2
+    assert full_path.tag == f"{SVG}path" and full_path.get("d").count("A") == 3
     numbers = path_numbers(full_path.get("d"))
     assert numbers[2:5] == [20, 8, -30]  # radii and the major axis rotation, y flipped
     start = ellipse.point_at(0)
@@ -190,15 +192,41 @@ def arc_pieces(d: str) -> list[tuple[tuple[float, float], tuple[float, float]]]:
 ])
 def test_a_whole_or_almost_whole_arc_is_written_so_that_it_renders(curve) -> None:
     """SVG draws nothing for an arc whose ends coincide (F.6.2), as the ends of a 359.999
-    degree arc do once rounded to 0.001 mm: every piece written spans half a turn at
-    most, so its ends stay apart, and the pieces together are the whole curve."""
+    degree arc do once rounded to 0.001 mm: every piece written spans a third of a turn
+    at most, so its ends stay apart, and the pieces together are the whole curve."""
     (path,) = elements_of(parse(one_view_drawing([curve])), curve.kind.value)
     pieces = arc_pieces(path.get("d"))
-    assert len(pieces) == 2
+    assert len(pieces) == 3
     assert all(math.dist(a, b) > 1.0 for a, b in pieces)
     start, end = curve.point_at(curve.start_deg), curve.point_at(curve.start_deg + curve.sweep_deg)
     assert pieces[0][0] == pytest.approx((100 + start[0], 197 - start[1]), abs=1e-3)
     assert pieces[-1][1] == pytest.approx((100 + end[0], 197 - end[1]), abs=1e-3)
+
+
+def test_circles_and_ellipses_read_back_lie_on_themselves() -> None:
+    """A renderer finds each arc's centre from its rounded ends; two half turns would put
+    it up to about sqrt(r x 0.001) off (0.066 mm on an r 8 circle of the pawl's isometric
+    view, 0.25 mm on these ellipses), three thirds keep it within 0.002 mm."""
+    rng = np.random.default_rng(15)
+    curves = [Ellipse(tuple(rng.uniform(-50, 50, 2)), major, major * rng.uniform(0.3, 1.0),
+                      rng.uniform(0, 180), start, start + 360.0, LineKind.VISIBLE, f"Edge{i}")
+              for i, (major, start) in enumerate(zip(rng.uniform(2, 30, 60),
+                                                     rng.uniform(0, 360, 60)))]
+    drawn = {e.source: np.vstack(e.pieces)
+             for e in view_elements(write_svg(one_view_drawing(curves)), "Front")}
+    worst = 0.0
+    for curve in curves:
+        # Each point read back in the ellipse's own axes, and its distance from the ellipse
+        # to first order: |q - 1| / |grad q| for q = (x/a)^2 + (y/b)^2.
+        phi = math.radians(curve.rotation_deg)
+        offset = drawn[curve.source] - (100 + curve.centre[0], 100 + curve.centre[1])
+        x = offset @ (math.cos(phi), math.sin(phi))
+        y = offset @ (-math.sin(phi), math.cos(phi))
+        a2, b2 = curve.major_radius ** 2, curve.minor_radius ** 2
+        q = x ** 2 / a2 + y ** 2 / b2
+        gradient = 2 * np.hypot(x / a2, y / b2)
+        worst = max(worst, float(np.max(np.abs(q - 1) / gradient)))
+    assert worst < 0.01
 
 
 def test_curves_too_short_to_render_are_not_written() -> None:

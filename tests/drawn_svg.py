@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["DrawnElement", "view_elements", "empty_elements", "hidden_under_visible_mm",
-           "densified", "distance_to_drawn", "sheet_height"]
+           "hidden_lying_under_visible", "length_in_runs", "densified", "distance_to_drawn", "sheet_height"]
 
 SVG = "{http://www.w3.org/2000/svg}"
 #: Samples along a drawn element at most this far apart, sheet mm.
@@ -218,20 +218,31 @@ def distance_to_drawn(points: np.ndarray, elements: list[DrawnElement],
 
 def hidden_under_visible_mm(svg_text: str, view: str, tolerance: float = 0.05,
                             min_run: float = 1.0) -> float:
-    """Sheet length of the view's hidden lines lying within ``tolerance`` of its visible
-    lines in runs at least ``min_run`` long (a hidden line crossing a visible one is not
-    under it)."""
-    elements = view_elements(svg_text, view)
+    """Sheet length of the view's hidden lines lying on its visible ones (see
+    :func:`hidden_lying_under_visible`)."""
+    return hidden_lying_under_visible(view_elements(svg_text, view), tolerance, min_run)
+
+
+def hidden_lying_under_visible(elements: list[DrawnElement], tolerance: float = 0.05,
+                               min_run: float = 1.0) -> float:
+    """Sheet length of the ``hidden`` elements lying within ``tolerance`` of the
+    ``visible`` ones in runs at least ``min_run`` long (a hidden line crossing a visible
+    one is not under it)."""
     visible = [e for e in elements if e.kind == "visible"]
+    return sum(length_in_runs(
+        element, lambda points: distance_to_drawn(points, visible) <= tolerance
+        + SAMPLE_SPACING_MM / 2, min_run) for element in elements if element.kind == "hidden")
+
+
+def length_in_runs(element: DrawnElement, passes, min_run: float) -> float:
+    """Sheet length of the element's runs at least ``min_run`` long of steps whose two
+    ends ``passes`` (points -> bool array)."""
     total = 0.0
-    for element in (e for e in elements if e.kind == "hidden"):
-        for piece in element.pieces:
-            near = distance_to_drawn(piece, visible) <= tolerance + SAMPLE_SPACING_MM / 2
-            steps = np.linalg.norm(np.diff(piece, axis=0), axis=1)
-            covered = near[:-1] & near[1:]
-            edges = np.flatnonzero(np.diff(np.r_[0, covered.astype(np.int8), 0]))
-            for first, last in zip(edges[::2], edges[1::2]):
-                run = float(steps[first:last].sum())
-                if run >= min_run:
-                    total += run
+    for piece in element.pieces:
+        mask = passes(piece)
+        steps = np.linalg.norm(np.diff(piece, axis=0), axis=1)
+        covered = mask[:-1] & mask[1:]
+        edges = np.flatnonzero(np.diff(np.r_[0, covered.astype(np.int8), 0]))
+        runs = [float(steps[first:last].sum()) for first, last in zip(edges[::2], edges[1::2])]
+        total += sum(run for run in runs if run >= min_run)
     return total

@@ -29,6 +29,9 @@ from algorithms.model.brep import (
 )
 from algorithms.output.dxf_writer import write_dxf
 from algorithms.output.report import ViewDecision, drawing_report, report_markdown
+from algorithms.output.svg_writer import write_svg
+from tests.drawn_dxf import dxf_elements, empty_entities
+from tests.drawn_svg import distance_to_drawn, view_elements
 
 
 def circle_arc(edge_id, centre, radius, a0, a1, axis=(0, 0, 1)):
@@ -135,6 +138,32 @@ def test_dxf_writes_an_almost_whole_arc_so_that_it_renders():
     assert len(angles) == 3 and all(0 < sweep <= 120 for sweep in sweeps)
     assert all(a[1] == b[0] for a, b in zip(angles, angles[1:]))
     assert sum(sweeps) == pytest.approx(arc.sweep_deg, abs=1e-5)
+
+
+def test_the_dxf_read_back_lies_on_the_svg_read_back():
+    """Both writers draw one drawing: each kind of line read back from the DXF lies on the
+    same kind read back from the SVG, and the other way round (the readers are the
+    integration tests' judges)."""
+    drawing = sample_drawing()
+    from_svg = view_elements(write_svg(drawing), "Front")
+    from_dxf = dxf_elements(write_dxf(drawing))
+    for kind in ("visible", "hidden", "centre"):
+        svg_lines = [e for e in from_svg if e.kind == kind]
+        dxf_lines = [e for e in from_dxf if e.kind == kind]
+        for one, other in ((svg_lines, dxf_lines), (dxf_lines, svg_lines)):
+            points = np.vstack([p for e in one for p in e.pieces])
+            assert np.all(distance_to_drawn(points, other) <= 0.015), kind
+
+
+def test_the_dxf_reader_finds_entities_that_draw_nothing():
+    """An ARC whose angles are written equal and a LINE from a point to itself."""
+    entities = ["0", "LINE", "8", "VISIBLE", "10", "1.0", "20", "2.0", "11", "1.0", "21", "2.0",
+                "0", "ARC", "8", "HIDDEN", "10", "0.0", "20", "0.0", "40", "14.0",
+                "50", "90.000000", "51", "90.000000",
+                "0", "ARC", "8", "HIDDEN", "10", "0.0", "20", "0.0", "40", "14.0",
+                "50", "90.000000", "51", "90.000001"]
+    text = "\n".join(["0", "SECTION", "2", "ENTITIES", *entities, "0", "ENDSEC", "0", "EOF"])
+    assert [entry.split()[0] for entry in empty_entities(text)] == ["LINE", "ARC"]
 
 
 def test_report_has_the_stable_keys_and_reads_as_text():

@@ -26,7 +26,7 @@ from tests.drawn_dxf import dxf_elements, empty_entities
 from tests.drawn_svg import (distance_to_drawn, empty_elements, hidden_lying_under_visible,
                              hidden_under_visible_mm, view_elements)
 from tests.model_on_sheet import (cut_face_vertices, drawn_lines, drawn_on_tangent_edges_mm,
-                                  mapped_edges, on_sheet, vertices_in_sight)
+                                  is_in_sight, mapped_edges, on_sheet, vertices_in_sight)
 
 from .conftest import REPO
 
@@ -93,8 +93,9 @@ def test_every_written_element_renders(drawn, name):
 
 @pytest.mark.parametrize("name", ALL)
 def test_no_hidden_line_lies_under_a_visible_one(drawn, name):
-    """Before: 397 mm of hidden lines lay under visible ones in the screw's Right view,
-    whose lines are TechDraw's. Now none in any view of the SVG, nor in the DXF."""
+    """Before (tests/bench/written_drawing.py on main): 179 mm of hidden lines lay under
+    visible ones in the screw's Right view, whose lines are TechDraw's, and 1 126 mm in
+    the belt tensioner part's plan. Now none in any view of the SVG, nor in the DXF."""
     result = drawn(name)
     for view in result.report["views"]:
         assert hidden_under_visible_mm(result.svg, view["name"], UNDER_MM, CROSSING_MM) == 0, \
@@ -161,19 +162,24 @@ def test_origin_on_sheet_maps_model_points_onto_the_drawn_lines(drawn, name):
         assert "section" in kinds
 
 
-def test_the_caster_covers_r14_hidden_circle_is_drawn(drawn):
-    """Before, the r14 hidden circle of the caster cover's Bottom view was one SVG arc of
-    359.999 degrees whose ends coincide once rounded: nothing rendered. Now the whole
-    circle, mapped through origin_on_sheet, lies on drawn hidden lines."""
+def test_the_caster_covers_r14_circle_is_drawn_whole(drawn):
+    """The caster cover's r14 circles seen end on in its plan (the hub's, four of them
+    one behind the other) were once one SVG arc of 359.999 degrees, whose ends coincide
+    once rounded: nothing rendered. Now the whole circle, mapped through origin_on_sheet,
+    lies on drawn lines of the kind FreeCAD's own ray test gives: visible where one of the
+    circles is in sight (hidden ones behind it merged under it), else hidden."""
     result = drawn("caster_cover")
     view = result.view("Bottom")
     circles = [e for e in result.solid.Edges if type(e.Curve).__name__ == "Circle"
                and abs(e.Curve.Radius - 14.0) < 1e-6
                and abs(abs(e.Curve.Axis.dot(FreeCAD.Vector(*view["direction"]))) - 1) < 1e-9]
-    hidden = [e for e in view_elements(result.svg, "Bottom") if e.kind == "hidden"]
-    assert circles
-    for circle in mapped_edges(circles[:1], view):
-        assert np.all(distance_to_drawn(circle.pieces[0], hidden) <= ON_SHEET_MM)
+    assert len(circles) > 1
+    in_sight = any(is_in_sight(result.solid, circle.valueAt(circle.FirstParameter),
+                               view["direction"]) for circle in circles)
+    kind = "visible" if in_sight else "hidden"
+    lines = [e for e in view_elements(result.svg, "Bottom") if e.kind == kind]
+    (mapped,) = mapped_edges(circles[:1], view)
+    assert np.all(distance_to_drawn(mapped.pieces[0], lines) <= ON_SHEET_MM), kind
 
 
 def test_no_line_is_drawn_on_a_tangent_edge_of_the_belt_tensioner_parts_plan(drawn):

@@ -32,10 +32,10 @@ from dataclasses import dataclass, replace
 
 from ..drawing.primitives import LineKind
 from ..drawing.views import ViewSpec
-from ..hidden_lines.clarification import clarify
+from ..hidden_lines.clarification import Continuity, clarify, edge_continuity, remove_covered
 from ..hidden_lines.core import HiddenLineCore
 from ..hidden_lines.oracle import ProjectionVerdict
-from ..hidden_lines.view_lines import TOLERANCE_MM, agreement_shares, as_drawn
+from ..hidden_lines.view_lines import TOLERANCE_MM, agreement_shares, as_drawn, off_other_lines
 from ..kernel import Kernel
 from ..model.brep import BRepModel
 from .records import DecisionRecord, Lines
@@ -84,7 +84,9 @@ class TimeBudget:
 class ViewLines:
     """The curves chosen for a view, where they came from, and the record for the report;
     ``decision`` says whose lines are drawn and why (None for a section's);
-    ``warnings`` are the kernel's own."""
+    ``warnings`` are the kernel's own. ``tangent_curves`` are our core's spans of tangent
+    edges and, where the kernel's curves are drawn, ``ours`` our core's other curves: they
+    tell which of the kernel's lines lie on tangent edges (:func:`clarified`)."""
 
     curves: tuple
     source: str
@@ -92,6 +94,7 @@ class ViewLines:
     warnings: tuple[str, ...] = ()
     tangent_curves: tuple = ()
     decision: DecisionRecord | None = None
+    ours: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -211,7 +214,8 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
                             verdicts.get("techdraw"), hidden, oracle_error)
     record["drawn"] = decision.evidence["drawn"]
     if record["drawn"] == "techdraw":
-        return ViewLines(tuple(theirs.curves), "techdraw", record, warnings, decision=decision)
+        return ViewLines(tuple(theirs.curves), "techdraw", record, warnings, tuple(tangent),
+                         decision, tuple(ours))
     return ViewLines(tuple(ours), "ours", record, warnings, tuple(tangent), decision)
 
 
@@ -232,11 +236,28 @@ def _judged(kernel: Kernel, spec: ViewSpec, drawn_ours: list, drawn_theirs: list
 
 
 def clarified(lines: ViewLines, model: BRepModel, spec: ViewSpec, scale: float) -> ViewLines:
-    """Algorithm F on our core's lines at the view's scale, its counts in the record;
-    TechDraw's lines as they are."""
-    if lines.source != "ours":
+    """Algorithm F at the view's scale on the lines drawn, whichever projection they come
+    from, its counts in the record. The kernel's lines carry no edge names: those lying
+    on a tangent edge (8.3: left out, whatever their visibility) are known by where they
+    lie, on our core's spans of tangent edges off its other lines (their length left out
+    in the record), and then merged as ours are (8.3.1: no hidden line under a visible
+    one). A removed section's cut faces are drawn as they are."""
+    if lines.source == "ours":
+        result = clarify(list(lines.curves), model, spec, scale,
+                         tangent_curves=list(lines.tangent_curves))
+        return replace(lines, curves=tuple(result.curves),
+                       record={**lines.record, "clarification": result.counts()})
+    if lines.source != "techdraw":
         return lines
-    result = clarify(list(lines.curves), model, spec, scale,
-                     tangent_curves=list(lines.tangent_curves))
+    continuity = edge_continuity(model)
+    tangent, others = list(lines.tangent_curves), []
+    for curve in lines.ours:
+        is_tangent = continuity.get(curve.source or "") is Continuity.TANGENT
+        (tangent if is_tangent else others).append(curve)
+    kept = remove_covered(list(lines.curves), off_other_lines(tangent, others),
+                          TOLERANCE_MM, same_kind=False)
+    result = clarify(kept, model, spec, scale)
+    left_out = sum(c.length() for c in lines.curves) - sum(c.length() for c in kept)
     return replace(lines, curves=tuple(result.curves),
-                   record={**lines.record, "clarification": result.counts()})
+                   record={**lines.record, "clarification": result.counts(),
+                           "tangent_left_out_mm": round(left_out, 3)})

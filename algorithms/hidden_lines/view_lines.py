@@ -15,7 +15,7 @@ from ..drawing.primitives import LineKind
 from .agreement import agreement
 from .clarification import merge_superposed, remove_covered
 
-__all__ = ["as_drawn", "agreement_shares", "TOLERANCE_MM"]
+__all__ = ["as_drawn", "agreement_shares", "off_other_lines", "TOLERANCE_MM"]
 
 TOLERANCE_MM = 0.05
 
@@ -26,10 +26,16 @@ def as_drawn(ours: list, tangent: list, *others: list | None) -> tuple[list, ...
     tangent edges. OCCT calls a tangent edge sharp unless the shape records its continuity
     (booleans of tangent faces do not), but a drawing leaves tangent edges out. An other
     that is None stays None."""
-    tangent_only = remove_covered(tangent, ours, TOLERANCE_MM, same_kind=False)
+    tangent_only = off_other_lines(tangent, ours)
     drawn = [None if other is None else merge_superposed(
         remove_covered(other, tangent_only, TOLERANCE_MM), TOLERANCE_MM)[0] for other in others]
     return (merge_superposed(ours, TOLERANCE_MM)[0], *drawn)
+
+
+def off_other_lines(tangent: list, others: list) -> list:
+    """The parts of tangent edges' spans that lie on none of ``others``: where a line on
+    a tangent edge is one a drawing leaves out."""
+    return remove_covered(tangent, others, TOLERANCE_MM, same_kind=False)
 
 
 def agreement_shares(ours, theirs, kind: LineKind) -> dict:

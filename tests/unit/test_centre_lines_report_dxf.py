@@ -29,6 +29,9 @@ from algorithms.model.brep import (
 )
 from algorithms.output.dxf_writer import write_dxf
 from algorithms.output.report import ViewDecision, drawing_report, report_markdown
+from algorithms.output.svg_writer import write_svg
+from tests.drawn_dxf import dxf_elements, empty_entities
+from tests.drawn_svg import distance_to_drawn, view_elements
 
 
 def circle_arc(edge_id, centre, radius, a0, a1, axis=(0, 0, 1)):
@@ -109,6 +112,60 @@ def test_dxf_has_layers_line_types_and_entities_in_sheet_mm():
     assert float(dict(pairs[circle + 1:circle + 5])["40"]) == 10
 
 
+def test_dxf_leaves_out_curves_too_short_to_render():
+    """As the SVG: a zero-length line or polyline, an arc of no sweep, is no entity."""
+    drawing = sample_drawing()
+    empty = (Line((3, 3), (3, 3), LineKind.VISIBLE), Polyline(((1, 1), (1, 1)), LineKind.HIDDEN),
+             Arc((0, 0), 4, 45, 45, LineKind.HIDDEN))
+    view = drawing.views[0]
+    padded = Drawing(drawing.sheet, drawing.title_block,
+                     (View(view.name, view.kind, view.direction, view.up, view.scale,
+                           view.position, view.curves + empty),))
+    assert write_dxf(padded) == write_dxf(drawing)
+
+
+def test_dxf_writes_an_almost_whole_arc_so_that_it_renders():
+    """An arc of 359.9999 degrees as one ARC would have equal start and end angles once
+    written (nothing, or a whole circle, to a reader): it is ARCs of at most a third of a
+    turn, end to end, whose angles sweep the whole arc."""
+    arc = Arc((0, 0), 14, 90.00004, 449.99996, LineKind.HIDDEN)
+    view = View("Front", ViewKind.EXTERIOR, (0, -1, 0), (0, 0, 1), 1.0, (100, 100), (arc,))
+    pairs = dxf_pairs(write_dxf(Drawing(Sheet("A4"), TitleBlock("Part"), (view,))))
+    starts = [i for i, pair in enumerate(pairs) if pair == ("0", "ARC")]
+    angles = [(float(dict(pairs[i + 1:i + 7])["50"]), float(dict(pairs[i + 1:i + 7])["51"]))
+              for i in starts]
+    sweeps = [(end - start) % 360 for start, end in angles]
+    assert len(angles) == 3 and all(0 < sweep <= 120 for sweep in sweeps)
+    assert all(a[1] == b[0] for a, b in zip(angles, angles[1:]))
+    assert sum(sweeps) == pytest.approx(arc.sweep_deg, abs=1e-5)
+
+
+def test_the_dxf_read_back_lies_on_the_svg_read_back():
+    """Both writers draw one drawing: each kind of line read back from the DXF lies on the
+    same kind read back from the SVG, and the other way round (the readers are the
+    integration tests' judges)."""
+    drawing = sample_drawing()
+    from_svg = view_elements(write_svg(drawing), "Front")
+    from_dxf = dxf_elements(write_dxf(drawing))
+    for kind in ("visible", "hidden", "centre"):
+        svg_lines = [e for e in from_svg if e.kind == kind]
+        dxf_lines = [e for e in from_dxf if e.kind == kind]
+        for one, other in ((svg_lines, dxf_lines), (dxf_lines, svg_lines)):
+            points = np.vstack([p for e in one for p in e.pieces])
+            assert np.all(distance_to_drawn(points, other) <= 0.015), kind
+
+
+def test_the_dxf_reader_finds_entities_that_draw_nothing():
+    """An ARC whose angles are written equal and a LINE from a point to itself."""
+    entities = ["0", "LINE", "8", "VISIBLE", "10", "1.0", "20", "2.0", "11", "1.0", "21", "2.0",
+                "0", "ARC", "8", "HIDDEN", "10", "0.0", "20", "0.0", "40", "14.0",
+                "50", "90.000000", "51", "90.000000",
+                "0", "ARC", "8", "HIDDEN", "10", "0.0", "20", "0.0", "40", "14.0",
+                "50", "90.000000", "51", "90.000001"]
+    text = "\n".join(["0", "SECTION", "2", "ENTITIES", *entities, "0", "ENDSEC", "0", "EOF"])
+    assert [entry.split()[0] for entry in empty_entities(text)] == ["LINE", "ARC"]
+
+
 def test_report_has_the_stable_keys_and_reads_as_text():
     drawing = sample_drawing()
     decision = ViewDecision("standard arrangement", "Front", "the principal view.")
@@ -122,6 +179,14 @@ def test_report_has_the_stable_keys_and_reads_as_text():
     x0, y0, x1, y1 = drawing.views[0].sheet_bounds()
     assert view["sheet_position"] == pytest.approx([(x0 + x1) / 2, (y0 + y1) / 2], abs=1e-3)
     assert view["decision"]["algorithm"] == "standard arrangement"
+    # The view looks along -y with z up: x = up × direction = +x. A model point P lands at
+    # origin_on_sheet + scale * (P·x, P·up), where the writers put it.
+    assert view["origin_on_sheet"] == [100, 100]
+    x_axis = np.cross(view["up"], view["direction"])
+    model_point = np.array([20.0, -7.0, 10.0])  # view coordinates (20, 10): the arc's centre
+    on_sheet = np.array(view["origin_on_sheet"]) + view["scale"] * np.array(
+        [model_point @ x_axis, model_point @ np.array(view["up"])])
+    assert tuple(on_sheet) == pytest.approx(drawing.views[0].to_sheet((20, 10)))
     assert report["timings_s"]["total"] == 1.2346
     text = report_markdown(report)
     assert "Sheet A4 at 2:1, first-angle projection" in text

@@ -33,6 +33,9 @@ __all__ = ["HiddenLineCore", "HiddenLineResult", "project", "edge_classes", "SMO
 
 #: Faces meeting at an edge within this angle meet smoothly: the edge is not drawn.
 SMOOTH_ANGLE_DEG = 0.5
+#: Segments within this sine of parallel can run along each other (30 degrees: two
+#: samplings of one curve differ in direction by half the coarser one's turn at most).
+_PARALLEL_SINE = 0.5
 
 
 @dataclass(frozen=True)
@@ -187,15 +190,16 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float, sagittas: np
         hit_row, hit_column = np.nonzero(np.isfinite(positions))
         found_owner.append(owner[first[hit_row]])
         found_position.append(index[first[hit_row]] + positions[hit_row, hit_column])
-        # The other polyline's sample that touches (numbered over all polylines), or -1
-        # for a crossing.
-        vertex = second[hit_row] + owner[second[hit_row]] + hit_column - 1
+        # The other polyline's sample that touches, or -1 for a crossing. Samples are
+        # numbered over all polylines with a gap after each, so that a polyline's first
+        # and last samples have no neighbour in the next or previous one.
+        vertex = second[hit_row] + 2 * owner[second[hit_row]] + hit_column
         found_vertex.append(np.where(hit_column == 0, -1, vertex))
     found_owner, found_position = np.concatenate(found_owner), np.concatenate(found_position)
     found_vertex = np.concatenate(found_vertex)
     # A sample of another polyline lying on this one, with both its neighbours on it too,
     # is inside a stretch where the two run together: no curve ends or turns away there.
-    vertices = int(counts.sum() + len(counts))
+    vertices = int(counts.sum() + 2 * len(counts) + 1)
     touching = np.unique(found_owner * vertices + found_vertex)
     along = (found_vertex >= 0) \
         & np.isin(found_owner * vertices + found_vertex - 1, touching) \
@@ -245,7 +249,7 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
     (b's ends within ``reach`` of a, per pair).
 
     Three columns: a proper crossing, and the projections of b's two ends when they lie
-    on a (T-junctions and collinear overlaps); NaN where there is none.
+    on a, its ends included (T-junctions and collinear overlaps); NaN where there is none.
     """
     da, db = a1 - a0, b1 - b0
     cross = da[:, 0] * db[:, 1] - da[:, 1] * db[:, 0]
@@ -264,7 +268,11 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
         a_off_b = np.maximum(np.abs(db[:, 0] * offset[:, 1] - db[:, 1] * offset[:, 0]),
                              np.abs(db[:, 0] * (a1 - b0)[:, 1] - db[:, 1] * (a1 - b0)[:, 0])) \
             / length_b
-        superposed = (b_off_a <= reach) & (a_off_b <= reach)
+        # The shorter of two near-parallel segments lying within reach of the longer one's
+        # line runs along it too: a circle's coarse chord and a finer sampling of it.
+        shorter_off = np.where(length_a >= length_b, b_off_a, a_off_b)
+        superposed = ((b_off_a <= reach) & (a_off_b <= reach)) | (
+            (shorter_off <= reach) & (np.abs(cross) <= _PARALLEL_SINE * length_a * length_b))
         proper = (np.abs(cross) > 1e-9 * length_a * length_b) & ~superposed \
             & (t > 0) & (t < 1) & (s >= 0) & (s <= 1)
         result[proper, 0] = t[proper]
@@ -272,7 +280,9 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
         for column, end in ((1, b0), (2, b1)):
             along = np.einsum("ij,ij->i", end - a0, da) / length2
             foot = a0 + along[:, None] * da
-            near = (np.linalg.norm(end - foot, axis=1) <= reach) & (along > 0) & (along < 1)
+            # Ends included: a sample of b on a's sample must count as lying on a, or the
+            # stretch where two samplings of one curve share samples is cut at every one.
+            near = (np.linalg.norm(end - foot, axis=1) <= reach) & (along >= 0) & (along <= 1)
             result[near, column] = along[near]
     return result
 

@@ -4,7 +4,8 @@ import pytest
 
 from algorithms.drawing.primitives import Line, LineKind, Projection
 from algorithms.drawing.views import standard_views
-from algorithms.hidden_lines.core import edge_classes, project
+from algorithms.hidden_lines.core import _split_fractions, edge_classes, project
+from algorithms.hidden_lines.occluders import chord_sagittas
 from algorithms.hidden_lines.visibility import DepthIndex, ModelTriangles
 from algorithms.model.brep import BRepModel
 
@@ -78,6 +79,34 @@ def test_a_crossing_splits_an_edge_into_visible_and_hidden_spans():
     assert visible == pytest.approx(100 - 20)
     assert hidden == pytest.approx(20 + 100)
     assert len([c for c in top if c.kind is LineKind.VISIBLE]) == 2
+
+
+def _splits(polylines: list[np.ndarray]) -> list[list[float]]:
+    found = _split_fractions(polylines, 1e-6, chord_sagittas(polylines))
+    return [sorted({round(float(p), 6) for p in positions}) for positions in found]
+
+
+def test_a_curve_ending_on_another_s_sample_splits_it_there():
+    # The stem of a T ends exactly on a sample between two chords of the bar.
+    bar = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    stem = np.array([[1.0, 0.0], [1.0, 1.0]])
+    assert _splits([bar, stem]) == [[1.0], [0.0]]
+
+
+def test_two_samplings_of_one_arc_do_not_cut_each_other_at_shared_samples():
+    angles = np.linspace(0, np.pi / 2, 33)
+    fine = 10 * np.c_[np.cos(angles), np.sin(angles)]
+    coarse = fine[::8]
+    assert _splits([coarse, fine])[1] == [0.0, 32.0]
+
+
+def test_a_curve_s_last_sample_is_no_neighbour_of_the_next_curve_s_first():
+    # The second curve runs along the base and ends on it; the third starts on it
+    # elsewhere. The second's end is where the base may change visibility.
+    base = np.array([[0.0, 0.0], [4.0, 0.0]])
+    along = np.array([[0.0, 0.0], [1.0, 0.0]])
+    stem = np.array([[3.0, 0.0], [3.0, 1.0]])
+    assert _splits([base, along, stem])[0] == [0.0, 0.25, 0.75]
 
 
 def test_depth_index_answers_node_queries():

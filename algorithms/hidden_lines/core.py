@@ -479,7 +479,8 @@ class HiddenLineCore:
             owners.extend([own + [-1] * (2 - len(own))] * len(middles))
         occluded = np.zeros(0, dtype=bool)
         if midpoints:
-            index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance)
+            index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance,
+                               repeated=False)
             occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2))
         timings["visibility"] = time.perf_counter() - clock
 

@@ -1,9 +1,16 @@
 """Depth queries for one view: is anything of the solid nearer the viewer than a point?
 
 The thesis's 8.2 compares an Edge with every surface's projected area. Here the faces'
-triangulations are projected once per view into a uniform grid on the view plane; a
-query point then meets only the triangles of its grid cell, so the cost stays far below
-points x faces. Triangles seen edge-on are dropped: they hide nothing.
+triangulations are projected once per view and a query point meets only the triangles
+whose box holds it, so the cost stays far below points x faces. Triangles seen edge-on
+are dropped: they hide nothing.
+
+Two ways find those triangles. Asked many times in one view (Algorithms B and D sample
+faces' Nodes), the triangles are listed once per cell of a grid on the view plane. Asked
+once (the hidden-line core's span middles: a few thousand points against a hundred
+thousand triangles), listing every triangle per cell would cost more than the queries;
+instead the points are sorted into rows, and each triangle meets the points of the rows
+its box spans whose x lies within it (``_sweep_pairs``).
 """
 from __future__ import annotations
 
@@ -27,22 +34,27 @@ _BARYCENTRIC_SLACK = 1e-7
 @dataclass(frozen=True)
 class ModelTriangles:
     """Every face's mesh triangles in one array (t x 3 corners x 3), each wound
-    counter-clockwise about its outward normal, with its face number: built once per
-    model, projected once per view."""
+    counter-clockwise about its outward normal, with its face number and its normal
+    (twice its area long): built once per model, projected once per view."""
 
     corners: np.ndarray
     faces: np.ndarray
     face_numbers: dict
+    normals: np.ndarray
+    extent: float
 
     @classmethod
     def of(cls, model: BRepModel) -> "ModelTriangles":
         meshed = [(number, f) for number, f in enumerate(model.faces)
                   if f.mesh is not None and len(f.mesh[1])]
-        corners = [_outward_wound(f) for _, f in meshed]
-        return cls(np.concatenate(corners) if corners else np.zeros((0, 3, 3)),
+        corners = np.concatenate([_outward_wound(f) for _, f in meshed]) if meshed \
+            else np.zeros((0, 3, 3))
+        normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        extent = float(np.ptp(corners.reshape(-1, 3), axis=0).max()) if len(corners) else 1.0
+        return cls(corners,
                    np.concatenate([np.full(len(f.mesh[1]), number) for number, f in meshed])
                    if meshed else np.zeros(0, dtype=np.int64),
-                   {f.id: number for number, f in enumerate(model.faces)})
+                   {f.id: number for number, f in enumerate(model.faces)}, normals, extent)
 
 
 def _outward_wound(face) -> np.ndarray:
@@ -60,36 +72,37 @@ class DepthIndex:
     """Projected triangles of a model in one view, bucketed in a grid."""
 
     def __init__(self, triangles: ModelTriangles, spec: ViewSpec, depth_tolerance: float,
-                 margin: float = 0.0):
+                 margin: float = 0.0, repeated: bool = True):
         self.spec = spec
+        self.repeated = repeated
         self.depth_tolerance = depth_tolerance
         self.margin = margin
         self.face_numbers = triangles.face_numbers
-        basis = np.array([spec.right, spec.up], dtype=float).T
-        xy = triangles.corners @ basis                      # t x 3 x 2
-        z = triangles.corners @ np.asarray(spec.direction)  # t x 3
-        a, b, c = xy[:, 0], xy[:, 1], xy[:, 2]
-        area2 = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
-        scale = max(float(np.ptp(xy.reshape(-1, 2), axis=0).max()) if len(xy) else 1.0, 1e-9)
+        # Twice each triangle's area seen in the view, positive when it faces the viewer.
+        area2 = triangles.normals @ np.cross(spec.right, spec.up)
+        scale = max(triangles.extent, 1e-9)
         # Only triangles facing the viewer: a line of sight from a point towards the viewer
         # that enters the (closed) solid also leaves it, through a face turned towards the
         # viewer and nearer still. Triangles seen edge-on hide nothing either.
-        keep = area2 > 1e-12 * scale * scale
-        self._xy, self._z, self._area2 = xy[keep], z[keep], area2[keep]
+        keep = np.flatnonzero(area2 > 1e-12 * scale * scale)
+        corners = triangles.corners[keep]
+        self._xy = corners @ np.array([spec.right, spec.up], dtype=float).T   # t x 3 x 2
+        self._z = corners @ np.asarray(spec.direction, dtype=float)           # t x 3
+        self._area2 = area2[keep]
         self._face = triangles.faces[keep]
         # How squarely each triangle faces the viewer (cosine of its normal to the view):
         # depth gaps are measured square to the triangle, so that a steep triangle next
         # to a point on the curved surface it approximates does not hide the point.
-        corners = triangles.corners[keep]
-        self._facing = self._area2 / np.linalg.norm(
-            np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+        self._facing = self._area2 / np.linalg.norm(triangles.normals[keep], axis=1)
         # Slack per corner coordinate that widens each triangle by ``margin`` across each
         # side: a point on a triangle's side, within the touching tolerance, is covered.
         a, b, c = self._xy[:, 0], self._xy[:, 1], self._xy[:, 2]
         sides = np.stack([np.linalg.norm(c - b, axis=1), np.linalg.norm(a - c, axis=1),
                           np.linalg.norm(b - a, axis=1)], axis=1)
         self._slack = margin * sides / np.abs(self._area2)[:, None] + _BARYCENTRIC_SLACK
-        self._build_grid()
+        self._low = self._xy.min(axis=1) - margin
+        self._high = self._xy.max(axis=1) + margin
+        self._grids: list[_Grid] | None = None
 
     def _build_grid(self) -> None:
         """A fine grid for ordinary triangles and a coarse one for long slivers (a plane's
@@ -101,7 +114,6 @@ class DepthIndex:
         self._grids = [fine]
         if len(large):
             self._grids.append(_Grid(xy, large, _COARSE_GRID, self.margin))
-        self._large = large
 
     def occluded(self, points: np.ndarray, own_faces: np.ndarray | None = None) -> np.ndarray:
         """For model points (n x 3): True where the solid lies nearer the viewer.
@@ -114,18 +126,29 @@ class DepthIndex:
         points = np.asarray(points, dtype=float).reshape(-1, 3)
         if own_faces is None:
             own_faces = np.full((len(points), 2), -1)
-        chunk = max(1, _PAIRS_PER_CHUNK // 256)
-        if len(points) > chunk:  # bound the memory of the point-triangle pairs
-            return np.concatenate([self.occluded(points[i:i + chunk], own_faces[i:i + chunk])
-                                   for i in range(0, len(points), chunk)])
         result = np.zeros(len(points), dtype=bool)
         if len(self._xy) == 0 or len(points) == 0:
             return result
         p2 = self.spec.project(points)
         pz = self.spec.depth(points)
-        pairs = [grid.candidates(p2) for grid in self._grids]
-        point_of_pair = np.concatenate([p for p, _ in pairs])
-        tri = np.concatenate([t for _, t in pairs])
+        if self.repeated:
+            if self._grids is None:
+                self._build_grid()
+            chunk = max(1, _PAIRS_PER_CHUNK // 256)  # bound the memory of the pairs
+            batches = [[grid.candidates(p2[i:i + chunk]) for grid in self._grids]
+                       for i in range(0, len(points), chunk)]
+            batches = [(np.concatenate([p for p, _ in pairs]) + i,
+                        np.concatenate([t for _, t in pairs]))
+                       for i, pairs in zip(range(0, len(points), chunk), batches)]
+        else:
+            batches = _sweep_pairs(self._low, self._high, p2)
+        for point_of_pair, tri in batches:
+            self._judge(p2, pz, own_faces, point_of_pair, tri, result)
+        return result
+
+    def _judge(self, p2, pz, own_faces, point_of_pair, tri, result) -> None:
+        """Mark in ``result`` the points of the pairs whose triangle covers them nearer
+        the viewer by more than the depth tolerance."""
         a, b, c = self._xy[tri, 0], self._xy[tri, 1], self._xy[tri, 2]
         p = p2[point_of_pair]
         area2 = self._area2[tri]
@@ -141,8 +164,36 @@ class DepthIndex:
         depth = u * zt[:, 0] + v * zt[:, 1] + w * zt[:, 2]
         gap = (depth - pz[point_of_pair]) * self._facing[tri]
         nearer = inside & (gap > self.depth_tolerance)
-        np.logical_or.at(result, point_of_pair[nearer], True)
-        return result
+        result[point_of_pair[nearer]] = True
+
+
+def _sweep_pairs(low: np.ndarray, high: np.ndarray, p2: np.ndarray):
+    """(point, triangle) pairs, in batches of bounded size, of the view points ``p2`` that
+    lie in the triangles' boxes (``low``, ``high``): the points sorted in rows and by x
+    within a row, each triangle meets the run of each row it spans whose x it covers."""
+    p_low, p_high = p2.min(axis=0), p2.max(axis=0)
+    near = np.flatnonzero(np.all((low <= p_high) & (high >= p_low), axis=1))
+    rows = int(np.clip(np.sqrt(len(p2)), 1, _MAX_GRID))
+    height = max(float(p_high[1] - p_low[1]), 1e-9) / rows * (1 + 1e-9)
+    width = float(p_high[0] - p_low[0]) + 1.0   # a row's keys lie below the next row's
+    point_row = np.minimum(((p2[:, 1] - p_low[1]) / height).astype(np.int64), rows - 1)
+    keys = point_row * width + (p2[:, 0] - p_low[0])
+    order = np.argsort(keys, kind="stable")
+    keys = keys[order]
+    first_row = np.maximum(np.floor((low[near, 1] - p_low[1]) / height), 0).astype(np.int64)
+    last_row = np.minimum(np.floor((high[near, 1] - p_low[1]) / height), rows - 1) \
+        .astype(np.int64)
+    spans, row = expand_ranges(first_row, last_row - first_row + 1)
+    x0 = np.maximum(low[near[spans], 0] - p_low[0], 0.0)
+    x1 = np.minimum(high[near[spans], 0] - p_low[0], width - 1.0)
+    start = np.searchsorted(keys, row * width + x0, side="left")
+    counts = np.searchsorted(keys, row * width + x1, side="right") - start
+    # Batches of whole spans, each with about _PAIRS_PER_CHUNK pairs at most.
+    bounds = np.searchsorted(np.cumsum(counts), np.arange(1, counts.sum() // _PAIRS_PER_CHUNK
+                                                          + 1) * _PAIRS_PER_CHUNK)
+    for piece in np.split(np.arange(len(spans)), bounds):
+        span_of_pair, slot = expand_ranges(start[piece], counts[piece])
+        yield order[slot], near[spans[piece][span_of_pair]]
 
 
 class _Grid:

@@ -118,6 +118,24 @@ def test_depth_index_answers_node_queries():
     assert hidden.tolist() == (nodes[:, 1] > 5).tolist()
 
 
+
+@pytest.mark.parametrize("view", ["Front", "Isometric"])
+def test_one_pass_depth_queries_answer_as_the_triangle_grid_does(view):
+    # A block with a square hole seen from the front and slanting, queried at random points
+    # through its volume and on its own edges: both ways of pairing points with triangles
+    # must judge every point alike.
+    model = with_meshes(block_with_square_hole())
+    triangles = ModelTriangles.of(model)
+    low, high = (np.asarray(v, dtype=float) for v in model.bounding_box())
+    rng = np.random.default_rng(15)
+    points = np.vstack([low + rng.random((4000, 3)) * (high - low),
+                        np.concatenate([e.points for e in model.edges])])
+    answers = [DepthIndex(triangles, views()[view], 1e-6, 1e-6, repeated=repeated)
+               .occluded(points) for repeated in (True, False)]
+    assert 0 < answers[0].sum() < len(points)
+    assert answers[1].tolist() == answers[0].tolist()
+
+
 def test_edge_classes_of_a_box_are_all_sharp():
     box = polyhedron(box_points(0, 0, 0, 1, 1, 1), BOX_FACES)
     assert set(edge_classes(box).values()) == {"sharp"}

@@ -214,33 +214,33 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float, sagittas: np
 def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, reach: np.ndarray) -> np.ndarray:
     """Segment pairs (i < j) whose boxes, widened by ``reach`` (per segment), overlap.
 
-    Segments are listed per cell of a grid; a pair is kept only in the cell that holds
-    the lower-left corner of its boxes' overlap, so no pair is found twice.
+    Boxes are listed in each row of the view they span, sorted by their low x; a box
+    meets the boxes after it in its row whose low x is at most its high x (so only boxes
+    overlapping in x are paired, however many curves lie along one another), and a pair
+    is kept only in the row that holds the lower edge of its boxes' overlap.
     """
     low = np.minimum(p0, p1) - reach[:, None]
     high = np.maximum(p0, p1) + reach[:, None]
-    origin = low.min(axis=0)
-    extent = max(float((high.max(axis=0) - origin).max()), 1e-9)
-    size = int(np.clip(np.sqrt(len(p0)) * 2, 1, 2048))
-    cell = extent / size * (1 + 1e-9)
+    rows = int(np.clip(np.sqrt(len(p0)), 1, 2048))
+    bottom, left = float(low[:, 1].min()), float(low[:, 0].min())
+    height = max(float(high[:, 1].max()) - bottom, 1e-9) / rows * (1 + 1e-9)
+    width = float(high[:, 0].max()) - left + 1.0   # a row's keys lie below the next row's
 
-    def cell_of(points):
-        return np.minimum(np.floor((points - origin) / cell).astype(np.int64), size - 1)
+    def row_of(y):
+        return np.minimum(np.floor((y - bottom) / height).astype(np.int64), rows - 1)
 
-    c0, c1 = cell_of(low), cell_of(high)
-    nx = c1[:, 0] - c0[:, 0] + 1
-    segment, local = expand_ranges(np.zeros(len(p0)), nx * (c1[:, 1] - c0[:, 1] + 1))
-    keys = (c0[segment, 1] + local // nx[segment]) * size + c0[segment, 0] + local % nx[segment]
+    first_row = row_of(low[:, 1])
+    segment, row = expand_ranges(first_row, row_of(high[:, 1]) - first_row + 1)
+    keys = row * width + (low[segment, 0] - left)
     order = np.argsort(keys, kind="stable")
-    keys, segment = keys[order], segment[order]
-    # Each entry pairs with the entries after it in the same cell.
-    group_end = np.searchsorted(keys, keys, side="right")
-    first, second = expand_ranges(np.arange(len(keys)) + 1, group_end - np.arange(len(keys)) - 1)
+    keys, segment, row = keys[order], segment[order], row[order]
+    entry = np.arange(len(keys))
+    reach_end = np.searchsorted(keys, row * width + (high[segment, 0] - left), side="right")
+    first, second = expand_ranges(entry + 1, reach_end - entry - 1)
     i, j = segment[first], segment[second]
-    overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
-    i, j = i[overlap], j[overlap]
-    corner = cell_of(np.maximum(low[i], low[j]))
-    home = corner[:, 1] * size + corner[:, 0] == keys[first[overlap]]
+    overlap = (low[i, 1] <= high[j, 1]) & (low[j, 1] <= high[i, 1])
+    first, i, j = first[overlap], i[overlap], j[overlap]
+    home = row_of(np.maximum(low[i, 1], low[j, 1])) == row[first]
     return np.sort(np.stack([i[home], j[home]], axis=1), axis=1)
 
 

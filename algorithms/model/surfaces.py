@@ -23,6 +23,8 @@ from .brep import BRepModel, Face, SurfaceKind
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
 
 _TURN = 2.0 * np.pi
+#: Loop samples this near (radians or mm) lie at one height or on one seam.
+_FLAT = 1e-9
 SILHOUETTE_SAMPLES = 240
 
 
@@ -92,9 +94,11 @@ class FaceDomain:
         self.periodic_v = face.kind is SurfaceKind.TORUS
         self._frame = surface_frame(face)
         self.loops = [self._loop_polygon(loop, model) for loop in face.loops]
-        self._pieces = [piece for p in self.loops for piece in self._shifted_pieces(p)]
+        pieces_per_loop = [self._shifted_pieces(p) for p in self.loops]
+        self._pieces = [piece for pieces in pieces_per_loop for piece in pieces]
         self._segments = np.vstack([piece.segments for piece in self._pieces]) \
             if self._pieces else np.zeros((0, 4))
+        self._band_heights = _band_heights(pieces_per_loop)
 
     def parameters(self, points: np.ndarray) -> np.ndarray:
         """(u, v) of surface points: angle about the axis and height (or latitude)."""
@@ -148,6 +152,10 @@ class FaceDomain:
         range: the cost follows the crossings, not points x segments.
         """
         uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+        if self._band_heights is not None:
+            above = len(self._band_heights) - np.searchsorted(self._band_heights, uv[:, 1],
+                                                              side="right")
+            return above % 2 == 1
         order = np.argsort(uv[:, 0], kind="stable")
         sorted_u = uv[order, 0]
         crossings = np.zeros(len(uv), dtype=np.int64)
@@ -211,6 +219,50 @@ class FaceDomain:
             v_at = v0 + (u - u0) / (u1 - u0) * (v1 - v0)
         crossings = np.sort(v_at[straddles]).tolist()
         return list(zip(crossings[::2], crossings[1::2]))
+
+
+def _band_heights(pieces_per_loop: list[list["_LoopPiece"]]) -> np.ndarray | None:
+    """The sorted heights v bounding a domain that is a band all round the axis (a fillet
+    ring, a capped sphere, a band of a torus), else None.
+
+    A domain is a band when each of its loops either runs once round the axis at one
+    height, or is a rectangle a whole turn wide (two circles joined by the seam). Whatever
+    its u, a point is then inside when an odd number of the heights lie above it: the
+    loops' copies shifted by whole turns in u tile the angles once.
+    """
+    heights = []
+    for loop in pieces_per_loop:
+        # Copies of a loop shifted in u alone share heights: one band per shift in v.
+        bands = {}
+        for piece in loop:
+            band = _band_of(piece)
+            if band is None:
+                return None
+            bands[tuple(np.round(band, 9))] = band
+        heights += [h for band in bands.values() for h in band]
+    return np.sort(heights) if heights else None
+
+
+def _band_of(piece: "_LoopPiece") -> tuple[float, ...] | None:
+    """(v,) of a loop once round the axis at one height v; (v0, v1) of a rectangle a
+    whole turn wide between heights v0 and v1 (each of its segments on one side, each
+    side run once); else None."""
+    u0, v0, u1, v1 = piece.segments.T
+    (low_u, low_v), (high_u, high_v) = piece.low, piece.high
+    if piece.kind == "round":
+        return (float(low_v),) if high_v - low_v <= _FLAT else None
+    if piece.kind != "closed" or abs(high_u - low_u - _TURN) > _FLAT:
+        return None
+    sides = [(np.abs(v0 - level) <= _FLAT) & (np.abs(v1 - level) <= _FLAT)
+             for level in (low_v, high_v)]
+    seams = [(np.abs(u0 - level) <= _FLAT) & (np.abs(u1 - level) <= _FLAT)
+             for level in (low_u, high_u)]
+    if not np.all(sides[0] | sides[1] | seams[0] | seams[1]):
+        return None
+    runs = [np.abs(u1 - u0)[side & ~(seams[0] | seams[1])].sum() for side in sides]
+    if any(abs(run - _TURN) > 1e-6 for run in runs):
+        return None
+    return float(low_v), float(high_v)
 
 
 def _unwrapped_angles(u: np.ndarray, undefined: np.ndarray) -> np.ndarray:

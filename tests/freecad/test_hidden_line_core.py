@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 import FreeCAD
 import Part
 import pytest
@@ -87,6 +89,42 @@ def test_a_torus_outline_is_visible_where_techdraw_draws_its_seam_hidden():
     length = sum(c.length() for c in visible)
     # Two straight lines of 40 mm and the two outer half circles of radius 5.
     assert length == pytest.approx(2 * 40 + 2 * math.pi * 5, rel=0.01)
+
+
+
+def filleted_hole_plate():
+    plate = Part.makeBox(30, 20, 8).cut(Part.makeCylinder(4, 10, FreeCAD.Vector(15, 10, -1)))
+    rims = [e for e in plate.Edges if isinstance(e.Curve, Part.Circle)]
+    return plate.makeFillet(1.5, rims).Solids[0]
+
+
+@pytest.mark.parametrize("make", [filleted_hole_plate, capped_sphere,
+                                  lambda: Part.makeTorus(20, 5)])
+def test_a_band_domain_answers_as_its_loops_counted_one_by_one(make):
+    """A face whose loops each run once round the axis at one height (a fillet ring, a
+    capped sphere) is inside between its heights: the short cut must give what counting
+    the loops' crossings gives, at and near the loops too."""
+    from algorithms.model.brep import SurfaceKind
+    from algorithms.model.surfaces import FaceDomain
+
+    model = model_for_hidden_lines(make())
+    rng = np.random.default_rng(3)
+    banded = 0
+    for face in model.faces:
+        if face.kind not in (SurfaceKind.TORUS, SurfaceKind.SPHERE):
+            continue
+        domain = FaceDomain(face, model)
+        loops = domain.loops
+        # Angles as the surface's parameters give them: within half a turn of zero.
+        uv = np.vstack([rng.uniform(-math.pi, math.pi, (3000, 2))] + [
+            (l + rng.normal(0, 1e-6, l.shape) + math.pi) % (2 * math.pi) - math.pi
+            for l in loops])
+        short_cut = domain.contains_uv(uv)
+        banded += domain._band_heights is not None
+        domain._band_heights = None
+        assert short_cut.tolist() == domain.contains_uv(uv).tolist(), face.id
+        assert short_cut.any()
+    assert banded
 
 
 def test_tangent_edges_come_apart_with_their_visibility():

@@ -33,6 +33,8 @@ __all__ = ["HiddenLineCore", "HiddenLineResult", "project", "edge_classes", "SMO
 
 #: Faces meeting at an edge within this angle meet smoothly: the edge is not drawn.
 SMOOTH_ANGLE_DEG = 0.5
+#: Samples per turn of an outline that is a true circle (as many as a circular edge has).
+CIRCLE_SAMPLES = 48
 #: Segments within this sine of parallel can run along each other (30 degrees: two
 #: samplings of one curve differ in direction by half the coarser one's turn at most).
 _PARALLEL_SINE = 0.5
@@ -132,10 +134,27 @@ def _silhouette_contours(model: BRepModel, spec: ViewSpec, domains: dict) -> lis
                 radius = float(np.linalg.norm(offset - np.outer(offset @ axis, axis),
                                               axis=1).mean())
                 ring_centre = centre + float((offset @ axis).mean()) * axis
-                contours.append(_Contour(face.id, run, "circle", own, ring_centre, axis, radius))
+                ring = _Contour(face.id, run, "circle", own, ring_centre, axis, radius)
+                contours.append(_resampled_arc(ring))
             else:
                 contours.append(_Contour(face.id, run, "other", own))
     return contours
+
+
+def _resampled_arc(contour: _Contour) -> _Contour:
+    """A circular contour sampled at ``CIRCLE_SAMPLES`` per turn, its ends kept: an outline
+    found as a true circle needs no more samples than a circular edge has."""
+    e1, e2, angles = _circle_frame(contour)
+    turn = abs(float(angles[-1] - angles[0]))
+    count = max(2, math.ceil(turn / (2 * math.pi) * CIRCLE_SAMPLES) + 1)
+    if count >= len(angles):
+        return contour
+    theta = np.linspace(angles[0], angles[-1], count)
+    points = contour.centre + contour.radius * (np.outer(np.cos(theta), e1)
+                                                + np.outer(np.sin(theta), e2))
+    points[0], points[-1] = contour.points[0], contour.points[-1]
+    return _Contour(contour.source, points, "circle", contour.faces, contour.centre,
+                    contour.axis, contour.radius)
 
 
 def _seen_end_on(face, direction: np.ndarray) -> bool:

@@ -335,25 +335,69 @@ def _fold_positions(contour: _Contour, spec: ViewSpec) -> list[float]:
     return folds
 
 
-def _points_on(contour: _Contour, positions: np.ndarray) -> np.ndarray:
-    """Points of the true curve at sample positions: on the circle, not on its chords."""
-    if contour.shape != "circle":
-        return _point_at(contour.points, np.asarray(positions, dtype=float)).reshape(-1, 3)
-    e1, e2, angles = _circle_frame(contour)
-    theta = np.interp(positions, np.arange(len(angles)), angles)
-    return contour.centre + contour.radius * (np.outer(np.cos(theta), e1)
-                                              + np.outer(np.sin(theta), e2))
+@dataclass(frozen=True)
+class _Spans:
+    """The spans between consecutive cuts of every contour, contour after contour: which
+    contour (``owner``) and where each begins and ends (segment-index units)."""
+
+    owner: np.ndarray
+    start: np.ndarray
+    stop: np.ndarray
 
 
-def _runs(cuts: list[float], hidden_flags: np.ndarray):
-    """Merge consecutive spans of equal visibility: [(start, stop, hidden)]."""
-    runs = []
-    for (start, stop), hidden in zip(zip(cuts[:-1], cuts[1:]), hidden_flags):
-        if runs and runs[-1][2] == hidden:
-            runs[-1] = (runs[-1][0], stop, hidden)
-        else:
-            runs.append((start, stop, hidden))
-    return runs
+def _spans(contours: list[_Contour], splits: list[np.ndarray]) -> _Spans:
+    """Each contour cut at its ends and at every split position strictly inside it."""
+    lasts = np.array([len(c.points) - 1 for c in contours], dtype=float)
+    owner = np.repeat(np.arange(len(contours)), [len(p) for p in splits])
+    positions = np.concatenate([np.zeros(0)] + [np.asarray(p, dtype=float) for p in splits])
+    inside = (positions > 1e-9) & (positions < lasts[owner] - 1e-9)
+    owner = np.concatenate([owner[inside], np.arange(len(contours)), np.arange(len(contours))])
+    positions = np.concatenate([positions[inside], np.zeros(len(contours)), lasts])
+    order = np.lexsort((positions, owner))
+    owner, positions = owner[order], positions[order]
+    distinct = np.r_[True, (owner[1:] != owner[:-1]) | (positions[1:] != positions[:-1])]
+    owner, positions = owner[distinct], positions[distinct]
+    same = owner[1:] == owner[:-1]
+    return _Spans(owner[:-1][same], positions[:-1][same], positions[1:][same])
+
+
+def _span_middles(contours: list[_Contour], spans: _Spans) -> np.ndarray:
+    """The point of each span's true curve at its middle: on a circle, not on its chords."""
+    middle = (spans.start + spans.stop) / 2
+    counts = np.array([len(c.points) for c in contours])
+    k = np.minimum(np.floor(middle).astype(np.int64), counts[spans.owner] - 2)
+    fraction = middle - k
+    row = (np.cumsum(counts) - counts)[spans.owner] + k
+    samples = np.concatenate([c.points for c in contours])
+    result = samples[row] * (1 - fraction[:, None]) + samples[row + 1] * fraction[:, None]
+    circle = np.array([c.shape == "circle" for c in contours])
+    on_circle = circle[spans.owner]
+    if on_circle.any():
+        none = (np.zeros(3), np.zeros(3), None)
+        frames = [_circle_frame(c) if c.shape == "circle" else none for c in contours]
+        angles = np.concatenate([np.zeros(len(c.points)) if frame[2] is None else frame[2]
+                                 for frame, c in zip(frames, contours)])
+        rows, owners, f = row[on_circle], spans.owner[on_circle], fraction[on_circle]
+        theta = angles[rows] * (1 - f) + angles[rows + 1] * f
+        e1, e2 = (np.array([frame[axis] for frame in frames])[owners] for axis in (0, 1))
+        centre = np.array([np.zeros(3) if c.centre is None else c.centre
+                           for c in contours])[owners]
+        radius = np.array([c.radius for c in contours])[owners, None]
+        result[on_circle] = centre + radius * (np.cos(theta)[:, None] * e1
+                                               + np.sin(theta)[:, None] * e2)
+    return result
+
+
+def _merged_runs(spans: _Spans, hidden_flags: np.ndarray):
+    """Consecutive spans of one contour and equal visibility merged: (owner, start, stop,
+    hidden) arrays, contour after contour."""
+    if len(spans.owner) == 0:
+        return spans.owner, spans.start, spans.stop, hidden_flags
+    new = np.r_[True, (spans.owner[1:] != spans.owner[:-1])
+                | (hidden_flags[1:] != hidden_flags[:-1])]
+    first = np.flatnonzero(new)
+    last = np.r_[first[1:], len(new)] - 1
+    return spans.owner[first], spans.start[first], spans.stop[last], hidden_flags[first]
 
 
 def _circle_frame(contour: _Contour) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -485,35 +529,26 @@ class HiddenLineCore:
         timings["crossings"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
-        cut_lists, midpoints, owners = [], [], []
+        open_list = [contours[i] for i in open_contours]
+        spans = _spans(open_list, [splits[i] for i in open_contours])
         faces = self.triangles.face_numbers
-        for number in open_contours:
-            contour, positions = contours[number], splits[number]
-            last = len(contour.points) - 1
-            cuts = sorted({0.0, float(last), *[p for p in positions if 1e-9 < p < last - 1e-9]})
-            cut_lists.append(cuts)
-            middles = [(a + b) / 2 for a, b in zip(cuts[:-1], cuts[1:])]
-            midpoints.extend(_points_on(contour, np.array(middles)))
-            own = [faces[f] for f in contour.faces[:2]]
-            owners.extend([own + [-1] * (2 - len(own))] * len(middles))
+        own = np.array([([faces[f] for f in c.faces[:2]] + [-1, -1])[:2] for c in open_list],
+                       dtype=np.int64).reshape(-1, 2)
         occluded = np.zeros(0, dtype=bool)
-        if midpoints:
+        if len(spans.owner):
             index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance,
                                repeated=False)
-            occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2))
+            occluded = index.occluded(_span_middles(open_list, spans), own[spans.owner])
         timings["visibility"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
         drawn = {False: [], True: []}   # sharp edges and outlines; tangent edges
-        cursor = 0
-        for number, cuts in zip(open_contours, cut_lists):
-            flags = occluded[cursor:cursor + len(cuts) - 1]
-            cursor += len(cuts) - 1
-            for start, stop, is_hidden in _runs(cuts, flags):
-                if is_hidden and not hidden:
-                    continue
-                drawn[contours[number].tangent].append(_curve(
-                    contours[number], projected[number], spec, start, stop, bool(is_hidden)))
+        for owner, start, stop, is_hidden in zip(*_merged_runs(spans, occluded)):
+            if is_hidden and not hidden:
+                continue
+            number = open_contours[owner]
+            drawn[contours[number].tangent].append(_curve(
+                contours[number], projected[number], spec, start, stop, bool(is_hidden)))
         if hidden:
             for number in np.flatnonzero(behind_one_face):
                 drawn[contours[number].tangent].append(_curve(

@@ -25,6 +25,7 @@ from ..model.brep import BRepModel
 __all__ = ["DepthIndex", "ModelTriangles"]
 
 _MAX_GRID = 1024
+_MAX_ROWS = 4096
 _COARSE_GRID = 32
 _MAX_CELLS_PER_TRIANGLE = 256
 _PAIRS_PER_CHUNK = 2_000_000
@@ -100,6 +101,10 @@ class DepthIndex:
         sides = np.stack([np.linalg.norm(c - b, axis=1), np.linalg.norm(a - c, axis=1),
                           np.linalg.norm(b - a, axis=1)], axis=1)
         self._slack = margin * sides / np.abs(self._area2)[:, None] + _BARYCENTRIC_SLACK
+        # The nearest depth a point within the widened triangle can take (corners'
+        # weights may fall below zero by the slack).
+        z_low, z_high = self._z.min(axis=1), self._z.max(axis=1)
+        self._nearest = z_high + (z_high - z_low) * self._slack.sum(axis=1)
         self._low = self._xy.min(axis=1) - margin
         self._high = self._xy.max(axis=1) + margin
         self._grids: list[_Grid] | None = None
@@ -141,7 +146,7 @@ class DepthIndex:
                         np.concatenate([t for _, t in pairs]))
                        for i, pairs in zip(range(0, len(points), chunk), batches)]
         else:
-            batches = _sweep_pairs(self._low, self._high, p2)
+            batches = _sweep_pairs(self._xy, self._low, self._high, p2, self.margin)
         for point_of_pair, tri in batches:
             self._judge(p2, pz, own_faces, point_of_pair, tri, result)
         return result
@@ -149,6 +154,10 @@ class DepthIndex:
     def _judge(self, p2, pz, own_faces, point_of_pair, tri, result) -> None:
         """Mark in ``result`` the points of the pairs whose triangle covers them nearer
         the viewer by more than the depth tolerance."""
+        # A triangle whose nearest reach is not ahead of the point by the tolerance cannot
+        # hide it (gaps shrink square to the triangle): most layers behind a point go here.
+        ahead = self._nearest[tri] - pz[point_of_pair] > self.depth_tolerance
+        point_of_pair, tri = point_of_pair[ahead], tri[ahead]
         a, b, c = self._xy[tri, 0], self._xy[tri, 1], self._xy[tri, 2]
         p = p2[point_of_pair]
         area2 = self._area2[tri]
@@ -167,13 +176,16 @@ class DepthIndex:
         result[point_of_pair[nearer]] = True
 
 
-def _sweep_pairs(low: np.ndarray, high: np.ndarray, p2: np.ndarray):
+def _sweep_pairs(xy: np.ndarray, low: np.ndarray, high: np.ndarray, p2: np.ndarray,
+                 margin: float):
     """(point, triangle) pairs, in batches of bounded size, of the view points ``p2`` that
-    lie in the triangles' boxes (``low``, ``high``): the points sorted in rows and by x
-    within a row, each triangle meets the run of each row it spans whose x it covers."""
+    may lie in the triangles ``xy`` widened by ``margin`` (their boxes ``low``, ``high``):
+    the points sorted in rows and by x within a row, each triangle meets the run of each
+    row it spans whose x lies within the part of the triangle in that row. A sliver
+    slanting across the view meets only the points along it, not those of its box."""
     p_low, p_high = p2.min(axis=0), p2.max(axis=0)
     near = np.flatnonzero(np.all((low <= p_high) & (high >= p_low), axis=1))
-    rows = int(np.clip(np.sqrt(len(p2)), 1, _MAX_GRID))
+    rows = int(np.clip(4 * np.sqrt(len(p2)), 1, _MAX_ROWS))
     height = max(float(p_high[1] - p_low[1]), 1e-9) / rows * (1 + 1e-9)
     width = float(p_high[0] - p_low[0]) + 1.0   # a row's keys lie below the next row's
     point_row = np.minimum(((p2[:, 1] - p_low[1]) / height).astype(np.int64), rows - 1)
@@ -184,16 +196,41 @@ def _sweep_pairs(low: np.ndarray, high: np.ndarray, p2: np.ndarray):
     last_row = np.minimum(np.floor((high[near, 1] - p_low[1]) / height), rows - 1) \
         .astype(np.int64)
     spans, row = expand_ranges(first_row, last_row - first_row + 1)
-    x0 = np.maximum(low[near[spans], 0] - p_low[0], 0.0)
-    x1 = np.minimum(high[near[spans], 0] - p_low[0], width - 1.0)
+    band = p_low[1] + row * height
+    x_low, x_high = _x_range_in_band(xy[near[spans]], band - margin, band + height + margin)
+    x0 = np.maximum(np.maximum(x_low - margin, low[near[spans], 0]) - p_low[0], 0.0)
+    x1 = np.minimum(np.minimum(x_high + margin, high[near[spans], 0]) - p_low[0], width - 1.0)
     start = np.searchsorted(keys, row * width + x0, side="left")
-    counts = np.searchsorted(keys, row * width + x1, side="right") - start
+    # A triangle may miss a row its box spans (then x1 < x0): no points.
+    counts = np.maximum(np.searchsorted(keys, row * width + x1, side="right") - start, 0)
     # Batches of whole spans, each with about _PAIRS_PER_CHUNK pairs at most.
     bounds = np.searchsorted(np.cumsum(counts), np.arange(1, counts.sum() // _PAIRS_PER_CHUNK
                                                           + 1) * _PAIRS_PER_CHUNK)
     for piece in np.split(np.arange(len(spans)), bounds):
         span_of_pair, slot = expand_ranges(start[piece], counts[piece])
         yield order[slot], near[spans[piece][span_of_pair]]
+
+
+def _x_range_in_band(corners: np.ndarray, bottom: np.ndarray, top: np.ndarray):
+    """The x range of each triangle (k x 3 x 2) where it lies between heights ``bottom``
+    and ``top`` (per triangle): the ends of its sides clipped to the band."""
+    start, end = corners, np.roll(corners, -1, axis=1)
+    dy = end[:, :, 1] - start[:, :, 1]
+    level = dy == 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_bottom = (bottom[:, None] - start[:, :, 1]) / dy
+        t_top = (top[:, None] - start[:, :, 1]) / dy
+    inside_band = (start[:, :, 1] >= bottom[:, None]) & (start[:, :, 1] <= top[:, None])
+    # A level side lies wholly in the band or wholly outside it (then t0 > t1).
+    t0 = np.where(level, np.where(inside_band, 0.0, 1.0),
+                  np.clip(np.minimum(t_bottom, t_top), 0, 1))
+    t1 = np.where(level, np.where(inside_band, 1.0, 0.0),
+                  np.clip(np.maximum(t_bottom, t_top), 0, 1))
+    meets = t0 <= t1
+    dx = end[:, :, 0] - start[:, :, 0]
+    x0, x1 = start[:, :, 0] + t0 * dx, start[:, :, 0] + t1 * dx
+    return (np.where(meets, np.minimum(x0, x1), np.inf).min(axis=1),
+            np.where(meets, np.maximum(x0, x1), -np.inf).max(axis=1))
 
 
 class _Grid:

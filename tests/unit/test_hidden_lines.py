@@ -136,6 +136,34 @@ def test_one_pass_depth_queries_answer_as_the_triangle_grid_does(view):
     assert answers[1].tolist() == answers[0].tolist()
 
 
+
+def test_one_pass_depth_queries_meet_slanting_slivers_as_the_grid_does():
+    # Long thin triangles at random slants and depths over random points: a sliver's box
+    # spans rows the sliver itself misses, or meets only beside the points (which lie in a
+    # band across the view), and points near its sides must still meet it.
+    rng = np.random.default_rng(7)
+    spec = views()["Front"]
+    start = rng.uniform(0, 100, (300, 2))
+    end = start + rng.normal(0, 40, (300, 2))
+    side = rng.normal(0, 0.5, (300, 2))
+    flat = np.stack([start, end, start + side], axis=1)              # view x, view y
+    depth = rng.uniform(-50, 50, (300, 3))
+    basis = np.array([spec.right, spec.up, spec.direction], dtype=float)
+    corners = np.concatenate([flat, depth[:, :, None]], axis=2) @ basis
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    facing = normals @ np.asarray(spec.direction, dtype=float) > 0
+    corners = np.where(facing[:, None, None], corners, corners[:, ::-1])
+    normals = np.where(facing[:, None], normals, -normals)
+    triangles = ModelTriangles(corners, np.arange(300), {}, normals, 150.0)
+    points = np.concatenate([rng.uniform((40, -20), (60, 120), (3000, 2)),
+                             rng.uniform(-50, 50, (3000, 1))],
+                            axis=1) @ basis
+    answers = [DepthIndex(triangles, spec, 1e-6, 1e-3, repeated=repeated).occluded(points)
+               for repeated in (True, False)]
+    assert 0 < answers[0].sum() < len(points)
+    assert answers[1].tolist() == answers[0].tolist()
+
+
 def test_edge_classes_of_a_box_are_all_sharp():
     box = polyhedron(box_points(0, 0, 0, 1, 1, 1), BOX_FACES)
     assert set(edge_classes(box).values()) == {"sharp"}

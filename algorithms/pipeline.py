@@ -35,7 +35,8 @@ from .dimensioning.shown import shown_points
 from .drawing.views import ViewSpec, view_title
 from .features.measures import CircleMeasure
 from .hidden_lines.core import HiddenLineCore
-from .hidden_lines.view_lines import TimeBudget, ViewLines, clarified, own_or_techdraw
+from .decisions.line_policy import (ORACLE_BUDGET_S, TimeBudget, ViewLines, clarified,
+                                    own_or_techdraw)
 from .kernel import Kernel
 from .model.brep import BRepModel
 from .model.history_records import HistoryRecord
@@ -154,7 +155,8 @@ class DrawingPlan:
     timings: dict[str, float]
     warnings: tuple[str, ...]
     legibility: Legibility = Legibility()
-    #: The illegible first sheet drawn again larger (10.2), kept or not; None if not tried.
+    #: The first sheet, a text on it at fault, drawn again larger (10.2), kept or not;
+    #: None if not tried.
     enlargement: DecisionRecord | None = None
 
     @property
@@ -199,37 +201,27 @@ def plan_view_sections(stage: ModelStage, selection: ViewSelection,
 def project_lines(stage: ModelStage, views: ViewsStage, options: DrawingOptions,
                   progress: Progress = NO_PROGRESS) -> LinesStage:
     """8.2: each view's lines from our core, checked against the kernel's projection (a
-    section's from the core on the cut solid); the kernel's where they disagree or our
-    core has spent its time budget. ``progress`` hears of each view projected (on a
-    large part most of the drawing's time)."""
-    budget = TimeBudget()
+    section's from the core on the cut solid); the kernel's where they disagree and the
+    oracle finds ours wrong where the kernel's are right, or our core has spent its time
+    budget. Why the kernel's are drawn is a warning. ``progress`` hears of each view
+    projected (on a large part most of the drawing's time)."""
+    budget, oracle_budget = TimeBudget(), TimeBudget(ORACLE_BUDGET_S)
     budget.spend(stage.core_seconds)
     sectioned = views.sectioned
     lines = {s.name: _section_lines(sectioned[s.name]) if s.name in sectioned else
              own_or_techdraw(stage.part.kernel, stage.core, s,
-                             options.hidden_lines and s.cell is not None, budget)
+                             options.hidden_lines and s.cell is not None, budget, oracle_budget)
              for s in counted(progress, "view_lines", views.specs)}
     warnings: list = []
     skipped = [name for name, v in lines.items() if "skipped" in v.record]
     if skipped:
         warnings.append(DecisionRecord(Lines.CORE_OUT_OF_BUDGET, {
             "seconds": budget.seconds, "views": ", ".join(skipped)}))
-    for name, view in lines.items():
+    for view in lines.values():
         warnings += view.warnings
-        warnings += [r for r in (_kernel_drawn_because(name, view.record),) if r]
+        if view.source == "techdraw" and "skipped" not in view.record:
+            warnings.append(view.decision)
     return LinesStage(lines, tuple(warnings))
-
-
-def _kernel_drawn_because(view: str, record: dict) -> DecisionRecord | None:
-    """Why the kernel's lines are drawn for ``view`` (our core failed, or agrees too
-    little), or None (ours are drawn, or the budget was spent: said once for all)."""
-    if "error" in record:
-        return DecisionRecord(Lines.CORE_FAILED, {"view": view, "error": record["error"]})
-    if record.get("drawn") != "techdraw" or "skipped" in record:
-        return None
-    shares = [v for kind in ("visible", "hidden") if kind in record
-              for v in record[kind].values() if v is not None]
-    return DecisionRecord(Lines.CORE_DISAGREES, {"view": view, "percent": 100 * min(shares)})
 
 
 def dimension(stage: ModelStage, views: ViewsStage, lines: LinesStage,
@@ -358,11 +350,11 @@ def _largest_fitting(scales: list[float], fitted: Callable[[float], Layout | Non
 def enlarged_layout(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
                     room: Callable[[ViewsStage, list[ViewBox], float], list[ViewBox]],
                     layout: Layout) -> Layout | None:
-    """10.2 again, when the sheet on ``layout`` came out illegible: its room was planned
-    with the usual positions only, and a view its dimensions crowd (the text keeps its
-    size in sheet mm) is clearer drawn larger. The next standard scale up, on the same
-    sheet or a larger one; None when the scale or sheet is the user's, or nothing larger
-    fits."""
+    """10.2 again, when the sheet on ``layout`` came out with a text at fault: its room
+    was planned with the usual positions only, and a view its dimensions crowd (the text
+    keeps its size in sheet mm) is clearer drawn larger. The next standard scale up, on
+    the same sheet or a larger one; None when the scale or sheet is the user's, or
+    nothing larger fits."""
     larger = [s for s in STANDARD_SCALES if s > layout.scale]
     if options.scale or not larger:
         return None
@@ -540,7 +532,10 @@ def draw(part: PartToDraw, options: DrawingOptions,
 
     drawn = composed(layout)
     enlarged, enlargement = None, None
-    if not drawn[-1].legible:
+    # A text a reader cannot read is worth a larger scale or sheet; a dimension line over
+    # an outline alone is not (a draughtsman accepts one before a sheet twice the size).
+    texts_faulted, _ = _faults(drawn[-1])
+    if texts_faulted:
         with one_step(clock.timed, "sheet_layout"):
             enlarged = enlarged_layout(views, boxes, options, room, layout)
     if enlarged is not None:

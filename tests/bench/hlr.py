@@ -2,7 +2,7 @@
 
 Run: ``./supermodel run tests/bench/hlr.py [--quick] [--max-holes N] [--no-corpus]
 [--no-drawviewpart] [--no-coarse] [--dvp-timeout S] [--stand-in] [--agreement]
-[--no-oracle] [--corpus DIR]`` (``--max-holes 0``: the corpus only). A CoarseView that
+[--no-oracle] [--cpu] [--corpus DIR]`` (``--max-holes 0``: the corpus only). A CoarseView that
 times out keeps computing in TechDraw's thread and makes the next ones time out too: on the
 corpus, run with ``--no-coarse``.
 
@@ -91,10 +91,16 @@ def corpus_files(folder: str | None) -> list[str]:
     return [f for f in step_files(corpus_folder_or_exit(folder)) if not is_assembly(f)]
 
 
+#: The clock the timings read: wall time, or with ``--cpu`` this process's CPU time (on a
+#: machine shared with other work, wall time counts theirs too; projectEx and our core
+#: both compute in this thread).
+_clock = time.perf_counter
+
+
 def _timed(action, *args):
-    started = time.perf_counter()
+    started = _clock()
     result = action(*args)
-    return result, time.perf_counter() - started
+    return result, _clock() - started
 
 
 def _min_share(a, b) -> float:
@@ -298,6 +304,8 @@ def main(argv: list[str] | None = None) -> int:
                         help=f"holes {', '.join(map(str, QUICK_HOLE_COUNTS))} only, no corpus")
     parser.add_argument("--max-holes", type=int, default=max(HOLE_COUNTS))
     parser.add_argument("--no-corpus", action="store_true")
+    parser.add_argument("--cpu", action="store_true",
+                        help="time in this process's CPU seconds instead of wall seconds")
     parser.add_argument("--no-drawviewpart", dest="drawviewpart", action="store_false")
     parser.add_argument("--no-coarse", dest="coarse", action="store_false",
                         help="leave out DrawViewPart's CoarseView")
@@ -310,6 +318,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agreement", action="store_true",
                         help="add the smallest projectEx/DrawViewPart share per view")
     args = parser.parse_args(argv)
+    if args.cpu:
+        global _clock
+        _clock = time.process_time
 
     ours_factory, label = default_ours()
     if ours_factory is None and args.stand_in:

@@ -26,6 +26,8 @@ __all__ = ["DepthIndex", "ModelTriangles"]
 
 _MAX_GRID = 1024
 _MAX_ROWS = 4096
+#: Triangles spanning at least this many more rows are clipped to each row.
+_CLIPPED_ROWS = 2
 _COARSE_GRID = 32
 _MAX_CELLS_PER_TRIANGLE = 256
 _PAIRS_PER_CHUNK = 2_000_000
@@ -196,10 +198,16 @@ def _sweep_pairs(xy: np.ndarray, low: np.ndarray, high: np.ndarray, p2: np.ndarr
     last_row = np.minimum(np.floor((high[near, 1] - p_low[1]) / height), rows - 1) \
         .astype(np.int64)
     spans, row = expand_ranges(first_row, last_row - first_row + 1)
-    band = p_low[1] + row * height
-    x_low, x_high = _x_range_in_band(xy[near[spans]], band - margin, band + height + margin)
-    x0 = np.maximum(np.maximum(x_low - margin, low[near[spans], 0]) - p_low[0], 0.0)
-    x1 = np.minimum(np.minimum(x_high + margin, high[near[spans], 0]) - p_low[0], width - 1.0)
+    x0, x1 = low[near[spans], 0], high[near[spans], 0]
+    # A triangle over a few rows meets little more than itself in its box; one over many
+    # (a sliver) is clipped to each row.
+    tall = np.flatnonzero((last_row - first_row)[spans] >= _CLIPPED_ROWS)
+    band = p_low[1] + row[tall] * height
+    x_low, x_high = _x_range_in_band(xy[near[spans[tall]]], band - margin,
+                                     band + height + margin)
+    x0[tall] = np.maximum(x_low - margin, x0[tall])
+    x1[tall] = np.minimum(x_high + margin, x1[tall])
+    x0, x1 = np.maximum(x0 - p_low[0], 0.0), np.minimum(x1 - p_low[0], width - 1.0)
     start = np.searchsorted(keys, row * width + x0, side="left")
     # A triangle may miss a row its box spans (then x1 < x0): no points.
     counts = np.maximum(np.searchsorted(keys, row * width + x1, side="right") - start, 0)

@@ -23,7 +23,7 @@ from .brep import BRepModel, Face, SurfaceKind
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
 
 _TURN = 2.0 * np.pi
-#: Loop samples this near (radians or mm) lie at one height or on one seam.
+#: Loop samples this near (radians or mm) lie on one side of a rectangle in (u, v).
 _FLAT = 1e-9
 SILHOUETTE_SAMPLES = 240
 
@@ -94,11 +94,15 @@ class FaceDomain:
         self.periodic_v = face.kind is SurfaceKind.TORUS
         self._frame = surface_frame(face)
         self.loops = [self._loop_polygon(loop, model) for loop in face.loops]
-        pieces_per_loop = [self._shifted_pieces(p) for p in self.loops]
-        self._pieces = [piece for pieces in pieces_per_loop for piece in pieces]
+        self._pieces = [piece for p in self.loops for piece in self._shifted_pieces(p)]
         self._segments = np.vstack([piece.segments for piece in self._pieces]) \
             if self._pieces else np.zeros((0, 4))
-        self._band_heights = _band_heights(pieces_per_loop)
+        self._rectangles = _rectangles(self._pieces)
+
+    @property
+    def frame(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The surface's :func:`surface_frame`, worked out once."""
+        return self._frame
 
     def parameters(self, points: np.ndarray) -> np.ndarray:
         """(u, v) of surface points: angle about the axis and height (or latitude)."""
@@ -152,9 +156,10 @@ class FaceDomain:
         range: the cost follows the crossings, not points x segments.
         """
         uv = np.asarray(uv, dtype=float).reshape(-1, 2)
-        if self._band_heights is not None:
-            above = len(self._band_heights) - np.searchsorted(self._band_heights, uv[:, 1],
-                                                              side="right")
+        if self._rectangles is not None:
+            u_low, u_high, height = self._rectangles.T
+            u, v = uv[:, :1], uv[:, 1:]
+            above = ((u_low <= u) & (u < u_high) & (v < height)).sum(axis=1)
             return above % 2 == 1
         order = np.argsort(uv[:, 0], kind="stable")
         sorted_u = uv[order, 0]
@@ -221,46 +226,38 @@ class FaceDomain:
         return list(zip(crossings[::2], crossings[1::2]))
 
 
-def _band_heights(pieces_per_loop: list[list["_LoopPiece"]]) -> np.ndarray | None:
-    """The sorted heights v bounding a domain that is a band all round the axis (a fillet
-    ring, a capped sphere, a band of a torus), else None.
-
-    A domain is a band when each of its loops either runs once round the axis at one
-    height, or is a rectangle a whole turn wide (two circles joined by the seam). Whatever
-    its u, a point is then inside when an odd number of the heights lie above it: the
-    loops' copies shifted by whole turns in u tile the angles once.
-    """
-    heights = []
-    for loop in pieces_per_loop:
-        # Copies of a loop shifted in u alone share heights: one band per shift in v.
-        bands = {}
-        for piece in loop:
-            band = _band_of(piece)
-            if band is None:
-                return None
-            bands[tuple(np.round(band, 9))] = band
-        heights += [h for band in bands.values() for h in band]
-    return np.sort(heights) if heights else None
+def _rectangles(pieces: list["_LoopPiece"]) -> np.ndarray | None:
+    """(u_low, u_high, v) rows, one per height of each loop, when every loop is a
+    rectangle in (u, v) or runs once round the axis at one height (a fillet ring, a half
+    ring, a capped sphere), else None. A point (u, v) then crosses the loops above it
+    once for every row with u_low <= u < u_high and v < v: an odd count is inside."""
+    rows = []
+    for piece in pieces:
+        heights = _rectangle_heights(piece)
+        if heights is None:
+            return None
+        rows += [(piece.low[0], piece.high[0], h) for h in heights]
+    return np.array(rows) if rows else None
 
 
-def _band_of(piece: "_LoopPiece") -> tuple[float, ...] | None:
-    """(v,) of a loop once round the axis at one height v; (v0, v1) of a rectangle a
-    whole turn wide between heights v0 and v1 (each of its segments on one side, each
-    side run once); else None."""
+def _rectangle_heights(piece: "_LoopPiece") -> tuple[float, ...] | None:
+    """(v,) of a loop once round the axis at one height v; (v0, v1) of a rectangle
+    between heights v0 and v1 (each segment on one side, the top and bottom run once
+    across); else None."""
     u0, v0, u1, v1 = piece.segments.T
     (low_u, low_v), (high_u, high_v) = piece.low, piece.high
     if piece.kind == "round":
         return (float(low_v),) if high_v - low_v <= _FLAT else None
-    if piece.kind != "closed" or abs(high_u - low_u - _TURN) > _FLAT:
+    if piece.kind != "closed":
         return None
     sides = [(np.abs(v0 - level) <= _FLAT) & (np.abs(v1 - level) <= _FLAT)
              for level in (low_v, high_v)]
-    seams = [(np.abs(u0 - level) <= _FLAT) & (np.abs(u1 - level) <= _FLAT)
-             for level in (low_u, high_u)]
-    if not np.all(sides[0] | sides[1] | seams[0] | seams[1]):
+    ends = [(np.abs(u0 - level) <= _FLAT) & (np.abs(u1 - level) <= _FLAT)
+            for level in (low_u, high_u)]
+    if not np.all(sides[0] | sides[1] | ends[0] | ends[1]):
         return None
-    runs = [np.abs(u1 - u0)[side & ~(seams[0] | seams[1])].sum() for side in sides]
-    if any(abs(run - _TURN) > 1e-6 for run in runs):
+    runs = [np.abs(u1 - u0)[side & ~(ends[0] | ends[1])].sum() for side in sides]
+    if any(abs(run - (high_u - low_u)) > 1e-6 for run in runs):
         return None
     return float(low_v), float(high_v)
 
@@ -329,7 +326,7 @@ def _candidate_outlines(face: Face, direction: np.ndarray,
     """3D curves where normal . d = 0: for cylinders and cones the generators already
     trimmed to the face (two points each); for spheres and tori samples of the whole
     outline on the untrimmed surface."""
-    origin, e1, e2, axis = surface_frame(face)
+    origin, e1, e2, axis = domain.frame
     d1, d2, da = direction @ e1, direction @ e2, direction @ axis
     theta = np.linspace(-np.pi, np.pi, SILHOUETTE_SAMPLES + 1)
     kind = face.kind

@@ -98,12 +98,16 @@ def filleted_hole_plate():
     return plate.makeFillet(1.5, rims).Solids[0]
 
 
-@pytest.mark.parametrize("make", [filleted_hole_plate, capped_sphere,
+def half_ring():
+    return Part.makeTorus(20, 5, FreeCAD.Vector(), FreeCAD.Vector(0, 0, 1), -180, 180, 180)
+
+
+@pytest.mark.parametrize("make", [filleted_hole_plate, capped_sphere, half_ring,
                                   lambda: Part.makeTorus(20, 5)])
-def test_a_band_domain_answers_as_its_loops_counted_one_by_one(make):
-    """A face whose loops each run once round the axis at one height (a fillet ring, a
-    capped sphere) is inside between its heights: the short cut must give what counting
-    the loops' crossings gives, at and near the loops too."""
+def test_a_rectangular_domain_answers_as_its_loops_counted_one_by_one(make):
+    """A face whose loops are rectangles in (u, v) or run once round the axis at one
+    height (a fillet ring, a half ring, a capped sphere) is inside within them: the short
+    cut must give what counting the loops' crossings gives, at and near the loops too."""
     from algorithms.model.brep import SurfaceKind
     from algorithms.model.surfaces import FaceDomain
 
@@ -120,8 +124,8 @@ def test_a_band_domain_answers_as_its_loops_counted_one_by_one(make):
             (l + rng.normal(0, 1e-6, l.shape) + math.pi) % (2 * math.pi) - math.pi
             for l in loops])
         short_cut = domain.contains_uv(uv)
-        banded += domain._band_heights is not None
-        domain._band_heights = None
+        banded += domain._rectangles is not None
+        domain._rectangles = None
         assert short_cut.tolist() == domain.contains_uv(uv).tolist(), face.id
         assert short_cut.any()
     assert banded

@@ -33,6 +33,11 @@ __all__ = ["HiddenLineCore", "HiddenLineResult", "project", "edge_classes", "SMO
 
 #: Faces meeting at an edge within this angle meet smoothly: the edge is not drawn.
 SMOOTH_ANGLE_DEG = 0.5
+#: Samples per turn of an outline that is a true circle (as many as a circular edge has).
+CIRCLE_SAMPLES = 48
+#: Segments within this sine of parallel can run along each other (30 degrees: two
+#: samplings of one curve differ in direction by half the coarser one's turn at most).
+_PARALLEL_SINE = 0.5
 
 
 @dataclass(frozen=True)
@@ -129,10 +134,27 @@ def _silhouette_contours(model: BRepModel, spec: ViewSpec, domains: dict) -> lis
                 radius = float(np.linalg.norm(offset - np.outer(offset @ axis, axis),
                                               axis=1).mean())
                 ring_centre = centre + float((offset @ axis).mean()) * axis
-                contours.append(_Contour(face.id, run, "circle", own, ring_centre, axis, radius))
+                ring = _Contour(face.id, run, "circle", own, ring_centre, axis, radius)
+                contours.append(_resampled_arc(ring))
             else:
                 contours.append(_Contour(face.id, run, "other", own))
     return contours
+
+
+def _resampled_arc(contour: _Contour) -> _Contour:
+    """A circular contour sampled at ``CIRCLE_SAMPLES`` per turn, its ends kept: an outline
+    found as a true circle needs no more samples than a circular edge has."""
+    e1, e2, angles = _circle_frame(contour)
+    turn = abs(float(angles[-1] - angles[0]))
+    count = max(2, math.ceil(turn / (2 * math.pi) * CIRCLE_SAMPLES) + 1)
+    if count >= len(angles):
+        return contour
+    theta = np.linspace(angles[0], angles[-1], count)
+    points = contour.centre + contour.radius * (np.outer(np.cos(theta), e1)
+                                                + np.outer(np.sin(theta), e2))
+    points[0], points[-1] = contour.points[0], contour.points[-1]
+    return _Contour(contour.source, points, "circle", contour.faces, contour.centre,
+                    contour.axis, contour.radius)
 
 
 def _seen_end_on(face, direction: np.ndarray) -> bool:
@@ -187,15 +209,16 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float, sagittas: np
         hit_row, hit_column = np.nonzero(np.isfinite(positions))
         found_owner.append(owner[first[hit_row]])
         found_position.append(index[first[hit_row]] + positions[hit_row, hit_column])
-        # The other polyline's sample that touches (numbered over all polylines), or -1
-        # for a crossing.
-        vertex = second[hit_row] + owner[second[hit_row]] + hit_column - 1
+        # The other polyline's sample that touches, or -1 for a crossing. Samples are
+        # numbered over all polylines with a gap after each, so that a polyline's first
+        # and last samples have no neighbour in the next or previous one.
+        vertex = second[hit_row] + 2 * owner[second[hit_row]] + hit_column
         found_vertex.append(np.where(hit_column == 0, -1, vertex))
     found_owner, found_position = np.concatenate(found_owner), np.concatenate(found_position)
     found_vertex = np.concatenate(found_vertex)
     # A sample of another polyline lying on this one, with both its neighbours on it too,
     # is inside a stretch where the two run together: no curve ends or turns away there.
-    vertices = int(counts.sum() + len(counts))
+    vertices = int(counts.sum() + 2 * len(counts) + 1)
     touching = np.unique(found_owner * vertices + found_vertex)
     along = (found_vertex >= 0) \
         & np.isin(found_owner * vertices + found_vertex - 1, touching) \
@@ -210,33 +233,33 @@ def _split_fractions(projected: list[np.ndarray], tolerance: float, sagittas: np
 def _candidate_pairs(p0: np.ndarray, p1: np.ndarray, reach: np.ndarray) -> np.ndarray:
     """Segment pairs (i < j) whose boxes, widened by ``reach`` (per segment), overlap.
 
-    Segments are listed per cell of a grid; a pair is kept only in the cell that holds
-    the lower-left corner of its boxes' overlap, so no pair is found twice.
+    Boxes are listed in each row of the view they span, sorted by their low x; a box
+    meets the boxes after it in its row whose low x is at most its high x (so only boxes
+    overlapping in x are paired, however many curves lie along one another), and a pair
+    is kept only in the row that holds the lower edge of its boxes' overlap.
     """
     low = np.minimum(p0, p1) - reach[:, None]
     high = np.maximum(p0, p1) + reach[:, None]
-    origin = low.min(axis=0)
-    extent = max(float((high.max(axis=0) - origin).max()), 1e-9)
-    size = int(np.clip(np.sqrt(len(p0)) * 2, 1, 2048))
-    cell = extent / size * (1 + 1e-9)
+    rows = int(np.clip(np.sqrt(len(p0)), 1, 2048))
+    bottom, left = float(low[:, 1].min()), float(low[:, 0].min())
+    height = max(float(high[:, 1].max()) - bottom, 1e-9) / rows * (1 + 1e-9)
+    width = float(high[:, 0].max()) - left + 1.0   # a row's keys lie below the next row's
 
-    def cell_of(points):
-        return np.minimum(np.floor((points - origin) / cell).astype(np.int64), size - 1)
+    def row_of(y):
+        return np.minimum(np.floor((y - bottom) / height).astype(np.int64), rows - 1)
 
-    c0, c1 = cell_of(low), cell_of(high)
-    nx = c1[:, 0] - c0[:, 0] + 1
-    segment, local = expand_ranges(np.zeros(len(p0)), nx * (c1[:, 1] - c0[:, 1] + 1))
-    keys = (c0[segment, 1] + local // nx[segment]) * size + c0[segment, 0] + local % nx[segment]
+    first_row = row_of(low[:, 1])
+    segment, row = expand_ranges(first_row, row_of(high[:, 1]) - first_row + 1)
+    keys = row * width + (low[segment, 0] - left)
     order = np.argsort(keys, kind="stable")
-    keys, segment = keys[order], segment[order]
-    # Each entry pairs with the entries after it in the same cell.
-    group_end = np.searchsorted(keys, keys, side="right")
-    first, second = expand_ranges(np.arange(len(keys)) + 1, group_end - np.arange(len(keys)) - 1)
+    keys, segment, row = keys[order], segment[order], row[order]
+    entry = np.arange(len(keys))
+    reach_end = np.searchsorted(keys, row * width + (high[segment, 0] - left), side="right")
+    first, second = expand_ranges(entry + 1, reach_end - entry - 1)
     i, j = segment[first], segment[second]
-    overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
-    i, j = i[overlap], j[overlap]
-    corner = cell_of(np.maximum(low[i], low[j]))
-    home = corner[:, 1] * size + corner[:, 0] == keys[first[overlap]]
+    overlap = (low[i, 1] <= high[j, 1]) & (low[j, 1] <= high[i, 1])
+    first, i, j = first[overlap], i[overlap], j[overlap]
+    home = row_of(np.maximum(low[i, 1], low[j, 1])) == row[first]
     return np.sort(np.stack([i[home], j[home]], axis=1), axis=1)
 
 
@@ -245,7 +268,7 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
     (b's ends within ``reach`` of a, per pair).
 
     Three columns: a proper crossing, and the projections of b's two ends when they lie
-    on a (T-junctions and collinear overlaps); NaN where there is none.
+    on a, its ends included (T-junctions and collinear overlaps); NaN where there is none.
     """
     da, db = a1 - a0, b1 - b0
     cross = da[:, 0] * db[:, 1] - da[:, 1] * db[:, 0]
@@ -264,7 +287,11 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
         a_off_b = np.maximum(np.abs(db[:, 0] * offset[:, 1] - db[:, 1] * offset[:, 0]),
                              np.abs(db[:, 0] * (a1 - b0)[:, 1] - db[:, 1] * (a1 - b0)[:, 0])) \
             / length_b
-        superposed = (b_off_a <= reach) & (a_off_b <= reach)
+        # The shorter of two near-parallel segments lying within reach of the longer one's
+        # line runs along it too: a circle's coarse chord and a finer sampling of it.
+        shorter_off = np.where(length_a >= length_b, b_off_a, a_off_b)
+        superposed = ((b_off_a <= reach) & (a_off_b <= reach)) | (
+            (shorter_off <= reach) & (np.abs(cross) <= _PARALLEL_SINE * length_a * length_b))
         proper = (np.abs(cross) > 1e-9 * length_a * length_b) & ~superposed \
             & (t > 0) & (t < 1) & (s >= 0) & (s <= 1)
         result[proper, 0] = t[proper]
@@ -272,7 +299,9 @@ def _touch_positions(a0, a1, b0, b1, reach: np.ndarray) -> np.ndarray:
         for column, end in ((1, b0), (2, b1)):
             along = np.einsum("ij,ij->i", end - a0, da) / length2
             foot = a0 + along[:, None] * da
-            near = (np.linalg.norm(end - foot, axis=1) <= reach) & (along > 0) & (along < 1)
+            # Ends included: a sample of b on a's sample must count as lying on a, or the
+            # stretch where two samplings of one curve share samples is cut at every one.
+            near = (np.linalg.norm(end - foot, axis=1) <= reach) & (along >= 0) & (along <= 1)
             result[near, column] = along[near]
     return result
 
@@ -306,25 +335,69 @@ def _fold_positions(contour: _Contour, spec: ViewSpec) -> list[float]:
     return folds
 
 
-def _points_on(contour: _Contour, positions: np.ndarray) -> np.ndarray:
-    """Points of the true curve at sample positions: on the circle, not on its chords."""
-    if contour.shape != "circle":
-        return _point_at(contour.points, np.asarray(positions, dtype=float)).reshape(-1, 3)
-    e1, e2, angles = _circle_frame(contour)
-    theta = np.interp(positions, np.arange(len(angles)), angles)
-    return contour.centre + contour.radius * (np.outer(np.cos(theta), e1)
-                                              + np.outer(np.sin(theta), e2))
+@dataclass(frozen=True)
+class _Spans:
+    """The spans between consecutive cuts of every contour, contour after contour: which
+    contour (``owner``) and where each begins and ends (segment-index units)."""
+
+    owner: np.ndarray
+    start: np.ndarray
+    stop: np.ndarray
 
 
-def _runs(cuts: list[float], hidden_flags: np.ndarray):
-    """Merge consecutive spans of equal visibility: [(start, stop, hidden)]."""
-    runs = []
-    for (start, stop), hidden in zip(zip(cuts[:-1], cuts[1:]), hidden_flags):
-        if runs and runs[-1][2] == hidden:
-            runs[-1] = (runs[-1][0], stop, hidden)
-        else:
-            runs.append((start, stop, hidden))
-    return runs
+def _spans(contours: list[_Contour], splits: list[np.ndarray]) -> _Spans:
+    """Each contour cut at its ends and at every split position strictly inside it."""
+    lasts = np.array([len(c.points) - 1 for c in contours], dtype=float)
+    owner = np.repeat(np.arange(len(contours)), [len(p) for p in splits])
+    positions = np.concatenate([np.zeros(0)] + [np.asarray(p, dtype=float) for p in splits])
+    inside = (positions > 1e-9) & (positions < lasts[owner] - 1e-9)
+    owner = np.concatenate([owner[inside], np.arange(len(contours)), np.arange(len(contours))])
+    positions = np.concatenate([positions[inside], np.zeros(len(contours)), lasts])
+    order = np.lexsort((positions, owner))
+    owner, positions = owner[order], positions[order]
+    distinct = np.r_[True, (owner[1:] != owner[:-1]) | (positions[1:] != positions[:-1])]
+    owner, positions = owner[distinct], positions[distinct]
+    same = owner[1:] == owner[:-1]
+    return _Spans(owner[:-1][same], positions[:-1][same], positions[1:][same])
+
+
+def _span_middles(contours: list[_Contour], spans: _Spans) -> np.ndarray:
+    """The point of each span's true curve at its middle: on a circle, not on its chords."""
+    middle = (spans.start + spans.stop) / 2
+    counts = np.array([len(c.points) for c in contours])
+    k = np.minimum(np.floor(middle).astype(np.int64), counts[spans.owner] - 2)
+    fraction = middle - k
+    row = (np.cumsum(counts) - counts)[spans.owner] + k
+    samples = np.concatenate([c.points for c in contours])
+    result = samples[row] * (1 - fraction[:, None]) + samples[row + 1] * fraction[:, None]
+    circle = np.array([c.shape == "circle" for c in contours])
+    on_circle = circle[spans.owner]
+    if on_circle.any():
+        none = (np.zeros(3), np.zeros(3), None)
+        frames = [_circle_frame(c) if c.shape == "circle" else none for c in contours]
+        angles = np.concatenate([np.zeros(len(c.points)) if frame[2] is None else frame[2]
+                                 for frame, c in zip(frames, contours)])
+        rows, owners, f = row[on_circle], spans.owner[on_circle], fraction[on_circle]
+        theta = angles[rows] * (1 - f) + angles[rows + 1] * f
+        e1, e2 = (np.array([frame[axis] for frame in frames])[owners] for axis in (0, 1))
+        centre = np.array([np.zeros(3) if c.centre is None else c.centre
+                           for c in contours])[owners]
+        radius = np.array([c.radius for c in contours])[owners, None]
+        result[on_circle] = centre + radius * (np.cos(theta)[:, None] * e1
+                                               + np.sin(theta)[:, None] * e2)
+    return result
+
+
+def _merged_runs(spans: _Spans, hidden_flags: np.ndarray):
+    """Consecutive spans of one contour and equal visibility merged: (owner, start, stop,
+    hidden) arrays, contour after contour."""
+    if len(spans.owner) == 0:
+        return spans.owner, spans.start, spans.stop, hidden_flags
+    new = np.r_[True, (spans.owner[1:] != spans.owner[:-1])
+                | (hidden_flags[1:] != hidden_flags[:-1])]
+    first = np.flatnonzero(new)
+    last = np.r_[first[1:], len(new)] - 1
+    return spans.owner[first], spans.start[first], spans.stop[last], hidden_flags[first]
 
 
 def _circle_frame(contour: _Contour) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -456,34 +529,26 @@ class HiddenLineCore:
         timings["crossings"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
-        cut_lists, midpoints, owners = [], [], []
+        open_list = [contours[i] for i in open_contours]
+        spans = _spans(open_list, [splits[i] for i in open_contours])
         faces = self.triangles.face_numbers
-        for number in open_contours:
-            contour, positions = contours[number], splits[number]
-            last = len(contour.points) - 1
-            cuts = sorted({0.0, float(last), *[p for p in positions if 1e-9 < p < last - 1e-9]})
-            cut_lists.append(cuts)
-            middles = [(a + b) / 2 for a, b in zip(cuts[:-1], cuts[1:])]
-            midpoints.extend(_points_on(contour, np.array(middles)))
-            own = [faces[f] for f in contour.faces[:2]]
-            owners.extend([own + [-1] * (2 - len(own))] * len(middles))
+        own = np.array([([faces[f] for f in c.faces[:2]] + [-1, -1])[:2] for c in open_list],
+                       dtype=np.int64).reshape(-1, 2)
         occluded = np.zeros(0, dtype=bool)
-        if midpoints:
-            index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance)
-            occluded = index.occluded(np.array(midpoints), np.array(owners).reshape(-1, 2))
+        if len(spans.owner):
+            index = DepthIndex(self.triangles, spec, self.depth_tolerance, tolerance,
+                               repeated=False)
+            occluded = index.occluded(_span_middles(open_list, spans), own[spans.owner])
         timings["visibility"] = time.perf_counter() - clock
 
         clock = time.perf_counter()
         drawn = {False: [], True: []}   # sharp edges and outlines; tangent edges
-        cursor = 0
-        for number, cuts in zip(open_contours, cut_lists):
-            flags = occluded[cursor:cursor + len(cuts) - 1]
-            cursor += len(cuts) - 1
-            for start, stop, is_hidden in _runs(cuts, flags):
-                if is_hidden and not hidden:
-                    continue
-                drawn[contours[number].tangent].append(_curve(
-                    contours[number], projected[number], spec, start, stop, bool(is_hidden)))
+        for owner, start, stop, is_hidden in zip(*_merged_runs(spans, occluded)):
+            if is_hidden and not hidden:
+                continue
+            number = open_contours[owner]
+            drawn[contours[number].tangent].append(_curve(
+                contours[number], projected[number], spec, start, stop, bool(is_hidden)))
         if hidden:
             for number in np.flatnonzero(behind_one_face):
                 drawn[contours[number].tangent].append(_curve(

@@ -23,6 +23,8 @@ from .brep import BRepModel, Face, SurfaceKind
 __all__ = ["outward_normals", "FaceDomain", "face_domain", "silhouettes", "surface_frame"]
 
 _TURN = 2.0 * np.pi
+#: Loop samples this near (radians or mm) lie on one side of a rectangle in (u, v).
+_FLAT = 1e-9
 SILHOUETTE_SAMPLES = 240
 
 
@@ -95,6 +97,12 @@ class FaceDomain:
         self._pieces = [piece for p in self.loops for piece in self._shifted_pieces(p)]
         self._segments = np.vstack([piece.segments for piece in self._pieces]) \
             if self._pieces else np.zeros((0, 4))
+        self._rectangles = _rectangles(self._pieces)
+
+    @property
+    def frame(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The surface's :func:`surface_frame`, worked out once."""
+        return self._frame
 
     def parameters(self, points: np.ndarray) -> np.ndarray:
         """(u, v) of surface points: angle about the axis and height (or latitude)."""
@@ -148,6 +156,11 @@ class FaceDomain:
         range: the cost follows the crossings, not points x segments.
         """
         uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+        if self._rectangles is not None:
+            u_low, u_high, height = self._rectangles.T
+            u, v = uv[:, :1], uv[:, 1:]
+            above = ((u_low <= u) & (u < u_high) & (v < height)).sum(axis=1)
+            return above % 2 == 1
         order = np.argsort(uv[:, 0], kind="stable")
         sorted_u = uv[order, 0]
         crossings = np.zeros(len(uv), dtype=np.int64)
@@ -211,6 +224,42 @@ class FaceDomain:
             v_at = v0 + (u - u0) / (u1 - u0) * (v1 - v0)
         crossings = np.sort(v_at[straddles]).tolist()
         return list(zip(crossings[::2], crossings[1::2]))
+
+
+def _rectangles(pieces: list["_LoopPiece"]) -> np.ndarray | None:
+    """(u_low, u_high, v) rows, one per height of each loop, when every loop is a
+    rectangle in (u, v) or runs once round the axis at one height (a fillet ring, a half
+    ring, a capped sphere), else None. A point (u, v) then crosses the loops above it
+    once for every row with u_low <= u < u_high and v < v: an odd count is inside."""
+    rows = []
+    for piece in pieces:
+        heights = _rectangle_heights(piece)
+        if heights is None:
+            return None
+        rows += [(piece.low[0], piece.high[0], h) for h in heights]
+    return np.array(rows) if rows else None
+
+
+def _rectangle_heights(piece: "_LoopPiece") -> tuple[float, ...] | None:
+    """(v,) of a loop once round the axis at one height v; (v0, v1) of a rectangle
+    between heights v0 and v1 (each segment on one side, the top and bottom run once
+    across); else None."""
+    u0, v0, u1, v1 = piece.segments.T
+    (low_u, low_v), (high_u, high_v) = piece.low, piece.high
+    if piece.kind == "round":
+        return (float(low_v),) if high_v - low_v <= _FLAT else None
+    if piece.kind != "closed":
+        return None
+    sides = [(np.abs(v0 - level) <= _FLAT) & (np.abs(v1 - level) <= _FLAT)
+             for level in (low_v, high_v)]
+    ends = [(np.abs(u0 - level) <= _FLAT) & (np.abs(u1 - level) <= _FLAT)
+            for level in (low_u, high_u)]
+    if not np.all(sides[0] | sides[1] | ends[0] | ends[1]):
+        return None
+    runs = [np.abs(u1 - u0)[side & ~(ends[0] | ends[1])].sum() for side in sides]
+    if any(abs(run - (high_u - low_u)) > 1e-6 for run in runs):
+        return None
+    return float(low_v), float(high_v)
 
 
 def _unwrapped_angles(u: np.ndarray, undefined: np.ndarray) -> np.ndarray:
@@ -277,7 +326,7 @@ def _candidate_outlines(face: Face, direction: np.ndarray,
     """3D curves where normal . d = 0: for cylinders and cones the generators already
     trimmed to the face (two points each); for spheres and tori samples of the whole
     outline on the untrimmed surface."""
-    origin, e1, e2, axis = surface_frame(face)
+    origin, e1, e2, axis = domain.frame
     d1, d2, da = direction @ e1, direction @ e2, direction @ axis
     theta = np.linspace(-np.pi, np.pi, SILHOUETTE_SAMPLES + 1)
     kind = face.kind

@@ -4,7 +4,8 @@ import pytest
 
 from algorithms.drawing.primitives import Line, LineKind, Projection
 from algorithms.drawing.views import standard_views
-from algorithms.hidden_lines.core import edge_classes, project
+from algorithms.hidden_lines.core import _split_fractions, edge_classes, project
+from algorithms.hidden_lines.occluders import chord_sagittas
 from algorithms.hidden_lines.visibility import DepthIndex, ModelTriangles
 from algorithms.model.brep import BRepModel
 
@@ -80,6 +81,34 @@ def test_a_crossing_splits_an_edge_into_visible_and_hidden_spans():
     assert len([c for c in top if c.kind is LineKind.VISIBLE]) == 2
 
 
+def _splits(polylines: list[np.ndarray]) -> list[list[float]]:
+    found = _split_fractions(polylines, 1e-6, chord_sagittas(polylines))
+    return [sorted({round(float(p), 6) for p in positions}) for positions in found]
+
+
+def test_a_curve_ending_on_another_s_sample_splits_it_there():
+    # The stem of a T ends exactly on a sample between two chords of the bar.
+    bar = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    stem = np.array([[1.0, 0.0], [1.0, 1.0]])
+    assert _splits([bar, stem]) == [[1.0], [0.0]]
+
+
+def test_two_samplings_of_one_arc_do_not_cut_each_other_at_shared_samples():
+    angles = np.linspace(0, np.pi / 2, 33)
+    fine = 10 * np.c_[np.cos(angles), np.sin(angles)]
+    coarse = fine[::8]
+    assert _splits([coarse, fine])[1] == [0.0, 32.0]
+
+
+def test_a_curve_s_last_sample_is_no_neighbour_of_the_next_curve_s_first():
+    # The second curve runs along the base and ends on it; the third starts on it
+    # elsewhere. The second's end is where the base may change visibility.
+    base = np.array([[0.0, 0.0], [4.0, 0.0]])
+    along = np.array([[0.0, 0.0], [1.0, 0.0]])
+    stem = np.array([[3.0, 0.0], [3.0, 1.0]])
+    assert _splits([base, along, stem])[0] == [0.0, 0.25, 0.75]
+
+
 def test_depth_index_answers_node_queries():
     box = with_meshes(polyhedron(box_points(0, 0, 0, 10, 10, 10), BOX_FACES))
     index = DepthIndex(ModelTriangles.of(box), views()["Front"], depth_tolerance=1e-6)
@@ -87,6 +116,52 @@ def test_depth_index_answers_node_queries():
     hidden = index.occluded(nodes + np.array([0, 1e-3, 0]) * (nodes[:, 1:2] > 5))
     # The four nodes on the far side (y = 10) are behind the front face.
     assert hidden.tolist() == (nodes[:, 1] > 5).tolist()
+
+
+
+@pytest.mark.parametrize("view", ["Front", "Isometric"])
+def test_one_pass_depth_queries_answer_as_the_triangle_grid_does(view):
+    # A block with a square hole seen from the front and slanting, queried at random points
+    # through its volume and on its own edges: both ways of pairing points with triangles
+    # must judge every point alike.
+    model = with_meshes(block_with_square_hole())
+    triangles = ModelTriangles.of(model)
+    low, high = (np.asarray(v, dtype=float) for v in model.bounding_box())
+    rng = np.random.default_rng(15)
+    points = np.vstack([low + rng.random((4000, 3)) * (high - low),
+                        np.concatenate([e.points for e in model.edges])])
+    answers = [DepthIndex(triangles, views()[view], 1e-6, 1e-6, repeated=repeated)
+               .occluded(points) for repeated in (True, False)]
+    assert 0 < answers[0].sum() < len(points)
+    assert answers[1].tolist() == answers[0].tolist()
+
+
+
+def test_one_pass_depth_queries_meet_slanting_slivers_as_the_grid_does():
+    # Long thin triangles at random slants and depths over random points: a sliver's box
+    # spans rows the sliver itself misses, or meets only beside the points (which lie in a
+    # band across the view), and points near its sides must still meet it.
+    rng = np.random.default_rng(7)
+    spec = views()["Front"]
+    start = rng.uniform(0, 100, (300, 2))
+    end = start + rng.normal(0, 40, (300, 2))
+    side = rng.normal(0, 0.5, (300, 2))
+    flat = np.stack([start, end, start + side], axis=1)              # view x, view y
+    depth = rng.uniform(-50, 50, (300, 3))
+    basis = np.array([spec.right, spec.up, spec.direction], dtype=float)
+    corners = np.concatenate([flat, depth[:, :, None]], axis=2) @ basis
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    facing = normals @ np.asarray(spec.direction, dtype=float) > 0
+    corners = np.where(facing[:, None, None], corners, corners[:, ::-1])
+    normals = np.where(facing[:, None], normals, -normals)
+    triangles = ModelTriangles(corners, np.arange(300), {}, normals, 150.0)
+    points = np.concatenate([rng.uniform((40, -20), (60, 120), (3000, 2)),
+                             rng.uniform(-50, 50, (3000, 1))],
+                            axis=1) @ basis
+    answers = [DepthIndex(triangles, spec, 1e-6, 1e-3, repeated=repeated).occluded(points)
+               for repeated in (True, False)]
+    assert 0 < answers[0].sum() < len(points)
+    assert answers[1].tolist() == answers[0].tolist()
 
 
 def test_edge_classes_of_a_box_are_all_sharp():

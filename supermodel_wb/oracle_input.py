@@ -13,6 +13,7 @@ surface.
 """
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
@@ -29,7 +30,7 @@ from algorithms.hidden_lines.oracle import (
     silhouette_crossings,
 )
 
-__all__ = ["OracleSolid", "oracle_deflection", "SMOOTH_DEGREES"]
+__all__ = ["OracleSolid", "ExactGraze", "oracle_deflection", "SMOOTH_DEGREES"]
 
 #: Two faces whose exact normals along their edge differ by less than this meet smoothly
 #: (a tangent edge, which a drawing leaves out).
@@ -40,6 +41,15 @@ _SMOOTH_SAMPLES = 5
 #: the tolerance apart: a ray from a chord between them that grazes the surface stays
 #: within a quarter of the tolerance of it (half the chord), inside the depth tolerance.
 _EXACT_STEP_FRACTION = 0.5
+#: A grazing ray is walked along its face in steps of this many deflections ...
+GRAZE_STEP_FRACTION = 2.0
+#: ... and enters the material where it lies more than this many deflections inside.
+GRAZE_DEPTH_FRACTION = 2.0
+#: ... each step this much longer than the last (a ray leaving a face tangentially parts
+#: from it with the square of the distance) ...
+_GRAZE_STEP_GROWTH = 1.5
+#: ... and at most this many.
+_GRAZE_STEPS = 24
 #: A normal within this (its cosine with the view) of the view plane is seen edge on.
 _EDGE_ON = 1e-6
 
@@ -66,7 +76,7 @@ class OracleSolid:
         self.tolerance = tolerance
         self.size = float(solid.BoundBox.DiagonalLength)
         self.shape.tessellate(self.deflection)
-        vertices, triangles, self.curved = [], [], []
+        vertices, triangles, owners, self.curved = [], [], [], []
         offset = 0
         for index, face in enumerate(self.shape.Faces):
             points, facets = face.tessellate(self.deflection)
@@ -74,11 +84,14 @@ class OracleSolid:
             tris = np.array(facets, dtype=np.int64).reshape(-1, 3)
             vertices.append(verts)
             triangles.append(tris + offset)
+            owners.append(np.full(len(tris), index))
             offset += len(verts)
             if not isinstance(face.Surface, Part.Plane) and len(tris):
                 self.curved.append((index, face, verts, tris, _normals(face, verts, points)))
         self.caster = RayCaster(np.vstack(vertices) if vertices else np.zeros((0, 3)),
-                                np.vstack(triangles) if triangles else np.zeros((0, 3)))
+                                np.vstack(triangles) if triangles else np.zeros((0, 3)),
+                                np.concatenate(owners) if owners else np.zeros(0, np.int64),
+                                ExactGraze(self.shape.Faces, self.deflection))
         self.smooth: list[tuple[ModelLine, np.ndarray]] = []
         self.edges = self._edges()
         self.setup_s = time.perf_counter() - started
@@ -142,6 +155,57 @@ class OracleSolid:
         return ViewOracle(spec, self.edges + self.smooth_edges(spec) + self.outlines(spec),
                           self.caster,
                           self.deflection, self.size, self.tolerance)
+
+
+class ExactGraze:
+    """Whether a ray whose mesh hit grazes a face truly passes through the material there
+    (:data:`~algorithms.hidden_lines.oracle.GrazeCheck`), from the face's exact surface.
+
+    A point's side of the face is its signed distance to it (to the nearest point of the
+    surface, along the face's outward normal; points whose nearest point is off the face
+    say nothing). The ray is inside where that is more than ``GRAZE_DEPTH_FRACTION``
+    deflections below zero (the mesh is no more than a deflection off). It is tried back
+    from the hit towards its start at doubling distances (a ray leaving the material at a
+    slant was inside before), then on from the hit in steps of ``GRAZE_STEP_FRACTION``
+    deflections, growing, until it is as far outside: clear from there. A ray that never
+    parts from the face (one running in a plane face seen edge on) is blocked, as the mesh
+    says.
+    """
+
+    def __init__(self, faces: list[Part.Face], deflection: float) -> None:
+        self.faces = faces
+        self.step = GRAZE_STEP_FRACTION * deflection
+        self.depth = GRAZE_DEPTH_FRACTION * deflection
+
+    def __call__(self, origin: np.ndarray, direction: np.ndarray, start: float,
+                 distance: float, owner: int) -> float | None:
+        face = self.faces[owner]
+        back = distance - self.step * 2.0 ** np.arange(_GRAZE_STEPS)
+        for at in np.append(back[back > start], start):
+            if self._gap(face, origin + at * direction) < -self.depth:
+                return None
+        at, step = distance, self.step
+        for _ in range(_GRAZE_STEPS):
+            at, step = at + step, step * _GRAZE_STEP_GROWTH
+            gap = self._gap(face, origin + at * direction)
+            if gap < -self.depth:
+                return None
+            if gap > self.depth:
+                return at
+        # Never clear of the face (a ray running in a face seen edge on): the hit stands.
+        return None
+
+    @staticmethod
+    def _gap(face: Part.Face, point: np.ndarray) -> float:
+        """Signed distance of ``point`` outside ``face`` (NaN, which decides nothing, where
+        its nearest point on the surface is off the face)."""
+        import FreeCAD
+
+        surface = face.Surface
+        u, v = surface.parameter(FreeCAD.Vector(*point))
+        if not face.isPartOfDomain(u, v):
+            return math.nan
+        return float(np.dot(point - _point(surface.value(u, v)), _point(face.normalAt(u, v))))
 
 
 def _normals(face: Part.Face, verts: np.ndarray, points) -> np.ndarray:

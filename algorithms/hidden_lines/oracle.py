@@ -57,6 +57,7 @@ verdict's kind covers within the tolerance.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -86,7 +87,7 @@ __all__ = [
     "SourceKind", "ModelLine", "Verdict", "silhouette_crossings", "RayCaster",
     "ViewOracle", "ProjectionVerdict", "tangents", "resample_polyline",
     "thinned_polyline", "PARALLEL_DEGREES",
-    "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE",
+    "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE", "GRAZING_DEGREES", "GrazeCheck",
 ]
 
 #: The depth tolerance as a multiple of the mesh's deflection: the triangles of a ray's own
@@ -206,10 +207,31 @@ def _chains(segments: np.ndarray, count: int) -> list[np.ndarray]:
     return chains
 
 
-class RayCaster:
-    """Rays against a triangle mesh (VTK's cell locator): is anything in front of a point?"""
+#: A mesh hit whose triangle's normal lies within this of square to the ray grazes it: the
+#: ray runs within a deflection of the true surface there (a ray leaving an outline or a
+#: tangent edge), so the mesh alone cannot say whether it enters the material.
+GRAZING_DEGREES = 30.0
+_GRAZING_COSINE = math.sin(math.radians(GRAZING_DEGREES))
+#: Grazing hits confirmed along one ray before it is taken as blocked.
+_GRAZES_PER_RAY = 8
 
-    def __init__(self, vertices: np.ndarray, triangles: np.ndarray) -> None:
+#: ``graze(origin, direction, start, distance, owner)``: the exact answer for a ray from
+#: ``start`` along it whose mesh hit at ``distance`` grazes face ``owner``: None where the
+#: ray passes through the material at that face, else the distance along it from which
+#: it is clear of the face.
+GrazeCheck = Callable[[np.ndarray, np.ndarray, float, float, int], "float | None"]
+
+
+class RayCaster:
+    """Rays against a triangle mesh (VTK's cell locator): is anything in front of a point?
+
+    ``owners`` (the face of each triangle) and ``graze`` (:data:`GrazeCheck`, exact, from
+    the B-rep) settle hits that graze a curved face: there the mesh, within a deflection of
+    the surface, lies on either side of a ray tangent to it.
+    """
+
+    def __init__(self, vertices: np.ndarray, triangles: np.ndarray,
+                 owners: np.ndarray | None = None, graze: GrazeCheck | None = None) -> None:
         vertices = np.ascontiguousarray(vertices, dtype=float).reshape(-1, 3)
         triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
         self.triangle_count = len(triangles)
@@ -229,12 +251,19 @@ class RayCaster:
             self._low, self._high = vertices.min(axis=0), vertices.max(axis=0)
         else:
             self._low = self._high = np.zeros(3)
+        corners = vertices[triangles] if len(triangles) else np.zeros((0, 3, 3))
+        self._normals = _unit(np.cross(corners[:, 1] - corners[:, 0],
+                                       corners[:, 2] - corners[:, 0]))
+        self._owners = owners
+        self._graze = graze if owners is not None else None
         self.rays = 0
+        self.grazes = 0
 
     def blocked(self, origins: np.ndarray, direction, skip: float) -> np.ndarray:
-        """For each origin (n x 3), whether the ray towards ``direction`` (unit) meets a
-        triangle further than ``skip`` from it. Each ray ends where it leaves the mesh's
-        box, so it is no longer than it must be."""
+        """For each origin (n x 3), whether the ray towards ``direction`` (unit) meets the
+        solid further than ``skip`` from it: a mesh hit, unless it grazes a face and the
+        exact check finds the ray clear of it (then the ray goes on from there). Each ray
+        ends where it leaves the mesh's box, so it is no longer than it must be."""
         origins = np.asarray(origins, dtype=float).reshape(-1, 3)
         d = np.asarray(direction, dtype=float)
         result = np.zeros(len(origins), dtype=bool)
@@ -243,14 +272,30 @@ class RayCaster:
         with np.errstate(divide="ignore", invalid="ignore"):
             exits = np.where(d > 0, (self._high + 1.0 - origins) / d,
                              np.where(d < 0, (self._low - 1.0 - origins) / d, np.inf))
-        reach = np.min(exits, axis=1)
-        starts = origins + skip * d
-        ends = origins + np.maximum(reach, 2.0 * skip)[:, None] * d
+        reach = np.maximum(np.min(exits, axis=1), 2.0 * skip)
         t, x, pcoords = mutable(0.0), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
         sub, cell_id, cell = mutable(0), mutable(0), vtkGenericCell()
         intersect = self._locator.IntersectWithLine
-        for i, (p, q) in enumerate(zip(starts.tolist(), ends.tolist())):
-            result[i] = intersect(p, q, 1e-9, t, x, pcoords, sub, cell_id, cell) != 0
+        for i, origin in enumerate(origins):
+            start = skip
+            for _ in range(_GRAZES_PER_RAY + 1):
+                p, q = (origin + start * d).tolist(), (origin + reach[i] * d).tolist()
+                if start >= reach[i] or not intersect(p, q, 1e-9, t, x, pcoords, sub,
+                                                      cell_id, cell):
+                    break
+                distance = start + float(t) * (reach[i] - start)
+                hit = int(cell_id)
+                if self._graze is None or abs(self._normals[hit] @ d) >= _GRAZING_COSINE:
+                    result[i] = True
+                    break
+                self.grazes += 1
+                clear = self._graze(origin, d, skip, distance, int(self._owners[hit]))
+                if clear is None:
+                    result[i] = True
+                    break
+                start = max(clear, distance) + skip
+            else:
+                result[i] = True
         self.rays += len(origins)
         return result
 

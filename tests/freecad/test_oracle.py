@@ -15,7 +15,12 @@ import pytest
 
 from algorithms.drawing.primitives import Line, LineKind
 from algorithms.drawing.views import ViewKind, view_spec
-from algorithms.hidden_lines.oracle import DEPTH_FRACTION, MIN_DEPTH_TOLERANCE, Verdict
+from algorithms.hidden_lines.oracle import (
+    DEPTH_FRACTION,
+    MIN_DEPTH_TOLERANCE,
+    SourceKind,
+    Verdict,
+)
 from algorithms.hidden_lines.view_lines import as_drawn
 from supermodel_wb.oracle_input import OracleSolid, _array, _normals
 from supermodel_wb.projection import project_view
@@ -161,6 +166,66 @@ def test_a_sphere_in_front_of_a_bar_hides_its_edges_and_shows_its_outline():
     # The bar's long edges behind the sphere, and the rod's circle on the bar.
     assert verdict.hidden_length == pytest.approx(4 * reach + 2 * math.pi * 3.0, abs=0.2)
     assert verdict.missing < 0.5
+
+
+def bore_with_rounded_mouth() -> Part.Shape:
+    """A 60 x 20 x 60 plate with a dia 30 bore along y through (30, z 30), its front rim
+    rounded r 3 (the bearing housing's bore mouth): seen from the front, the round's
+    tangent edge with the bore (the circle r 15 at y = 3) is the bore's outline, and
+    nothing lies in front of it, as the round flares outwards towards the viewer."""
+    plate = Part.makeBox(60, 20, 60)
+    bored = plate.cut(Part.makeCylinder(15, 20, V(30, 0, 30), V(0, 1, 0)))
+    rim = [e for e in bored.Edges if isinstance(e.Curve, Part.Circle)
+           and abs(e.Curve.Radius - 15.0) < 1e-6 and abs(e.Curve.Center.y) < 1e-6]
+    return bored.makeFillet(3.0, rim).Solids[0]
+
+
+def rounded_drum() -> Part.Shape:
+    """A drum r 20, 30 long along x, both rims rounded r 1: a convex solid, so every
+    point of its outline is visible from anywhere (the belt tensioner's rounded rims)."""
+    drum = Part.makeCylinder(20, 30, V(0, 0, 0), V(1, 0, 0))
+    return drum.makeFillet(1.0, [e for e in drum.Edges if isinstance(e.Curve, Part.Circle)])
+
+
+def outline_samples(oracle, source_part: str):
+    """The oracle's hidden flags on the samples of outlines whose name has
+    ``source_part``."""
+    lines = [i for i, line in enumerate(oracle.lines)
+             if line.kind is SourceKind.OUTLINE and source_part in line.source]
+    rows = np.isin(oracle.samples.line, lines)
+    return oracle.samples.hidden[rows], rows.sum()
+
+
+def test_a_bore_s_outline_at_a_rounded_mouth_is_visible_though_its_rays_graze_the_round():
+    part = bore_with_rounded_mouth()
+    front = OracleSolid(part).view(FRONT)
+    hidden, count = outline_samples(front, "outline")
+    assert count > 100
+    assert not hidden.any()
+    verdict = front.judge(projectex(part, FRONT))
+    assert verdict.visible_correct >= 0.995 and verdict.missing < 0.5
+
+
+def test_every_outline_of_a_convex_drum_is_visible_from_any_side():
+    part = rounded_drum()
+    solid = OracleSolid(part)
+    for spec in (ISOMETRIC, view_spec("Oblique", ViewKind.PICTORIAL, (0.4, -1.0, 0.25))):
+        oracle = solid.view(spec)
+        hidden, count = outline_samples(oracle, "outline")
+        assert count > 100, spec.name
+        assert not hidden.any(), spec.name
+        assert oracle.caster.grazes > 0, spec.name       # the case was met, and settled
+
+
+def test_an_edge_behind_the_drum_stays_hidden_where_its_ray_leaves_the_drum_at_a_slant():
+    """The far rim's round seen through the drum: each ray runs inside the material and
+    leaves it through the near side, grazing or not; hidden all the same."""
+    part = rounded_drum()
+    oracle = OracleSolid(part).view(view_spec("Oblique", ViewKind.PICTORIAL, (0.4, -1.0, 0.25)))
+    s = oracle.samples
+    behind = (s.points3d[:, 0] < 0.5) & (s.points3d @ np.array([0.0, 1.0, 0.0]) > 5.0)
+    assert behind.sum() > 50
+    assert s.hidden[behind & ~s.masked].all()
 
 
 def test_the_oracle_s_figures_name_its_tolerances():

@@ -63,7 +63,7 @@ from enum import Enum
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
-from vtkmodules.vtkCommonCore import mutable, vtkPoints
+from vtkmodules.vtkCommonCore import mutable, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import (
     vtkCellArray,
     vtkCellLocator,
@@ -212,6 +212,9 @@ def _chains(segments: np.ndarray, count: int) -> list[np.ndarray]:
 #: tangent edge), so the mesh alone cannot say whether it enters the material.
 GRAZING_DEGREES = 30.0
 _GRAZING_COSINE = math.sin(math.radians(GRAZING_DEGREES))
+#: The direction of the rays counting crossings (inside or out): square to no face a part
+#: is likely to have.
+_PARITY_DIRECTION = np.array([0.5477, 0.3651, 0.7528]) / np.linalg.norm([0.5477, 0.3651, 0.7528])
 #: Grazing hits confirmed along one ray before it is taken as blocked.
 _GRAZES_PER_RAY = 8
 
@@ -227,7 +230,9 @@ class RayCaster:
 
     ``owners`` (the face of each triangle) and ``graze`` (:data:`GrazeCheck`, exact, from
     the B-rep) settle hits that graze a curved face: there the mesh, within a deflection of
-    the surface, lies on either side of a ray tangent to it.
+    the surface, lies on either side of a ray tangent to it. A ray whose way to such a hit
+    lies inside the solid half-way (well clear of the mesh, by the parity of crossings)
+    leaves the material there: blocked without asking.
     """
 
     def __init__(self, vertices: np.ndarray, triangles: np.ndarray,
@@ -289,6 +294,9 @@ class RayCaster:
                     result[i] = True
                     break
                 self.grazes += 1
+                if self._inside(origin + 0.5 * (start + distance) * d, skip):
+                    result[i] = True        # it leaves the material there, at a slant
+                    break
                 clear = self._graze(origin, d, skip, distance, int(self._owners[hit]))
                 if clear is None:
                     result[i] = True
@@ -298,6 +306,23 @@ class RayCaster:
                 result[i] = True
         self.rays += len(origins)
         return result
+
+    def _inside(self, point: np.ndarray, clearance: float) -> bool:
+        """Whether ``point``, more than ``clearance`` from the mesh, is inside the solid:
+        an odd count of crossings on a ray from it in a direction square to no face a
+        part is likely to have (crossings on a shared triangle edge counted once)."""
+        closest, cell_id, sub, dist2 = [0.0, 0.0, 0.0], mutable(0), mutable(0), mutable(0.0)
+        self._locator.FindClosestPoint(point.tolist(), closest, cell_id, sub, dist2)
+        if float(dist2) <= clearance ** 2:
+            return False
+        far = point + _PARITY_DIRECTION * float(np.linalg.norm(self._high - self._low) + 1.0)
+        crossings, cells = vtkPoints(), vtkIdList()
+        self._locator.IntersectWithLine(point.tolist(), far.tolist(), 1e-9, crossings, cells)
+        hits = np.array([crossings.GetPoint(k) for k in range(crossings.GetNumberOfPoints())])
+        if not len(hits):
+            return False
+        along = np.sort((hits - point) @ _PARITY_DIRECTION)
+        return bool((np.count_nonzero(np.diff(along) > 1e-9) + 1) % 2)
 
 
 def resample_polyline(points: np.ndarray, step: float,

@@ -17,7 +17,9 @@ finds where a curved face's exact normals turn perpendicular to the view on that
 a sample is *hidden* when the ray from it towards the viewer hits any triangle further
 than the depth tolerance ``depth_tolerance`` (default ``DEPTH_FRACTION`` x the
 deflection, and at least ``MIN_DEPTH_TOLERANCE``) from it, else *visible*: VTK's cell
-locator casts the rays (:class:`RayCaster`). The mesh lies within the deflection of the
+locator casts the rays (:class:`RayCaster`). A hit on a triangle within ``GRAZING_DEGREES``
+of the ray is asked of the exact B-rep (:data:`GrazeCheck`): a ray leaving an outline runs
+within a deflection of the curved face beside it for longer than the depth tolerance. The mesh lies within the deflection of the
 true surfaces, so a surface nearer than that may or may not be found: the depth tolerance
 keeps the ray's own faces (whose triangles pass within a deflection of its start) from
 hiding it. Rays that graze a surface are only ambiguous for lines lying behind a nearer

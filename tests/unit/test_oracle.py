@@ -66,6 +66,35 @@ def test_rays_find_what_is_in_front_beyond_the_skip():
     assert caster.rays == 4
 
 
+def test_a_grazing_hit_is_asked_of_the_exact_geometry_and_a_square_one_is_not():
+    """The square seen at a slant of 10 deg from its plane: rays from points just off it
+    hit it grazing, and the exact answer given decides; seen square on, never asked."""
+    vertices, triangles = square()
+    asked = []
+
+    def clear_of_it(origin, direction, start, distance, owner):
+        asked.append(owner)
+        return distance + 1.0
+
+    def through_it(origin, direction, start, distance, owner):
+        asked.append(owner)
+        return None
+
+    slant = np.array([0.0, -np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
+    origin = np.array([[5.0, 0.5, 1.0]])        # behind the square, rising past it
+    owners = np.zeros(2, np.int64)
+    assert RayCaster(vertices, triangles, owners, clear_of_it).blocked(
+        origin, slant, 0.01).tolist() == [False]
+    assert asked == [0]
+    assert RayCaster(vertices, triangles, owners, through_it).blocked(
+        origin, slant, 0.01).tolist() == [True]
+    asked.clear()
+    behind = np.array([[5.0, 5.0, 5.0]])
+    assert RayCaster(vertices, triangles, owners, clear_of_it).blocked(
+        behind, FRONT.direction, 0.01).tolist() == [True]
+    assert asked == []
+
+
 def plate_and_line():
     """The square, its four edges, and a line 5 behind it at z = 5 from x -5 to 15."""
     vertices, triangles = square()

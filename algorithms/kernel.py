@@ -86,7 +86,8 @@ class Kernel(Protocol):
     def project(self, spec: ViewSpec, hidden: bool) -> KernelProjection:
         """The kernel's projection of the whole solid along ``spec``."""
 
-    def oracle(self, spec: ViewSpec) -> ViewOracle:
+    def oracle(self, spec: ViewSpec, deadline: float | None = None) -> ViewOracle:
         """The independent hidden-line oracle of the whole solid along ``spec``
         (:mod:`algorithms.hidden_lines.oracle`). Raises :class:`KernelError` when the
-        kernel has none."""
+        kernel has none, :class:`~algorithms.hidden_lines.oracle.OracleOutOfTime` past
+        ``deadline`` (``time.monotonic()``; None: no limit)."""

@@ -65,7 +65,7 @@ class FreeCADKernel:
         projected = project_view(self.solid, spec, hidden)
         return KernelProjection(tuple(projected.curves), projected.warning)
 
-    def oracle(self, spec: ViewSpec) -> ViewOracle:
+    def oracle(self, spec: ViewSpec, deadline: float | None = None) -> ViewOracle:
         if self._oracle is None:
-            self._oracle = OracleSolid(self.solid)
-        return self._oracle.view(spec)
+            self._oracle = OracleSolid(self.solid, deadline=deadline)
+        return self._oracle.view(spec, deadline)

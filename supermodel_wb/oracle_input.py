@@ -26,6 +26,7 @@ from algorithms.hidden_lines.oracle import (
     RayCaster,
     SourceKind,
     ViewOracle,
+    check_time,
     resample_polyline,
     silhouette_crossings,
 )
@@ -69,7 +70,7 @@ class OracleSolid:
     """One solid, ready for the oracle's views: mesh, face normals, edges (built once)."""
 
     def __init__(self, solid: Part.Shape, deflection: float | None = None,
-                 tolerance: float = DEFAULT_TOLERANCE) -> None:
+                 tolerance: float = DEFAULT_TOLERANCE, deadline: float | None = None) -> None:
         started = time.perf_counter()
         self.shape = solid.copy()       # its mesh must not be the caller's
         self.deflection = deflection or oracle_deflection(solid)
@@ -79,6 +80,7 @@ class OracleSolid:
         vertices, triangles, owners, self.curved = [], [], [], []
         offset = 0
         for index, face in enumerate(self.shape.Faces):
+            check_time(deadline)
             points, facets = face.tessellate(self.deflection)
             verts = _array(points)
             tris = np.array(facets, dtype=np.int64).reshape(-1, 3)
@@ -150,11 +152,12 @@ class OracleSolid:
                 lines.append(ModelLine(exact, SourceKind.OUTLINE, f"Face{index + 1} outline"))
         return lines
 
-    def view(self, spec: ViewSpec) -> ViewOracle:
-        """The oracle of one view (its outlines found and rays cast now)."""
+    def view(self, spec: ViewSpec, deadline: float | None = None) -> ViewOracle:
+        """The oracle of one view (its outlines found and rays cast now), stopped with
+        :class:`~algorithms.hidden_lines.oracle.OracleOutOfTime` past ``deadline``."""
         return ViewOracle(spec, self.edges + self.smooth_edges(spec) + self.outlines(spec),
-                          self.caster,
-                          self.deflection, self.size, self.tolerance)
+                          self.caster, self.deflection, self.size, self.tolerance,
+                          deadline=deadline)
 
 
 class ExactGraze:

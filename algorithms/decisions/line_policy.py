@@ -207,7 +207,9 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
         record["oracle"] = {"skipped": oracle_error}
     elif agreement < AGREEMENT_NEEDED:
         started = time.perf_counter()
-        verdicts, oracle_error = _judged(kernel, spec, drawn_ours, drawn_theirs, record)
+        deadline = None if oracle_budget is None else time.monotonic() + oracle_budget.left
+        verdicts, oracle_error = _judged(kernel, spec, drawn_ours, drawn_theirs, record,
+                                         deadline)
         if oracle_budget is not None:
             oracle_budget.spend(time.perf_counter() - started)
     decision = choose_lines(spec.name, agreement, verdicts.get("ours"),
@@ -220,12 +222,12 @@ def own_or_techdraw(kernel: Kernel, core: HiddenLineCore, spec: ViewSpec, hidden
 
 
 def _judged(kernel: Kernel, spec: ViewSpec, drawn_ours: list, drawn_theirs: list,
-            record: dict) -> tuple[dict, str | None]:
+            record: dict, deadline: float | None) -> tuple[dict, str | None]:
     """The oracle's verdicts on both projections as drawn (``record["oracle"]`` gets them
-    and its time), or none and why."""
+    and its time), or none and why (it failed, or ran past ``deadline``)."""
     started = time.perf_counter()
     try:
-        oracle = kernel.oracle(spec)
+        oracle = kernel.oracle(spec, deadline)
         verdicts = {"ours": oracle.judge(drawn_ours), "techdraw": oracle.judge(drawn_theirs)}
     except Exception as failure:  # noqa: BLE001  (no verdict: the kernel's lines, say why)
         record["oracle"] = {"error": f"{type(failure).__name__}: {failure}"}

@@ -59,6 +59,7 @@ verdict's kind covers within the tolerance.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
@@ -90,6 +91,7 @@ __all__ = [
     "ViewOracle", "ProjectionVerdict", "tangents", "resample_polyline",
     "thinned_polyline", "PARALLEL_DEGREES",
     "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE", "GRAZING_DEGREES", "GrazeCheck",
+    "OracleOutOfTime", "check_time",
 ]
 
 #: The depth tolerance as a multiple of the mesh's deflection: the triangles of a ray's own
@@ -227,6 +229,21 @@ _GRAZES_PER_RAY = 8
 GrazeCheck = Callable[[np.ndarray, np.ndarray, float, float, int], "float | None"]
 
 
+class OracleOutOfTime(RuntimeError):
+    """The oracle ran past the time it was given (a drawing's budget for it)."""
+
+
+#: Rays cast between two looks at the clock.
+_RAYS_PER_CHECK = 64
+
+
+def check_time(deadline: float | None) -> None:
+    """Raise :class:`OracleOutOfTime` once ``time.monotonic()`` is past ``deadline``
+    (None: no limit)."""
+    if deadline is not None and time.monotonic() > deadline:
+        raise OracleOutOfTime("the oracle ran past the time it was given")
+
+
 class RayCaster:
     """Rays against a triangle mesh (VTK's cell locator): is anything in front of a point?
 
@@ -266,11 +283,13 @@ class RayCaster:
         self.rays = 0
         self.grazes = 0
 
-    def blocked(self, origins: np.ndarray, direction, skip: float) -> np.ndarray:
+    def blocked(self, origins: np.ndarray, direction, skip: float,
+                deadline: float | None = None) -> np.ndarray:
         """For each origin (n x 3), whether the ray towards ``direction`` (unit) meets the
         solid further than ``skip`` from it: a mesh hit, unless it grazes a face and the
         exact check finds the ray clear of it (then the ray goes on from there). Each ray
-        ends where it leaves the mesh's box, so it is no longer than it must be."""
+        ends where it leaves the mesh's box, so it is no longer than it must be. Past
+        ``deadline`` (:func:`check_time`) it raises :class:`OracleOutOfTime`."""
         origins = np.asarray(origins, dtype=float).reshape(-1, 3)
         d = np.asarray(direction, dtype=float)
         result = np.zeros(len(origins), dtype=bool)
@@ -284,6 +303,8 @@ class RayCaster:
         sub, cell_id, cell = mutable(0), mutable(0), vtkGenericCell()
         intersect = self._locator.IntersectWithLine
         for i, origin in enumerate(origins):
+            if i % _RAYS_PER_CHECK == 0:
+                check_time(deadline)
             start = skip
             for _ in range(_GRAZES_PER_RAY + 1):
                 p, q = (origin + start * d).tolist(), (origin + reach[i] * d).tolist()
@@ -488,13 +509,15 @@ class ViewOracle:
     """The oracle for one view of one solid (see the module docstring).
 
     ``lines`` are the solid's model lines for this view, ``caster`` its mesh, ``size`` the
-    part's size (its box diagonal, mm), ``deflection`` the mesh's.
+    part's size (its box diagonal, mm), ``deflection`` the mesh's; past ``deadline``
+    (``time.monotonic()``) the rays stop with :class:`OracleOutOfTime`.
     """
 
     def __init__(self, spec: ViewSpec, lines: list[ModelLine], caster: RayCaster,
                  deflection: float, size: float, tolerance: float = DEFAULT_TOLERANCE,
-                 depth_tolerance: float | None = None) -> None:
+                 depth_tolerance: float | None = None, deadline: float | None = None) -> None:
         self.spec, self.lines, self.caster = spec, list(lines), caster
+        self.deadline = deadline
         self.tolerance = tolerance
         self.depth_tolerance = depth_tolerance if depth_tolerance is not None else max(
             DEPTH_FRACTION * deflection, MIN_DEPTH_TOLERANCE)
@@ -596,7 +619,7 @@ class ViewOracle:
         while todo.any():
             rows = np.flatnonzero(todo)
             s.hidden[rows] = self.caster.blocked(s.points3d[rows], self.direction,
-                                                 self.depth_tolerance)
+                                                 self.depth_tolerance, self.deadline)
             done |= todo
             # The nearest cast sample before and after each sample on its line.
             before = np.maximum.accumulate(np.where(done, index, -1))

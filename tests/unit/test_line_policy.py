@@ -114,14 +114,14 @@ ISOMETRIC = view_spec("Isometric", ViewKind.PICTORIAL, ISOMETRIC_DIRECTION)
 CORNERS = box_points(0, 0, 0, 40, 30, 20)
 
 
-def box_oracle(spec) -> ViewOracle:
+def box_oracle(spec, deadline=None) -> ViewOracle:
     """The oracle of the box from its corners alone: its twelve edges and its faces."""
     model = polyhedron(CORNERS, BOX_FACES)
     lines = [ModelLine(np.asarray(e.points, float), SourceKind.SHARP, e.id) for e in model.edges]
     triangles = [[loop[0][0], loop[0][k], loop[0][k + 1]] for loop in BOX_FACES
                  for k in (1, 2)]
     caster = RayCaster(np.array(CORNERS, float), np.array(triangles))
-    return ViewOracle(spec, lines, caster, deflection=0.0, size=60.0)
+    return ViewOracle(spec, lines, caster, deflection=0.0, size=60.0, deadline=deadline)
 
 
 def flipped(curves, to=LineKind.VISIBLE):
@@ -138,10 +138,10 @@ class BoxKernel:
     def project(self, spec, hidden):
         return KernelProjection(self.curves)
 
-    def oracle(self, spec):
+    def oracle(self, spec, deadline=None):
         if not self.has_oracle:
             raise KernelError("no oracle here")
-        return box_oracle(spec)
+        return box_oracle(spec, deadline)
 
 
 class FlippingCore:
@@ -203,9 +203,22 @@ def test_without_an_oracle_a_disagreement_draws_the_kernel_s_and_says_why(core):
 def test_once_the_oracle_has_spent_its_budget_a_disagreement_draws_the_kernel_s(core):
     right = core.project(ISOMETRIC, True).curves
     kernel, budget = BoxKernel(flipped(right)), TimeBudget(float("inf"))
-    oracle_budget = TimeBudget(1e-9)
+    oracle_budget = TimeBudget(60.0)
     first = own_or_techdraw(kernel, core, ISOMETRIC, True, budget, oracle_budget)
-    assert first.decision.code is Lines.ORACLE_CONFIRMS_CORE and oracle_budget.left < 0
+    assert first.decision.code is Lines.ORACLE_CONFIRMS_CORE and oracle_budget.left < 60.0
+    oracle_budget.spend(oracle_budget.left)
     second = own_or_techdraw(kernel, core, ISOMETRIC, True, budget, oracle_budget)
     assert second.source == "techdraw" and second.decision.code is Lines.CORE_DISAGREES
-    assert second.record["oracle"] == {"skipped": "the oracle used up its 0 s for this drawing"}
+    assert second.record["oracle"] == {"skipped": "the oracle used up its 60 s for this drawing"}
+
+
+def test_an_oracle_running_past_its_budget_is_stopped_and_the_kernel_s_drawn(core):
+    right = core.project(ISOMETRIC, True).curves
+    # Left over, but too little for a single ray: the clock stops it on its first cast.
+    oracle_budget = TimeBudget(1e-9)
+    lines = own_or_techdraw(BoxKernel(flipped(right)), core, ISOMETRIC, True,
+                            TimeBudget(float("inf")), oracle_budget)
+    assert lines.source == "techdraw" and lines.decision.code is Lines.CORE_DISAGREES
+    assert lines.record["oracle"] == {
+        "error": "OracleOutOfTime: the oracle ran past the time it was given"}
+    assert oracle_budget.left < 0

@@ -1,6 +1,8 @@
 """The hidden-line oracle's pure parts: outlines on a mesh, rays, verdicts and figures."""
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ from algorithms.drawing.primitives import Line, LineKind
 from algorithms.drawing.views import ViewKind, view_spec
 from algorithms.hidden_lines.oracle import (
     ModelLine,
+    OracleOutOfTime,
     ProjectionVerdict,
     RayCaster,
     SourceKind,
@@ -253,3 +256,12 @@ def test_shares_are_none_without_length():
     verdict = ProjectionVerdict(0.0, 0.0, 4.0, 3.0, 0.0, 1.0)
     assert verdict.visible_correct is None and verdict.hidden_correct == 0.75
     assert verdict.as_dict()["missing"] == 1.0
+
+
+def test_rays_stop_once_past_their_deadline():
+    caster = RayCaster(*square())
+    behind = np.array([[5.0, 5.0, 5.0]])
+    in_time = time.monotonic() + 60.0
+    assert caster.blocked(behind, FRONT.direction, 0.01, deadline=in_time).tolist() == [True]
+    with pytest.raises(OracleOutOfTime):
+        caster.blocked(behind, FRONT.direction, 0.01, deadline=time.monotonic() - 1.0)

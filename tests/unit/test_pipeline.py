@@ -34,7 +34,7 @@ class CoreAsKernel:
         self.projected.append(spec.name)
         return KernelProjection(tuple(self.core.project(spec, hidden).curves))
 
-    def oracle(self, spec):
+    def oracle(self, spec, deadline=None):
         raise KernelError("this kernel has no oracle")
 
 

@@ -30,7 +30,8 @@ from tests.model_on_sheet import (cut_face_vertices, drawn_lines, drawn_on_tange
 
 from .conftest import REPO
 
-pytestmark = pytest.mark.slow
+#: One worker draws the six parts once (a module fixture), the others go on with the rest.
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("written_drawing")]
 
 #: How far (sheet mm) a mapped model point may lie from the drawn line it should be on.
 ON_SHEET_MM = 0.05

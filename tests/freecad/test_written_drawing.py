@@ -104,10 +104,12 @@ def test_no_hidden_line_lies_under_a_visible_one(drawn, name):
     assert hidden_lying_under_visible(dxf_elements(result.dxf), UNDER_MM, CROSSING_MM) == 0
 
 
-@pytest.mark.parametrize("name", ["screw", "belt_tensioner_part2"])
+@pytest.mark.parametrize("name", ["belt_tensioner_part2"])
 def test_these_drawings_show_techdraws_lines(drawn, name):
     """The parts above whose TechDraw lines are drawn in some orthographic view, so that
-    the test above checks Algorithm F on TechDraw's lines too."""
+    the test above checks Algorithm F on TechDraw's lines too. (The screw's Right view was
+    one until the oracle confirmed our core's lines there; belt tensioner Part2's Top view
+    disagrees with TechDraw and its oracle needs far more than a drawing's 30 s for it.)"""
     assert any(v["hlr"].get("drawn") == "techdraw" for v in drawn(name).report["views"]
                if v["kind"] != "pictorial")
 

@@ -65,14 +65,19 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
-from vtkmodules.vtkCommonCore import mutable, vtkIdList, vtkPoints
-from vtkmodules.vtkCommonDataModel import (
-    vtkCellArray,
-    vtkCellLocator,
-    vtkGenericCell,
-    vtkPolyData,
-)
+
+try:    # FreeCAD's own Python (the GUI) may have no VTK: the drawing goes on without the oracle
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import mutable, vtkIdList, vtkPoints
+    from vtkmodules.vtkCommonDataModel import (
+        vtkCellArray,
+        vtkCellLocator,
+        vtkGenericCell,
+        vtkPolyData,
+    )
+    HAS_VTK = True
+except ImportError:
+    HAS_VTK = False
 
 from ..drawing.primitives import Curve, LineKind
 from ..drawing.views import ViewSpec
@@ -256,6 +261,9 @@ class RayCaster:
 
     def __init__(self, vertices: np.ndarray, triangles: np.ndarray,
                  owners: np.ndarray | None = None, graze: GrazeCheck | None = None) -> None:
+        if not HAS_VTK:
+            raise ImportError("the hidden-line oracle casts its rays with VTK, which this "
+                              "Python lacks: install pyvista (./tools/install.sh does)")
         vertices = np.ascontiguousarray(vertices, dtype=float).reshape(-1, 3)
         triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
         self.triangle_count = len(triangles)

@@ -50,10 +50,12 @@ _CURVE_ROLE = {LineKind.CENTRE: Role.CENTRE, LineKind.HATCH: Role.HATCH,
 
 @dataclass(frozen=True)
 class Strokes:
-    """A dimension's segments by role (sheet mm) and its text's box."""
+    """A dimension's segments by role (sheet mm) and its text's box; ``run`` the running
+    dimension it is a member of, whose members' lines meet by design (empty: none)."""
 
     segments: tuple[tuple[Role, Point, Point], ...]
     text_box: Bounds
+    run: str = ""
 
 
 def chained(points) -> list[tuple[Point, Point]]:
@@ -75,10 +77,10 @@ def strokes_of(dim: Dimension) -> Strokes:
     segments = [(Role.PROJECTION if role == "extension-line" else Role.SLIDER, a, b)
                 for role, a, b in drawn.lines]
     segments += [(Role.LEADER, a, b) for a, b in chained(drawn.leader)]
-    if drawn.arc is not None:
-        segments += [(Role.SLIDER, a, b) for a, b in chained(curve_points(drawn.arc))]
+    for arc in drawn.arcs:
+        segments += [(Role.SLIDER, a, b) for a, b in chained(curve_points(arc))]
     return Strokes(tuple(s for s in segments if math.dist(s[1], s[2]) > 1e-9),
-                   dim.text_box())
+                   dim.text_box(), dim.run.run if dim.run else "")
 
 
 def _grown(box: Bounds, margin: float) -> Bounds:
@@ -86,15 +88,16 @@ def _grown(box: Bounds, margin: float) -> Bounds:
 
 
 class _Layer:
-    """Segments with their boxes, roles and owners."""
+    """Segments with their boxes, roles, owners and runs (0: none)."""
 
     def __init__(self) -> None:
         self.segments = np.zeros((0, 4))
         self.low, self.high = np.zeros((0, 2)), np.zeros((0, 2))
         self.roles = np.zeros(0, dtype=int)
         self.owners = np.zeros(0, dtype=int)
+        self.runs = np.zeros(0, dtype=int)
 
-    def append(self, rows, roles, owner: int) -> None:
+    def append(self, rows, roles, owner: int, run: int = 0) -> None:
         if rows:
             added = np.asarray(rows, dtype=float)
             self.segments = np.vstack([self.segments, added])
@@ -102,11 +105,12 @@ class _Layer:
             self.high = np.vstack([self.high, np.maximum(added[:, :2], added[:, 2:])])
             self.roles = np.append(self.roles, roles)
             self.owners = np.append(self.owners, [owner] * len(rows))
+            self.runs = np.append(self.runs, [run] * len(rows))
 
     def remove(self, owner: int) -> None:
         keep = self.owners != owner
-        self.segments, self.roles, self.owners = (self.segments[keep], self.roles[keep],
-                                                  self.owners[keep])
+        self.segments, self.roles, self.owners, self.runs = (
+            self.segments[keep], self.roles[keep], self.owners[keep], self.runs[keep])
         self.low, self.high = self.low[keep], self.high[keep]
 
     def near(self, box: Bounds) -> np.ndarray:
@@ -127,6 +131,11 @@ class Field:
         self._fixed, self._placed = _Layer(), _Layer()
         self._boxes = np.zeros((0, 4))
         self._box_owners = np.zeros(0, dtype=int)
+        self._runs: dict[str, int] = {}
+
+    def run_id(self, run: str) -> int:
+        """The number the field knows a running dimension by (0 for none)."""
+        return self._runs.setdefault(run, len(self._runs) + 1) if run else 0
 
     def add_curves(self, curves: Iterable[Curve], to_sheet) -> np.ndarray:
         """A view's curves, ``to_sheet`` mapping its coordinates to the sheet; returns
@@ -146,7 +155,8 @@ class Field:
 
     def add(self, strokes: Strokes, owner: int) -> None:
         self._placed.append([(*a, *b) for _, a, b in strokes.segments],
-                            [int(r) for r, _, _ in strokes.segments], owner)
+                            [int(r) for r, _, _ in strokes.segments], owner,
+                            self.run_id(strokes.run))
         self.add_text(strokes.text_box, owner)
 
     def remove(self, owner: int) -> None:
@@ -154,10 +164,16 @@ class Field:
         keep = self._box_owners != owner
         self._boxes, self._box_owners = self._boxes[keep], self._box_owners[keep]
 
-    def _selected(self, box: Bounds) -> tuple[np.ndarray, np.ndarray]:
-        """The segments whose own box meets ``box`` (K, 4) and their roles."""
-        picked = [(layer.segments[i], layer.roles[i])
-                  for layer in (self._fixed, self._placed) for i in (layer.near(box),)]
+    def _selected(self, box: Bounds, apart_from: str = "") -> tuple[np.ndarray, np.ndarray]:
+        """The segments whose own box meets ``box`` (K, 4) and their roles; none of the
+        run ``apart_from``'s, given."""
+        run = self.run_id(apart_from)
+        picked = []
+        for layer in (self._fixed, self._placed):
+            index = layer.near(box)
+            if run:
+                index = index[layer.runs[index] != run]
+            picked.append((layer.segments[index], layer.roles[index]))
         return np.vstack([p[0] for p in picked]), np.concatenate([p[1] for p in picked])
 
     def lines_through(self, box: Bounds) -> np.ndarray:
@@ -191,21 +207,24 @@ class Field:
         grown = boxes + np.array([-1, -1, 1, 1]) * TEXT_MARGIN_MM
         return bool(np.any(_through_boxes(segments, grown)))
 
-    def _local(self, segments: np.ndarray, margin: float = 0.0
+    def _local(self, segments: np.ndarray, margin: float = 0.0, apart_from: str = ""
                ) -> tuple[np.ndarray, np.ndarray]:
-        """The field's segments near the box of ``segments``, and their roles."""
+        """The field's segments near the box of ``segments`` (none of the run
+        ``apart_from``'s), and their roles."""
         box = (float(np.min(segments[:, [0, 2]])) - margin,
                float(np.min(segments[:, [1, 3]])) - margin,
                float(np.max(segments[:, [0, 2]])) + margin,
                float(np.max(segments[:, [1, 3]])) + margin)
-        return self._selected(box)
+        return self._selected(box, apart_from)
 
-    def crossings(self, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def crossings(self, segments: np.ndarray, apart_from: str = ""
+                  ) -> tuple[np.ndarray, np.ndarray]:
         """Which field segments each of ``segments`` (M, 4) crosses away from both's
-        ends: a boolean (M, K) matrix and the K segments' roles."""
+        ends: a boolean (M, K) matrix and the K segments' roles. A running dimension's
+        members (``apart_from``) meet one another by design and are not counted."""
         if not len(segments):
             return np.zeros((0, 0), dtype=bool), np.zeros(0, dtype=int)
-        s, roles = self._local(segments)
+        s, roles = self._local(segments, apart_from=apart_from)
         if not len(s):
             return np.zeros((len(segments), 0), dtype=bool), roles
         a, r = segments[:, None, :2], (segments[:, 2:] - segments[:, :2])[:, None, :]
@@ -220,13 +239,14 @@ class Field:
         hit = ok & (t > slack_t) & (t < 1 - slack_t) & (u > slack_u) & (u < 1 - slack_u)
         return hit, roles
 
-    def superposes(self, segments: np.ndarray, roles: tuple[Role, ...]) -> bool:
+    def superposes(self, segments: np.ndarray, roles: tuple[Role, ...],
+                   apart_from: str = "") -> bool:
         """Whether one of ``segments`` (M, 4) lies on a field segment of one of ``roles``
         (parallel, nearer than :data:`SUPERPOSED_MM`, overlapping along it): 10.3.6's
-        absolute rejection."""
+        absolute rejection; the run ``apart_from``'s own segments are not counted."""
         if not len(segments):
             return False
-        s, found = self._local(segments, SUPERPOSED_MM)
+        s, found = self._local(segments, SUPERPOSED_MM, apart_from)
         s = s[np.isin(found, [int(r) for r in roles])]
         if not len(s):
             return False

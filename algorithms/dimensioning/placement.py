@@ -228,17 +228,18 @@ def _sides(start: Point, end: Point, along, frame: _Frame) -> tuple[tuple[float,
     return (first, (-first[0], -first[1]))
 
 
-def _slider(owner: int, proto: Dimension, start: Point, end: Point, along, frame: _Frame
-            ) -> Slider | None:
-    """A slider between the feature points ``start`` and ``end`` measuring along the
-    in-view direction ``along`` (turned to point right, or up), or None when they do not
-    lie apart along it."""
+def _slider(owner: int, proto: Dimension, start: Point, end: Point, along, frame: _Frame,
+            datum: str = "") -> Slider | None:
+    """A slider between the feature points ``start`` (a location's datum point) and
+    ``end`` measuring along the in-view direction ``along`` (turned to point right, or
+    up), or None when they do not lie apart along it; ``datum`` a location's."""
     ux, uy = along
     if ux < -_SQUARE or (abs(ux) <= _SQUARE and uy < 0):
         ux, uy = -ux, -uy
     if abs(_dot(end, (ux, uy)) - _dot(start, (ux, uy))) < _SQUARE:
         return None
-    return Slider(owner, proto, (start, end), (ux, uy), _sides(start, end, (ux, uy), frame))
+    return Slider(owner, proto, (start, end), (ux, uy), _sides(start, end, (ux, uy), frame),
+                  datum)
 
 
 def _on_circle(proto: Dimension, centre: Point, radius: float,
@@ -409,7 +410,7 @@ def _classified(items: Sequence[DimensionItem], frame: _Frame, first_owner: int
             along = frame.in_view(measure.axis)
             if np.linalg.norm(along) > 1 - _SQUARE:
                 slider = _slider(owner, proto, *(frame.sheet(p) for p in measure.points),
-                                 along, frame)
+                                 along, frame, item.datum or "")
                 sliders += [slider] if slider else []
         elif isinstance(measure, CircleMeasure):
             seen_along = abs(float(np.dot(measure.axis, frame.spec.direction)))

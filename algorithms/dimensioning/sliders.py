@@ -18,6 +18,13 @@ normal of one side of the view:
 - Its text centred on it, or staggered along it, or beyond an end, whichever is clear;
   a slider whose text or line cannot be made clear where it is moves out one spacing
   and the side settles again.
+- Many locations from one datum along one direction (:data:`RUNNING_FROM` or more) are
+  not stacked one spacing apart, as parallel dimensions, but drawn as one running
+  dimension (ISO 129-1 superimposed running dimensioning): one line from the datum's
+  origin circle, an arrow where each feature's projection line meets it, each value
+  along its projection line beyond the line. Where values would stand too near one
+  another to read, the later ones go to a second line of the run beyond the first one's
+  values (its next tier), and so on: a few lines instead of one per location.
 """
 from __future__ import annotations
 
@@ -28,12 +35,14 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..drawing.dimension_strokes import OUTSIDE_ARROW_OVERRUN
-from ..drawing.primitives import DIMENSION_TEXT_GAP, Dimension, Point, aligned_text_rotation
+from ..drawing.dimension_strokes import ORIGIN_RADIUS
+from ..drawing.primitives import DIMENSION_TEXT_GAP, Dimension, Point, RunShare, aligned_text_rotation
 from .field import Field, strokes_of
 from .weights import (INTERNAL_EVIDENCE_MM, OTHER_SIDE_MM, PULL, STAGGER_MM, TEXT_BEYOND_MM,
                       Assessment, assess, clearest)
 
-__all__ = ["Slider", "settle_sliders", "FIRST_LINE_MM", "LINE_SPACING_MM",
+__all__ = ["Slider", "Membership", "settle_sliders", "running_members", "RUNNING_FROM",
+           "FIRST_LINE_MM", "LINE_SPACING_MM",
            "EXTENSION_GAP_MM", "EXTENSION_OVERRUN_MM", "ARROW_ROOM_MM", "TEXT_CLEARANCE_MM"]
 
 FIRST_LINE_MM = 10.0
@@ -51,6 +60,15 @@ SETTLING_ROUNDS = 10
 #: Two attractors this near along a slider share one projection line.
 _SHARED_MM = 0.05
 MOVES_OUT = 5
+#: Up to five parallel dimensions from one datum read at a glance, ISO 129-1's usual
+#: parallel dimensioning; from six on, one datum's locations along one direction on one
+#: view are a running dimension, whose one line takes the room of the many.
+RUNNING_FROM = 6
+#: Where a running dimension's value starts along its projection line, beyond the line.
+RUN_TEXT_START_MM = DIMENSION_TEXT_GAP
+#: Clear space along a running dimension's line between one value and the next value or
+#: projection line (the field's text gap and more).
+RUN_TEXT_CLEARANCE_MM = 2.0
 
 Vector = tuple[float, float]
 
@@ -70,16 +88,47 @@ def text_up(rotation_deg: float) -> Vector:
 
 
 @dataclass(frozen=True)
+class Membership:
+    """A slider's place in a running dimension: the run's name, the origin attractor (the
+    datum point whose projection line the run draws), its tier (0 the line nearest the
+    view), how far its tier lies beyond the run's first line, where along the line its
+    share of it starts (the origin, or the member before it on its tier), and whether it
+    draws the origin (one member of each tier)."""
+
+    run: str
+    origin: Point
+    tier: int
+    tier_offset: float
+    draws_from: float
+    draws_origin: bool
+
+
+@dataclass(frozen=True)
 class Slider:
     """One linear dimension to settle: its owner number, its prototype (texts, kind), its
-    attractors on the sheet, the direction it measures (right or up) and the normals of
-    the sides it may go to, the usual one first."""
+    attractors on the sheet (a location's datum point first), the direction it measures
+    (right or up) and the normals of the sides it may go to, the usual one first;
+    ``datum`` names the datum and direction a location is measured from (empty for a
+    size), ``member`` its place in a running dimension, when it is in one."""
 
     owner: int
     proto: Dimension
     attractors: tuple[Point, Point]
     along: Vector
     sides: tuple[Vector, ...]
+    datum: str = ""
+    member: Membership | None = None
+
+    @property
+    def key(self) -> int | str:
+        """What moves together: a slider alone, or a whole running dimension."""
+        return self.member.run if self.member else self.owner
+
+    @property
+    def depth(self) -> float:
+        """How far beyond its line it reaches outwards: a running dimension's value
+        stands along its projection line; any other's text lies within a spacing."""
+        return RUN_TEXT_START_MM + self.proto.text_width() if self.member else 0.0
 
     @property
     def span(self) -> tuple[float, float]:
@@ -94,7 +143,10 @@ class Slider:
     def text_slots(self, wide: bool = False) -> list[tuple[float, float]]:
         """Where its text's centre may go along its line, with what each costs: the
         middle, staggered along the line, then beyond either end; ``wide``, at every
-        tenth of the room along it and further beyond the ends too."""
+        tenth of the room along it and further beyond the ends too. A running
+        dimension's member has one place, at its arrow."""
+        if self.member:
+            return [(_dot(self.attractors[1], self.along), 0.0)]
         lo, hi = self.span
         width, space = self.proto.text_width(), self.space
         slots = []
@@ -112,12 +164,22 @@ class Slider:
         return slots
 
     def arrows_outside(self, text_at: float) -> bool:
+        if self.member:
+            return False
         lo, hi = self.span
         inside = lo < text_at < hi
         return self.space < 2 * ARROW_ROOM_MM + (self.proto.text_width() if inside else 0.0)
 
     def extent(self, text_at: float) -> tuple[float, float]:
-        """What it covers along its line with its text at ``text_at``."""
+        """What it covers along its line with its text at ``text_at``: a running
+        dimension's member its share of the line, its value and the origin it draws."""
+        if self.member:
+            end = _dot(self.attractors[1], self.along)
+            covered = [self.member.draws_from, end, *run_text_span(self)]
+            if self.member.draws_origin:
+                at = _dot(self.member.origin, self.along)
+                covered += [at - ORIGIN_RADIUS, at + ORIGIN_RADIUS]
+            return (min(covered), max(covered))
         lo, hi = self.span
         overrun = OUTSIDE_ARROW_OVERRUN if self.arrows_outside(text_at) else 0.0
         half = self.proto.text_width() / 2 + TEXT_CLEARANCE_MM
@@ -126,24 +188,72 @@ class Slider:
     def drawn(self, normal: Vector, level: float, text_at: float) -> Dimension:
         """The dimension with its line at ``level`` along ``normal`` and its text's
         centre at ``text_at`` along it."""
+        if self.member:
+            return self._drawn_running(normal, level)
         ends = sorted(self.attractors, key=lambda p: _dot(p, self.along))
         line = tuple(_along(p, normal, level - _dot(p, normal)) for p in ends)
-        extension = []
-        for p, q in zip(ends, line):
-            reach = level - _dot(p, normal)
-            if abs(reach) > EXTENSION_GAP_MM:
-                sign = 1.0 if reach > 0 else -1.0
-                extension.append((_along(p, normal, sign * EXTENSION_GAP_MM),
-                                  _along(q, normal, sign * EXTENSION_OVERRUN_MM)))
+        extension = [e for e in (_projection_line(p, q, normal, level)
+                                 for p, q in zip(ends, line)) if e is not None]
         rotation = aligned_text_rotation(line[0], line[1])
         middle = _along(line[0], self.along, text_at - _dot(line[0], self.along))
         return replace(self.proto, dimension_line=line, extension_lines=tuple(extension),
                        text_rotation_deg=rotation, arrows_outside=self.arrows_outside(text_at),
                        text_position=_along(middle, text_up(rotation), DIMENSION_TEXT_GAP))
 
+    def _drawn_running(self, normal: Vector, level: float) -> Dimension:
+        """A running dimension's member at ``level``: its line from the origin to its
+        arrow, of which it draws its share, its projection line (and the origin's, when it
+        draws the origin) and its value along its projection line beyond the line."""
+        member = self.member
+        assert member is not None
+        origin, end = (_along(p, normal, level - _dot(p, normal))
+                       for p in (member.origin, self.attractors[1]))
+        extension = [_projection_line(p, q, normal, level) for p, q in
+                     ((self.attractors[1], end),) + (((member.origin, origin),)
+                                                     if member.draws_origin else ())]
+        rotation = run_text_rotation(normal)
+        outwards = RUN_TEXT_START_MM + self.proto.text_width() / 2
+        text_position = _along(_along(end, normal, outwards), text_up(rotation),
+                               DIMENSION_TEXT_GAP)
+        draws_from = _along(origin, self.along, member.draws_from - _dot(origin, self.along))
+        return replace(self.proto, dimension_line=(origin, end),
+                       extension_lines=tuple(e for e in extension if e is not None),
+                       text_rotation_deg=rotation, arrows_outside=False,
+                       text_position=text_position,
+                       run=RunShare(member.run, draws_from, member.draws_origin))
+
     def pull(self, normal: Vector, level: float) -> float:
         """10.3.3: the sum of its distances to its attractors at ``level``."""
         return sum(abs(level - _dot(p, normal)) for p in self.attractors)
+
+
+def _projection_line(feature: Point, on_line: Point, normal: Vector, level: float
+                     ) -> tuple[Point, Point] | None:
+    """The projection line from ``feature`` to its dimension line at ``level`` (a gap at
+    the feature, an overrun past the line), or None when the line runs through it."""
+    reach = level - _dot(feature, normal)
+    if abs(reach) <= EXTENSION_GAP_MM:
+        return None
+    sign = 1.0 if reach > 0 else -1.0
+    return (_along(feature, normal, sign * EXTENSION_GAP_MM),
+            _along(on_line, normal, sign * EXTENSION_OVERRUN_MM))
+
+
+def run_text_rotation(normal: Vector) -> float:
+    """A running dimension's values stand along its projection lines (ISO 129-1),
+    readable from the bottom or the right."""
+    return aligned_text_rotation((0.0, 0.0), normal)
+
+
+def run_text_span(slider: Slider) -> tuple[float, float]:
+    """Where a running dimension member's value lies along the run's line: beside its
+    projection line, on the side its letters stand up towards."""
+    up = text_up(run_text_rotation((-slider.along[1], slider.along[0])))
+    towards = 1.0 if _dot(up, slider.along) > 0 else -1.0
+    end = _dot(slider.attractors[1], slider.along)
+    near = end + towards * DIMENSION_TEXT_GAP
+    far = end + towards * (DIMENSION_TEXT_GAP + slider.proto.text_height)
+    return (min(near, far), max(near, far))
 
 
 @dataclass
@@ -161,7 +271,7 @@ class _State:
     edges: _Edges                          # the view's own segments
     sides: dict[Vector, _Side]
     text_at: dict[int, float]
-    raised: dict[int, float]               # how far each was moved out after a fault
+    raised: dict[int | str, float]         # how far each (or each run) was moved out
     levels: dict[int, float] = field(default_factory=dict)
     inner: dict[int, Dimension] = field(default_factory=dict)
     crossed_over: set[int] = field(default_factory=set)
@@ -234,7 +344,13 @@ def _arrive(state: _State, slider: Slider, side: _Side) -> None:
     """10.4.5.1-10.4.5.3: ``slider`` comes in from outside all of ``side``'s sliders. A
     parallel slider it overlaps whose projection lines it would cross stops it, outside
     that one; one whose projection lines it would not cross it passes (changes places
-    with). Those it does not overlap do not stand in its way."""
+    with). Those it does not overlap do not stand in its way, nor does it come between
+    the members of a running dimension."""
+    side.members.insert(_outside_runs(side.members, _stop(state, slider, side)), slider)
+
+
+def _stop(state: _State, slider: Slider, side: _Side) -> int:
+    """Where among ``side``'s sliders (innermost first) ``slider`` comes to rest."""
     extent = slider.extent(state.text_at[slider.owner])
     position = len(side.members)
     for index in range(len(side.members) - 1, -1, -1):
@@ -244,21 +360,61 @@ def _arrive(state: _State, slider: Slider, side: _Side) -> None:
         if _crosses_projection_lines(slider, extent, other):
             break
         position = index
-    side.members.insert(position, slider)
+    return position
+
+
+def _outside_runs(members: list[Slider], position: int) -> int:
+    """``position``, or past the running dimension it would fall within."""
+    while 0 < position < len(members) and members[position - 1].member \
+            and members[position].key == members[position - 1].key:
+        position += 1
+    return position
+
+
+def _arrive_run(state: _State, run: list[Slider], side: _Side) -> None:
+    """A running dimension comes in as one: it rests where the first of its members to
+    be stopped rests, all of them together."""
+    position = _outside_runs(side.members, max(_stop(state, m, side) for m in run))
+    side.members[position:position] = run
 
 
 def _settle_levels(state: _State, side: _Side) -> None:
     """Each slider's level, innermost first: clear of the Edges in its strip (and moved
     out as far as it had to be), and one spacing outside every slider inside it that it
-    overlaps."""
-    extents = [s.extent(state.text_at[s.owner]) for s in side.members]
-    for index, (slider, extent) in enumerate(zip(side.members, extents)):
-        level = _blocking_level(state.edges, slider, side.normal, extent) + \
-            state.raised.get(slider.owner, 0.0)
-        for inner, inner_extent in zip(side.members[:index], extents[:index]):
-            if _overlap(extent, inner_extent):
-                level = max(level, state.levels[inner.owner] + LINE_SPACING_MM)
-        state.levels[slider.owner] = level
+    overlaps (outside the values of a running dimension). A running dimension's members
+    share its first line's level, each tier beyond it by its offset."""
+    members = side.members
+    extents = [s.extent(state.text_at[s.owner]) for s in members]
+    settled: list[tuple[Slider, tuple[float, float]]] = []
+    index = 0
+    while index < len(members):
+        end = index + 1
+        while members[index].member and end < len(members) and \
+                members[end].key == members[index].key:
+            end += 1
+        block = list(zip(members[index:end], extents[index:end]))
+        base = max(_own_level(state, s, side.normal, extent, settled) - _tier_offset(s)
+                   for s, extent in block)
+        for s, _ in block:
+            state.levels[s.owner] = base + _tier_offset(s)
+        settled += block
+        index = end
+
+
+def _tier_offset(slider: Slider) -> float:
+    return slider.member.tier_offset if slider.member else 0.0
+
+
+def _own_level(state: _State, slider: Slider, normal: Vector, extent,
+               inside: list[tuple[Slider, tuple[float, float]]]) -> float:
+    """Its level alone: clear of the Edges in its strip, moved out as far as it had to
+    be, and outside each slider ``inside`` it that it overlaps."""
+    level = _blocking_level(state.edges, slider, normal, extent) + \
+        state.raised.get(slider.key, 0.0)
+    for inner, inner_extent in inside:
+        if _overlap(extent, inner_extent):
+            level = max(level, state.levels[inner.owner] + inner.depth + LINE_SPACING_MM)
+    return level
 
 
 def _external_side(state: _State, slider: Slider, field_now: Field) -> _Side:
@@ -327,27 +483,29 @@ def _settle_round(state: _State, field_now: Field) -> bool:
             field_now.remove(s.owner)
             state.text_at[s.owner] = _best_text(state, s, side.normal, field_now)[0]
             _redraw(state, s, side.normal, field_now)
-    settled = True
+    settled, moved = True, set()
     for side in list(state.sides.values()):
         for s in list(side.members):
             field_now.remove(s.owner)
             dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
             faulted = bool(assess(strokes_of(dim), field_now).faults)
             field_now.add(strokes_of(dim), s.owner)
-            if faulted:
+            if faulted and s.key not in moved:
+                moved.add(s.key)
                 settled = _move_out(state, s, side) and settled
     return settled
 
 
 def _move_out(state: _State, slider: Slider, side: _Side) -> bool:
-    """A slider still at fault moves out one spacing; once it has moved out as far as it
-    may, it goes over to its other side once, from the start. False when it moved."""
-    raised = state.raised.get(slider.owner, 0.0)
+    """A slider still at fault moves out one spacing (a running dimension with all its
+    members); once it has moved out as far as it may, it goes over to its other side
+    once, from the start (a running dimension stays). False when it moved."""
+    raised = state.raised.get(slider.key, 0.0)
     if raised < MOVES_OUT * LINE_SPACING_MM:
-        state.raised[slider.owner] = raised + LINE_SPACING_MM
+        state.raised[slider.key] = raised + LINE_SPACING_MM
         return False
     others = [n for n in slider.sides if n != side.normal]
-    if slider.owner in state.crossed_over or not others:
+    if slider.member or slider.owner in state.crossed_over or not others:
         return True
     state.crossed_over.add(slider.owner)
     state.raised[slider.owner] = 0.0
@@ -370,7 +528,9 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     a text no usual slot clears is left where the best of them puts it."""
     state = _State(_Edges(edges), {}, {s.owner: s.text_slots()[0][0] for s in sliders}, {},
                    thorough=thorough)
-    for slider in sliders:
+    runs = _runs(sliders)
+    running = {s.owner for run in runs.values() for s in run}
+    for slider in (s for s in sliders if s.owner not in running):
         side = _external_side(state, slider, field_now)
         pull = slider.pull(side.normal, _blocking_level(
             state.edges, slider, side.normal, slider.extent(state.text_at[slider.owner])))
@@ -380,6 +540,11 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
         else:
             state.inner[slider.owner] = internal
             field_now.add(strokes_of(internal), slider.owner)
+    for name, run in runs.items():
+        side = _external_side(state, max(run, key=lambda s: s.space), field_now)
+        members = running_members(run, side.normal, name)
+        state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
+        _arrive_run(state, members, side)
     _settle(state, field_now)
     if _evict_struck_internal(state, sliders, field_now):
         _settle(state, field_now)
@@ -389,6 +554,68 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
             dim = s.drawn(side.normal, state.levels[s.owner], state.text_at[s.owner])
             placed[s.owner] = (dim, strategy_of(dim, internal=False))
     return placed
+
+
+def _runs(sliders: Sequence[Slider]) -> dict[str, list[Slider]]:
+    """The locations that become running dimensions: :data:`RUNNING_FROM` or more from
+    one datum along one direction, by the run's name."""
+    by_datum: dict[tuple, list[Slider]] = {}
+    for slider in sliders:
+        if slider.datum:
+            by_datum.setdefault((slider.datum, slider.along), []).append(slider)
+    return {f"{run[0].proto.view} {datum} running": run
+            for (datum, _), run in by_datum.items() if len(run) >= RUNNING_FROM}
+
+
+def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Slider]:
+    """The sliders of a running dimension on the side ``normal`` as its members, in
+    tiers. The origin's projection line is drawn from the datum point nearest the line.
+    Nearest the origin first, each member goes to the first tier where its value is
+    clear of the tier's values (:data:`RUN_TEXT_CLEARANCE_MM`), no value it passes
+    through on its way out stands on its projection line, and no projection line
+    passing out through its tier (an outer member's, the origin's) stands on its value.
+    A tier lies beyond the values of the one inside it by half a spacing."""
+    origin = max((s.attractors[0] for s in run), key=lambda p: _dot(p, normal))
+    along = run[0].along
+    at_origin = _dot(origin, along)
+    tiers: list[list[Slider]] = []
+    spans = {s.owner: run_text_span(s) for s in run}
+
+    def stands_on(span, at: float, clearance: float) -> bool:
+        return span[0] - clearance < at < span[1] + clearance
+
+    def fits(slider: Slider, tier: int) -> bool:
+        span, at = spans[slider.owner], _dot(slider.attractors[1], along)
+        if stands_on(span, at_origin, ORIGIN_RADIUS + RUN_TEXT_CLEARANCE_MM):
+            return False
+        if any(stands_on(spans[o.owner], at, RUN_TEXT_CLEARANCE_MM)
+               for inner in tiers[:tier + 1] for o in inner):
+            return False
+        if any(stands_on(span, _dot(o.attractors[1], along), RUN_TEXT_CLEARANCE_MM)
+               for outer in tiers[tier:] for o in outer):
+            return False
+        return all(spans[o.owner][1] + RUN_TEXT_CLEARANCE_MM <= span[0]
+                   or span[1] + RUN_TEXT_CLEARANCE_MM <= spans[o.owner][0]
+                   for o in (tiers[tier] if tier < len(tiers) else ()))
+
+    for slider in sorted(run, key=lambda s: (abs(_dot(s.attractors[1], along) - at_origin),
+                                             s.owner)):
+        tier = next(t for t in range(len(tiers) + 1) if fits(slider, t))
+        if tier == len(tiers):
+            tiers.append([])
+        tiers[tier].append(slider)
+    members, offset = [], 0.0
+    for tier, placed in enumerate(tiers):
+        last = {1.0: at_origin, -1.0: at_origin}
+        for index, slider in enumerate(placed):
+            at = _dot(slider.attractors[1], along)
+            way = 1.0 if at > at_origin else -1.0
+            members.append(replace(slider, member=Membership(
+                name, origin, tier, offset, last[way], index == 0)))
+            last[way] = at
+        offset += RUN_TEXT_START_MM + max(s.proto.text_width() for s in placed) + \
+            LINE_SPACING_MM / 2
+    return members
 
 
 def _settle(state: _State, field_now: Field) -> None:
@@ -425,7 +652,10 @@ def strategy_of(dim: Dimension, internal: bool) -> str:
     """Fig. 10.4's name for how a linear dimension's projection lines run: S1 none; one
     (S2 positive, S3 negative); two of one sign, internal (S4, S5) or external (S6, S7);
     two of opposite signs (S8). A projection line is positive when it heads away from
-    its feature at an angle in [0, 180) degrees (10.2)."""
+    its feature at an angle in [0, 180) degrees (10.2). A running dimension's member is
+    "running"."""
+    if dim.run is not None:
+        return "running"
     signs = []
     for start, end in dim.extension_lines:
         angle = math.degrees(math.atan2(end[1] - start[1], end[0] - start[0])) % 360.0

@@ -68,13 +68,13 @@ def assess(strokes: Strokes, field: Field, penalty: float = 0.0) -> Assessment:
     segments = np.array([(*a, *b) for _, a, b in strokes.segments], dtype=float).reshape(-1, 4)
     if field.texts_struck_by(segments):
         faults.append("strikes a text")
-    hit, hit_roles = field.crossings(segments)
+    hit, hit_roles = field.crossings(segments, strokes.run)
     lines = (roles == int(Role.SLIDER)) | (roles == int(Role.LEADER))
     crossing_lines = np.isin(hit_roles, (int(Role.SLIDER), int(Role.LEADER)))
     if np.any(hit[lines][:, crossing_lines]):
         faults.append("crosses a dimension line")
     if field.superposes(segments[lines], (Role.CENTRE, Role.PROJECTION, Role.EDGE,
-                                          Role.SLIDER)):
+                                          Role.SLIDER), strokes.run):
         faults.append("superposed on a line")
     projection = roles == int(Role.PROJECTION)
     cost = penalty + PULL * pulled_length(strokes)

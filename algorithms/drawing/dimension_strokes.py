@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from .primitives import Arc, Bounds, Dimension, DimensionKind, LineKind, Point, union_bounds
 
-__all__ = ["ARROW_LENGTH", "ARROW_ANGLE_DEG", "OUTSIDE_ARROW_OVERRUN", "Arrow",
+__all__ = ["ARROW_LENGTH", "ARROW_ANGLE_DEG", "OUTSIDE_ARROW_OVERRUN", "ORIGIN_RADIUS", "Arrow",
            "DimensionStrokes", "dimension_strokes", "dimension_bounds"]
 
 #: ISO 129-1 closed filled arrow: 3 mm long, 15 degrees included angle.
@@ -19,6 +19,9 @@ ARROW_LENGTH = 3.0
 ARROW_ANGLE_DEG = 15.0
 #: How far a dimension line runs on past an arrow drawn outside its extension line.
 OUTSIDE_ARROW_OVERRUN = 2.0 * ARROW_LENGTH
+#: ISO 129-1's origin indicator of a running dimension: a small open circle, drawn in
+#: proportion to the arrowheads (its diameter one arrow's length).
+ORIGIN_RADIUS = ARROW_LENGTH / 2
 
 
 @dataclass(frozen=True)
@@ -42,13 +45,20 @@ class Arrow:
 class DimensionStrokes:
     """A dimension's strokes in sheet mm: ``lines`` as (role, start, end) with role
     "extension-line" or "dimension-line"; ``arc`` an angular dimension's arc; ``leader``
-    a note's polyline (empty otherwise); ``arrows`` its arrowheads. Lines that end at an
-    arrow's tip stop inside the arrow, so that no line cap pokes past the tip."""
+    a note's polyline (empty otherwise); ``arrows`` its arrowheads; ``origin`` a running
+    dimension's origin circle, where this member draws it. Lines that end
+    at an arrow's tip stop inside the arrow, so that no line cap pokes past the tip."""
 
     lines: tuple[tuple[str, Point, Point], ...]
     arc: Arc | None
     leader: tuple[Point, ...]
     arrows: tuple[Arrow, ...]
+    origin: Arc | None = None
+
+    @property
+    def arcs(self) -> tuple[Arc, ...]:
+        """The arcs it draws: an angle's, a running dimension's origin circle."""
+        return tuple(a for a in (self.arc, self.origin) if a is not None)
 
 
 def _unit(p: Point, q: Point) -> tuple[float, float]:
@@ -80,6 +90,26 @@ def _straight_line(dim: Dimension) -> tuple[tuple[tuple[str, Point, Point], ...]
     return (line,), (Arrow(p1, u),) + ((Arrow(p0, back),) if both else ())
 
 
+def _running_share(dim: Dimension) -> tuple[tuple[tuple[str, Point, Point], ...],
+                                             tuple[Arrow, ...]]:
+    """A running dimension member's share of the run's line: from where it takes the line
+    over (clear of the origin's circle when that is where) to its one arrow."""
+    assert dim.run is not None
+    origin, end = dim.dimension_line
+    if math.dist(origin, end) == 0.0:
+        return (), ()
+    u = _unit(origin, end)
+    start = dim.run.draws_from
+    if math.dist(start, origin) < 1e-9:
+        start = _offset(origin, u, ORIGIN_RADIUS)
+    line = ("dimension-line", start, _offset(end, u, -ARROW_LENGTH / 2))
+    return ((line,) if _dot(u, line[1], line[2]) > 0.0 else ()), (Arrow(end, u),)
+
+
+def _dot(u: tuple[float, float], p: Point, q: Point) -> float:
+    return u[0] * (q[0] - p[0]) + u[1] * (q[1] - p[1])
+
+
 def _angular_arc(dim: Dimension) -> tuple[Arc, tuple[Arrow, ...]]:
     """The arc about ``arc_centre`` from the first point counter-clockwise to the second,
     with arrows along its tangents pointing away from its inside."""
@@ -107,6 +137,11 @@ def dimension_strokes(dim: Dimension) -> DimensionStrokes:
     if dim.kind is DimensionKind.ANGLE and dim.arc_centre is not None:
         arc, arrows = _angular_arc(dim)
         return DimensionStrokes(extension, arc, (), arrows)
+    if dim.run is not None:
+        lines, arrows = _running_share(dim)
+        origin = Arc(dim.dimension_line[0], ORIGIN_RADIUS, 0.0, 360.0, LineKind.THIN) \
+            if dim.run.origin else None
+        return DimensionStrokes(extension + lines, None, (), arrows, origin)
     lines, arrows = _straight_line(dim)
     return DimensionStrokes(extension + lines, None, (), arrows)
 
@@ -117,6 +152,5 @@ def dimension_bounds(dim: Dimension) -> Bounds:
     points = [p for _, start, end in strokes.lines for p in (start, end)]
     points += list(strokes.leader) + [p for a in strokes.arrows for p in a.outline()]
     boxes = [(x, y, x, y) for x, y in points] + [dim.text_box()]
-    if strokes.arc is not None:
-        boxes.append(strokes.arc.bounds())
+    boxes += [arc.bounds() for arc in strokes.arcs]
     return union_bounds(boxes)

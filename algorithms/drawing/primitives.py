@@ -25,7 +25,7 @@ from ..standards import ISO_LINE_WIDTHS, SHEET_SIZES
 
 __all__ = [
     "LineKind", "ViewKind", "DimensionKind", "Projection", "Point", "Bounds",
-    "Line", "Arc", "Ellipse", "Polyline", "Curve", "Text", "Dimension", "View",
+    "Line", "Arc", "Ellipse", "Polyline", "Curve", "Text", "Dimension", "RunShare", "View",
     "Sheet", "TitleBlock", "Drawing", "LineWeights",
     "CHARACTER_WIDTH_RATIO", "aligned_text_rotation", "union_bounds", "curve_points",
 ]
@@ -333,6 +333,20 @@ DIMENSION_TEXT_HEIGHT = 3.5
 
 
 @dataclass(frozen=True)
+class RunShare:
+    """A linear dimension's share of a running dimension (ISO 129-1 superimposed running
+    dimensioning: one line from an origin, an arrow where each feature's projection line
+    meets it, each value along its projection line). ``run`` names the run (one line of
+    it: its members on one level); the member draws the run's line from ``draws_from``
+    (the origin, or the end of the member before it on the line) to its own arrow, and,
+    when ``origin``, the origin's circle and projection line."""
+
+    run: str
+    draws_from: Point
+    origin: bool = False
+
+
+@dataclass(frozen=True)
 class Dimension:
     """One dimension, all geometry in sheet mm (ISO 129-1).
 
@@ -347,6 +361,8 @@ class Dimension:
     ``tolerance`` is the deviations as printed after the text ("±0.1", "+0.1/-0.2").
     ``strategy`` says how the placement drew it (Fig. 10.4's S1-S8 for a linear one,
     Fig. 4.10's for a circle, "leader", "arc"), empty when nothing placed it.
+    ``run``, set, makes it a member of a running dimension: ``dimension_line`` runs from
+    the run's origin to its arrow, what it draws of it is :class:`RunShare`'s.
     """
 
     kind: DimensionKind
@@ -366,6 +382,7 @@ class Dimension:
     name: str = ""
     leader: tuple[Point, ...] = ()
     strategy: str = ""
+    run: RunShare | None = None
 
     def __post_init__(self) -> None:
         if self.text_position is None:

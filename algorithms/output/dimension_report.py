@@ -43,7 +43,7 @@ def _drawn(dimension: Dimension | None) -> dict:
     if dimension is None:
         return {"text_box": None, "dimension_line": None, "extension_lines": [], "leader": None,
                 "arrows_outside": None, "drawn_lines": [], "dimension_arc": None,
-                "placement": None}
+                "placement": None, "run": None}
     strokes = dimension_strokes(dimension)
     lines = [{"role": role, "points": [_rounded(start), _rounded(end)]}
              for role, start, end in strokes.lines]
@@ -60,7 +60,13 @@ def _drawn(dimension: Dimension | None) -> dict:
             "dimension_arc": None if arc is None else {
                 "centre": _rounded(arc.centre), "radius": round(arc.radius, 3),
                 "start_deg": round(arc.start_deg, 3), "sweep_deg": round(arc.sweep_deg, 3)},
-            "placement": dimension.strategy or None}
+            "placement": dimension.strategy or None,
+            "run": None if dimension.run is None else {
+                "name": dimension.run.run, "origin": _rounded(dimension.dimension_line[0]),
+                "draws_from": _rounded(dimension.run.draws_from),
+                "origin_circle": None if strokes.origin is None else {
+                    "centre": _rounded(strokes.origin.centre),
+                    "radius": round(strokes.origin.radius, 3)}}}
 
 
 def dimension_entries(scheme: DimensionScheme, drawing: Drawing,

@@ -125,9 +125,9 @@ def _dimension_entities(dim: Dimension) -> list[str]:
     for (x0, y0), (x1, y1) in segments:
         if is_drawable(Line((x0, y0), (x1, y1), LineKind.THIN)):
             out += _pairs(0, "LINE", 8, layer, 10, x0, 20, y0, 11, x1, 21, y1)
-    if strokes.arc is not None and is_drawable(strokes.arc):
-        arc = strokes.arc
-        out += _arc(layer, arc.centre, arc.radius, arc.start_deg, arc.sweep_deg)
+    for arc in strokes.arcs:
+        if is_drawable(arc):
+            out += _arc(layer, arc.centre, arc.radius, arc.start_deg, arc.sweep_deg)
     for arrow in strokes.arrows:
         (x0, y0), (x1, y1), (x2, y2) = arrow.outline()
         # A triangle is a SOLID with its third corner given twice.

@@ -111,8 +111,8 @@ def _dimension_strokes(drawing: Drawing) -> list[_Stroke]:
         drawn = dimension_strokes(dim)
         strokes += [_Stroke(dim.name, role, a, b) for role, a, b in drawn.lines]
         strokes += _pieces(dim.name, "leader", list(drawn.leader), curve=False)
-        if drawn.arc is not None:
-            strokes += _pieces(dim.name, "dimension-line", curve_points(drawn.arc), curve=True)
+        for arc in drawn.arcs:
+            strokes += _pieces(dim.name, "dimension-line", curve_points(arc), curve=True)
     return strokes
 
 

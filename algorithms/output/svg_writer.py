@@ -188,12 +188,12 @@ def _dimension_svg(canvas: _Canvas, dim: Dimension, weights: LineWeights) -> str
     strokes = dimension_strokes(dim)
     parts = [_thin_line(canvas, p, q, weights, role) for role, p, q in strokes.lines
              if is_drawable(Line(p, q, LineKind.THIN))]
-    if strokes.arc is not None and is_drawable(strokes.arc):
-        arc = strokes.arc
-        d = _arc_path(canvas, arc.radius, arc.radius, 0.0, arc.point_at, arc.start_deg,
-                      arc.sweep_deg)
-        parts.append(f'<path class="thin dimension-line" d="{d}" '
-                     f'stroke-width="{svg_number(weights.thin)}"/>')
+    for arc, role in ((strokes.arc, "dimension-line"), (strokes.origin, "origin")):
+        if arc is not None and is_drawable(arc):
+            d = _arc_path(canvas, arc.radius, arc.radius, 0.0, arc.point_at, arc.start_deg,
+                          arc.sweep_deg)
+            parts.append(f'<path class="thin {role}" d="{d}" '
+                         f'stroke-width="{svg_number(weights.thin)}"/>')
     if strokes.leader and is_drawable(Polyline(strokes.leader, LineKind.THIN)):
         points = _points_svg(canvas, strokes.leader)
         parts.append(f'<polyline class="thin leader" points="{points}" '

@@ -3,7 +3,7 @@
 
 Nothing here imports the product's measure (:mod:`algorithms.output.legibility`) or the
 placement: the geometry is the report's (each dimension's ``text_box``, ``drawn_lines``,
-``dimension_arc``; the sheet's ``frame`` and ``title_block``) and the tests are written
+``dimension_arc``, a running dimension's origin circle; the sheet's ``frame`` and ``title_block``) and the tests are written
 afresh, by another method: a line or arc is split where it meets a box's sides and each
 piece tested by its middle; an arc is an exact circle, never a polyline. What it finds:
 
@@ -182,26 +182,25 @@ def _arc_meets_arc(one: _Circle, other: _Circle) -> bool:
 @dataclass(frozen=True)
 class _Drawn:
     """One dimension as the report gives it: its text's box, its straight strokes as
-    (role, start, end), its arc."""
+    (role, start, end), its arcs (an angle's, a running dimension's origin circle)."""
 
     name: str
     text_box: Box
     segments: tuple[tuple[str, Point, Point], ...]
-    arc: _Circle | None
+    arcs: tuple[_Circle, ...]
 
     def strikes(self, box: Box) -> bool:
         return any(_segment_enters(p, q, box) for _, p, q in self.segments) or \
-            (self.arc is not None and _arc_enters(self.arc, box))
+            any(_arc_enters(arc, box) for arc in self.arcs)
 
     def crosses(self, other: _Drawn) -> bool:
         mine, theirs = self.dimension_lines(), other.dimension_lines()
         if any(_line_meets_line(p, q, r, s) for p, q in mine for r, s in theirs):
             return True
-        if self.arc is not None and (any(_line_meets_arc(r, s, self.arc) for r, s in theirs)
-                                     or (other.arc is not None
-                                         and _arc_meets_arc(self.arc, other.arc))):
+        if any(_line_meets_arc(r, s, arc) for arc in self.arcs for r, s in theirs) or \
+                any(_arc_meets_arc(one, two) for one in self.arcs for two in other.arcs):
             return True
-        return other.arc is not None and any(_line_meets_arc(p, q, other.arc) for p, q in mine)
+        return any(_line_meets_arc(p, q, arc) for arc in other.arcs for p, q in mine)
 
     def dimension_lines(self) -> list[tuple[Point, Point]]:
         return [(p, q) for role, p, q in self.segments if role in ("dimension-line", "leader")]
@@ -211,11 +210,15 @@ def _drawn(entry: dict) -> _Drawn:
     segments = tuple((line["role"], tuple(p), tuple(q)) for line in entry["drawn_lines"]
                      for p, q in zip(line["points"], line["points"][1:])
                      if math.dist(p, q) > _EPS)
+    arcs = []
     arc = entry.get("dimension_arc")
-    circle = None if arc is None else _Circle(tuple(arc["centre"]), arc["radius"],
-                                              math.radians(arc["start_deg"]),
-                                              math.radians(arc["sweep_deg"]))
-    return _Drawn(entry["name"], tuple(entry["text_box"]), segments, circle)
+    if arc is not None:
+        arcs.append(_Circle(tuple(arc["centre"]), arc["radius"],
+                            math.radians(arc["start_deg"]), math.radians(arc["sweep_deg"])))
+    origin = (entry.get("run") or {}).get("origin_circle")
+    if origin is not None:
+        arcs.append(_Circle(tuple(origin["centre"]), origin["radius"], 0.0, 2 * math.pi))
+    return _Drawn(entry["name"], tuple(entry["text_box"]), segments, tuple(arcs))
 
 
 def _off_frame(box: Box, frame: Box, title_block: Box) -> bool:

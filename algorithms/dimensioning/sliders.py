@@ -542,9 +542,14 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
             field_now.add(strokes_of(internal), slider.owner)
     for name, run in runs.items():
         side = _external_side(state, max(run, key=lambda s: s.space), field_now)
-        members = running_members(run, side.normal, name)
+        members, left_out = running_members(run, side.normal, name)
+        if len(members) < RUNNING_FROM:
+            members, left_out = [], list(run)
         state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
-        _arrive_run(state, members, side)
+        if members:
+            _arrive_run(state, members, side)
+        for slider in left_out:
+            _arrive(state, slider, _external_side(state, slider, field_now))
     _settle(state, field_now)
     if _evict_struck_internal(state, sliders, field_now):
         _settle(state, field_now)
@@ -567,55 +572,61 @@ def _runs(sliders: Sequence[Slider]) -> dict[str, list[Slider]]:
             for (datum, _), run in by_datum.items() if len(run) >= RUNNING_FROM}
 
 
-def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Slider]:
+def running_members(run: Sequence[Slider], normal: Vector, name: str
+                    ) -> tuple[list[Slider], list[Slider]]:
     """The sliders of a running dimension on the side ``normal`` as its members, in
-    tiers. The origin's projection line is drawn from the datum point nearest the line.
-    Nearest the origin first, each member goes to the first tier where its value is
-    clear of the tier's values (:data:`RUN_TEXT_CLEARANCE_MM`), no value it passes
-    through on its way out stands on its projection line, and no projection line
-    passing out through its tier (an outer member's, the origin's) stands on its value.
-    A tier lies beyond the values of the one inside it by half a spacing."""
+    tiers, and those left out of it, to be parallel dimensions. The origin's projection
+    line is drawn from the datum point nearest the line.
+
+    Every value stands on the same side of its projection line, so a value can only
+    stand on the projection lines of members on that side of it: each such member goes
+    to a tier inside the value's (its projection line then ends short of it). Taken
+    from that side on, each member goes to the first tier beyond all of those whose
+    projection lines its value would stand on, where its value is clear of the tier's
+    values (:data:`RUN_TEXT_CLEARANCE_MM`). A tier lies beyond the values of the one
+    inside it by half a spacing. A location whose value stands on the origin's
+    projection line (which every tier's origin needs) is left out."""
     origin = max((s.attractors[0] for s in run), key=lambda p: _dot(p, normal))
     along = run[0].along
     at_origin = _dot(origin, along)
-    tiers: list[list[Slider]] = []
     spans = {s.owner: run_text_span(s) for s in run}
+    at = {s.owner: _dot(s.attractors[1], along) for s in run}
+    towards = 1.0 if spans[run[0].owner][0] > at[run[0].owner] else -1.0
 
-    def stands_on(span, at: float, clearance: float) -> bool:
-        return span[0] - clearance < at < span[1] + clearance
+    def stands_on(slider: Slider, position: float, clearance: float) -> bool:
+        low, high = spans[slider.owner]
+        return low - clearance < position < high + clearance
 
-    def fits(slider: Slider, tier: int) -> bool:
-        span, at = spans[slider.owner], _dot(slider.attractors[1], along)
-        if stands_on(span, at_origin, ORIGIN_RADIUS + RUN_TEXT_CLEARANCE_MM):
-            return False
-        if any(stands_on(spans[o.owner], at, RUN_TEXT_CLEARANCE_MM)
-               for inner in tiers[:tier + 1] for o in inner):
-            return False
-        if any(stands_on(span, _dot(o.attractors[1], along), RUN_TEXT_CLEARANCE_MM)
-               for outer in tiers[tier:] for o in outer):
-            return False
-        return all(spans[o.owner][1] + RUN_TEXT_CLEARANCE_MM <= span[0]
-                   or span[1] + RUN_TEXT_CLEARANCE_MM <= spans[o.owner][0]
-                   for o in (tiers[tier] if tier < len(tiers) else ()))
-
-    for slider in sorted(run, key=lambda s: (abs(_dot(s.attractors[1], along) - at_origin),
-                                             s.owner)):
-        tier = next(t for t in range(len(tiers) + 1) if fits(slider, t))
-        if tier == len(tiers):
-            tiers.append([])
-        tiers[tier].append(slider)
+    tier_of: dict[int, int] = {}
+    members_in: list[list[Slider]] = []
+    left_out = []
+    for slider in sorted(run, key=lambda s: (-towards * at[s.owner], s.owner)):
+        if stands_on(slider, at_origin, ORIGIN_RADIUS + RUN_TEXT_CLEARANCE_MM):
+            left_out.append(slider)
+            continue
+        tier = 1 + max((tier_of[o.owner] for placed in members_in for o in placed
+                        if stands_on(slider, at[o.owner], RUN_TEXT_CLEARANCE_MM)), default=-1)
+        while tier < len(members_in) and any(
+                spans[o.owner][0] < spans[slider.owner][1] + RUN_TEXT_CLEARANCE_MM
+                and spans[slider.owner][0] < spans[o.owner][1] + RUN_TEXT_CLEARANCE_MM
+                for o in members_in[tier]):
+            tier += 1
+        if tier == len(members_in):
+            members_in.append([])
+        members_in[tier].append(slider)
+        tier_of[slider.owner] = tier
     members, offset = [], 0.0
-    for tier, placed in enumerate(tiers):
+    for tier, placed in enumerate(members_in):
         last = {1.0: at_origin, -1.0: at_origin}
-        for index, slider in enumerate(placed):
-            at = _dot(slider.attractors[1], along)
-            way = 1.0 if at > at_origin else -1.0
+        for index, slider in enumerate(sorted(placed,
+                                              key=lambda s: abs(at[s.owner] - at_origin))):
+            way = 1.0 if at[slider.owner] > at_origin else -1.0
             members.append(replace(slider, member=Membership(
                 name, origin, tier, offset, last[way], index == 0)))
-            last[way] = at
+            last[way] = at[slider.owner]
         offset += RUN_TEXT_START_MM + max(s.proto.text_width() for s in placed) + \
             LINE_SPACING_MM / 2
-    return members
+    return members, left_out
 
 
 def _settle(state: _State, field_now: Field) -> None:

@@ -23,6 +23,7 @@ from algorithms.output.dimension_report import dimension_entries
 from algorithms.output.dxf_writer import write_dxf
 from algorithms.output.legibility import measure_legibility
 from algorithms.output.svg_writer import write_svg
+from tests.legibility_recheck import recheck
 
 TOP = view_spec("Top", ViewKind.EXTERIOR, (0.0, 0.0, 1.0), (0, -1), up_hint=(0.0, 1.0, 0.0))
 #: Holes along a bar, two pairs too near for their values to stand side by side.
@@ -131,3 +132,39 @@ def test_writers_and_report_carry_the_origin_circle_and_the_run():
         assert entry["placement"] == "running"
         assert (run["origin_circle"] is None) != dims[entry["name"]].run.origin
         assert math.dist(run["origin"], entry["dimension_line"][0]) < 1e-3
+
+
+def test_a_location_a_value_stands_over_goes_to_a_line_inside_that_values():
+    # 40's value stands left of its projection line, over 39.5's: 39.5 must end short
+    # of it, on a line of the run inside 40's.
+    view, _, dims = placed(tuple(sorted(SPREAD + (39.5,))))
+    by_value = {d.value: d for d in dims.values()}
+    assert by_value[39.5].run is not None and by_value[40.0].run is not None
+    level = {v: abs(d.dimension_line[0][1] - view.sheet_bounds()[3]) for v, d in by_value.items()}
+    assert level[39.5] < level[40.0]
+    assert measure_legibility(Drawing(Sheet("A3"), TitleBlock("Bar"), (view,),
+                                      tuple(dims.values()))).legible
+
+
+def test_a_location_whose_value_stands_on_the_origins_projection_line_stays_parallel():
+    view, _, dims = placed((2.0,) + SPREAD)
+    near = next(d for d in dims.values() if d.value == pytest.approx(2.0))
+    assert near.run is None and near.strategy in ("S6", "S7")
+    assert sum(d.run is not None for d in dims.values()) == len(SPREAD)
+
+
+def test_the_independent_recheck_finds_the_run_legible_from_the_report_alone():
+    view, items, dims = placed(tuple(sorted(SPREAD + (39.5,))))
+    drawing = Drawing(Sheet("A3"), TitleBlock("Bar"), (view,), tuple(dims.values()))
+    report = {"dimensions": dimension_entries(DimensionScheme(tuple(items)), drawing),
+              "sheet": {"frame": list(drawing.sheet.frame()),
+                        "title_block": list(drawing.sheet.title_block())}}
+    found = recheck(report)
+    assert not (found.text_overlaps or found.text_struck or found.line_crossings
+                or found.off_frame)
+    # The recheck sees the origin circles: a text put on one is struck.
+    entry = next(e for e in report["dimensions"] if e["run"]["origin_circle"])
+    (x, y), r = entry["run"]["origin_circle"]["centre"], entry["run"]["origin_circle"]["radius"]
+    other = next(e for e in report["dimensions"] if e is not entry)
+    other["text_box"] = [x - r, y - r / 2, x + r, y + r / 2]
+    assert (other["name"], entry["name"]) in recheck(report).text_struck

@@ -92,8 +92,9 @@ class Membership:
     """A slider's place in a running dimension: the run's name, the origin attractor (the
     datum point whose projection line the run draws), its tier (0 the line nearest the
     view), how far its tier lies beyond the run's first line, where along the line its
-    share of it starts (the origin, or the member before it on its tier), and whether it
-    draws the origin (one member of each tier)."""
+    share of it starts (the origin, or the member before it on its tier), whether it
+    draws the origin (one member of each tier), and the side of its projection line its
+    value stands on (+1 or -1 along the line: away from the origin)."""
 
     run: str
     origin: Point
@@ -101,6 +102,7 @@ class Membership:
     tier_offset: float
     draws_from: float
     draws_origin: bool
+    text_side: float
 
 
 @dataclass(frozen=True)
@@ -175,7 +177,8 @@ class Slider:
         dimension's member its share of the line, its value and the origin it draws."""
         if self.member:
             end = _dot(self.attractors[1], self.along)
-            covered = [self.member.draws_from, end, *run_text_span(self)]
+            covered = [self.member.draws_from, end,
+                       *run_text_span(self, self.member.text_side)]
             if self.member.draws_origin:
                 at = _dot(self.member.origin, self.along)
                 covered += [at - ORIGIN_RADIUS, at + ORIGIN_RADIUS]
@@ -212,9 +215,10 @@ class Slider:
                      ((self.attractors[1], end),) + (((member.origin, origin),)
                                                      if member.draws_origin else ())]
         rotation = run_text_rotation(normal)
-        outwards = RUN_TEXT_START_MM + self.proto.text_width() / 2
-        text_position = _along(_along(end, normal, outwards), text_up(rotation),
-                               DIMENSION_TEXT_GAP)
+        height = self.proto.text_height
+        centre = _along(_along(end, normal, RUN_TEXT_START_MM + self.proto.text_width() / 2),
+                        self.along, member.text_side * (DIMENSION_TEXT_GAP + height / 2))
+        text_position = _along(centre, text_up(rotation), -height / 2)
         draws_from = _along(origin, self.along, member.draws_from - _dot(origin, self.along))
         return replace(self.proto, dimension_line=(origin, end),
                        extension_lines=tuple(e for e in extension if e is not None),
@@ -245,14 +249,12 @@ def run_text_rotation(normal: Vector) -> float:
     return aligned_text_rotation((0.0, 0.0), normal)
 
 
-def run_text_span(slider: Slider) -> tuple[float, float]:
+def run_text_span(slider: Slider, side: float) -> tuple[float, float]:
     """Where a running dimension member's value lies along the run's line: beside its
-    projection line, on the side its letters stand up towards."""
-    up = text_up(run_text_rotation((-slider.along[1], slider.along[0])))
-    towards = 1.0 if _dot(up, slider.along) > 0 else -1.0
+    projection line, on the ``side`` (+1 or -1 along the line) it stands on."""
     end = _dot(slider.attractors[1], slider.along)
-    near = end + towards * DIMENSION_TEXT_GAP
-    far = end + towards * (DIMENSION_TEXT_GAP + slider.proto.text_height)
+    near = end + side * DIMENSION_TEXT_GAP
+    far = end + side * (DIMENSION_TEXT_GAP + slider.proto.text_height)
     return (min(near, far), max(near, far))
 
 
@@ -542,14 +544,9 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
             field_now.add(strokes_of(internal), slider.owner)
     for name, run in runs.items():
         side = _external_side(state, max(run, key=lambda s: s.space), field_now)
-        members, left_out = running_members(run, side.normal, name)
-        if len(members) < RUNNING_FROM:
-            members, left_out = [], list(run)
+        members = running_members(run, side.normal, name)
         state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
-        if members:
-            _arrive_run(state, members, side)
-        for slider in left_out:
-            _arrive(state, slider, _external_side(state, slider, field_now))
+        _arrive_run(state, members, side)
     _settle(state, field_now)
     if _evict_struck_internal(state, sliders, field_now):
         _settle(state, field_now)
@@ -572,61 +569,53 @@ def _runs(sliders: Sequence[Slider]) -> dict[str, list[Slider]]:
             for (datum, _), run in by_datum.items() if len(run) >= RUNNING_FROM}
 
 
-def running_members(run: Sequence[Slider], normal: Vector, name: str
-                    ) -> tuple[list[Slider], list[Slider]]:
+def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Slider]:
     """The sliders of a running dimension on the side ``normal`` as its members, in
-    tiers, and those left out of it, to be parallel dimensions. The origin's projection
-    line is drawn from the datum point nearest the line.
+    tiers. The origin's projection line is drawn from the datum point nearest the line.
 
-    Every value stands on the same side of its projection line, so a value can only
-    stand on the projection lines of members on that side of it: each such member goes
-    to a tier inside the value's (its projection line then ends short of it). Taken
-    from that side on, each member goes to the first tier beyond all of those whose
+    Each value stands beside its projection line on the side away from the origin, so
+    none stands on the origin's projection line, and a value can only stand on the
+    projection lines of members farther out on its side: each such member goes to a
+    tier inside the value's (its projection line then ends short of it). Taken from
+    the far ends in, each member goes to the first tier beyond all of those whose
     projection lines its value would stand on, where its value is clear of the tier's
     values (:data:`RUN_TEXT_CLEARANCE_MM`). A tier lies beyond the values of the one
-    inside it by half a spacing. A location whose value stands on the origin's
-    projection line (which every tier's origin needs) is left out."""
+    inside it by half a spacing."""
     origin = max((s.attractors[0] for s in run), key=lambda p: _dot(p, normal))
     along = run[0].along
     at_origin = _dot(origin, along)
-    spans = {s.owner: run_text_span(s) for s in run}
     at = {s.owner: _dot(s.attractors[1], along) for s in run}
-    towards = 1.0 if spans[run[0].owner][0] > at[run[0].owner] else -1.0
+    side = {s.owner: 1.0 if at[s.owner] > at_origin else -1.0 for s in run}
+    spans = {s.owner: run_text_span(s, side[s.owner]) for s in run}
 
-    def stands_on(slider: Slider, position: float, clearance: float) -> bool:
-        low, high = spans[slider.owner]
-        return low - clearance < position < high + clearance
+    def apart(one: tuple[float, float], other: tuple[float, float]) -> bool:
+        return one[1] + RUN_TEXT_CLEARANCE_MM <= other[0] or \
+            other[1] + RUN_TEXT_CLEARANCE_MM <= one[0]
 
     tier_of: dict[int, int] = {}
-    members_in: list[list[Slider]] = []
-    left_out = []
-    for slider in sorted(run, key=lambda s: (-towards * at[s.owner], s.owner)):
-        if stands_on(slider, at_origin, ORIGIN_RADIUS + RUN_TEXT_CLEARANCE_MM):
-            left_out.append(slider)
-            continue
-        tier = 1 + max((tier_of[o.owner] for placed in members_in for o in placed
-                        if stands_on(slider, at[o.owner], RUN_TEXT_CLEARANCE_MM)), default=-1)
-        while tier < len(members_in) and any(
-                spans[o.owner][0] < spans[slider.owner][1] + RUN_TEXT_CLEARANCE_MM
-                and spans[slider.owner][0] < spans[o.owner][1] + RUN_TEXT_CLEARANCE_MM
-                for o in members_in[tier]):
+    tiers: list[list[Slider]] = []
+    for slider in sorted(run, key=lambda s: (-abs(at[s.owner] - at_origin), s.owner)):
+        span = spans[slider.owner]
+        tier = 1 + max((tier_of[o] for o in tier_of
+                        if not apart(span, (at[o], at[o]))), default=-1)
+        while tier < len(tiers) and not all(apart(span, spans[o.owner]) for o in tiers[tier]):
             tier += 1
-        if tier == len(members_in):
-            members_in.append([])
-        members_in[tier].append(slider)
+        if tier == len(tiers):
+            tiers.append([])
+        tiers[tier].append(slider)
         tier_of[slider.owner] = tier
     members, offset = [], 0.0
-    for tier, placed in enumerate(members_in):
+    for tier, placed in enumerate(tiers):
         last = {1.0: at_origin, -1.0: at_origin}
         for index, slider in enumerate(sorted(placed,
                                               key=lambda s: abs(at[s.owner] - at_origin))):
-            way = 1.0 if at[slider.owner] > at_origin else -1.0
             members.append(replace(slider, member=Membership(
-                name, origin, tier, offset, last[way], index == 0)))
-            last[way] = at[slider.owner]
+                name, origin, tier, offset, last[side[slider.owner]], index == 0,
+                side[slider.owner])))
+            last[side[slider.owner]] = at[slider.owner]
         offset += RUN_TEXT_START_MM + max(s.proto.text_width() for s in placed) + \
             LINE_SPACING_MM / 2
-    return members, left_out
+    return members
 
 
 def _settle(state: _State, field_now: Field) -> None:

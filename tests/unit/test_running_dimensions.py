@@ -135,22 +135,27 @@ def test_writers_and_report_carry_the_origin_circle_and_the_run():
 
 
 def test_a_location_a_value_stands_over_goes_to_a_line_inside_that_values():
-    # 40's value stands left of its projection line, over 39.5's: 39.5 must end short
-    # of it, on a line of the run inside 40's.
+    # Values stand on the side away from the origin: 39.5's over 40's projection line,
+    # 40's over 42's. Each must end short of the value over it, on a line inside.
     view, _, dims = placed(tuple(sorted(SPREAD + (39.5,))))
     by_value = {d.value: d for d in dims.values()}
-    assert by_value[39.5].run is not None and by_value[40.0].run is not None
-    level = {v: abs(d.dimension_line[0][1] - view.sheet_bounds()[3]) for v, d in by_value.items()}
-    assert level[39.5] < level[40.0]
+    _, low, _, high = view.sheet_bounds()
+    level = {v: min(abs(d.dimension_line[0][1] - low), abs(d.dimension_line[0][1] - high))
+             for v, d in by_value.items()}  # how far out of the view
+    assert level[42.0] < level[40.0] < level[39.5]
     assert measure_legibility(Drawing(Sheet("A3"), TitleBlock("Bar"), (view,),
                                       tuple(dims.values()))).legible
 
 
-def test_a_location_whose_value_stands_on_the_origins_projection_line_stays_parallel():
+def test_no_value_stands_on_the_origins_projection_line_each_stands_away_from_it():
     view, _, dims = placed((2.0,) + SPREAD)
-    near = next(d for d in dims.values() if d.value == pytest.approx(2.0))
-    assert near.run is None and near.strategy in ("S6", "S7")
-    assert sum(d.run is not None for d in dims.values()) == len(SPREAD)
+    assert all(d.run is not None for d in dims.values())
+    origin_x = view.to_sheet((0.0, 0.0))[0]
+    for d in dims.values():
+        end_x = d.dimension_line[1][0]
+        assert d.text_box()[0] > end_x > origin_x  # beside its line, away from the origin
+    assert measure_legibility(Drawing(Sheet("A3"), TitleBlock("Bar"), (view,),
+                                      tuple(dims.values()))).legible
 
 
 def test_the_independent_recheck_finds_the_run_legible_from_the_report_alone():

@@ -49,7 +49,7 @@ from .progress import NO_PROGRESS, Progress, StageTimes, counted, one_step
 from .sections.plan import DrawnSection, SectionPlan, hatch_alike, plan_sections
 from .sheet.layout import (LABEL_ROOM_MM, VIEW_LABEL_GAP, VIEW_LABEL_HEIGHT, Layout, LayoutError,
                            ViewBox, plan_layout)
-from .standards import STANDARD_SCALES, format_scale
+from .standards import SHEET_SIZES, STANDARD_SCALES, format_scale
 
 __all__ = ["PartToDraw", "ModelStage", "ViewsStage", "LinesStage", "Annotations",
            "SheetStage", "DrawingPlan", "check_model", "choose_views", "plan_view_sections",
@@ -295,8 +295,10 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
     the largest the views alone take on that sheet (an enlargement for a small part,
     whose dimensions take less of it in model mm the larger it is drawn) down, at which
     the views fit with the room at that scale: on that sheet, or on a larger one at no
-    more than the first scale. Fitting gets easier as the scale falls, so the scale is
-    found by halving the candidates, each room planned once.
+    more than the first scale. Fitting mostly gets easier as the scale falls, so the
+    scale is found by halving the candidates, each room planned once (then the larger
+    ones passed over). When the dimensions drove the scale to a quarter of the first
+    or below, a larger scale on a larger sheet is tried too (:func:`_drawn_larger`).
 
     Raises :class:`algorithms.sheet.layout.LayoutError` when the views cannot fit."""
     if options.scale:
@@ -327,24 +329,62 @@ def lay_out(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,
         return None
 
     found = _largest_fitting(scales, fitted)
+    if options.sheet is None and (found is None
+                                  or found.scale * _CROWDED_BY <= first.scale):
+        found = _drawn_larger(boxes, room_at, found) or found
     if found is None:
         raise LayoutError(f"the views with their dimensions fit on no sheet up to A0 at a "
                           f"standard scale up to {format_scale(first.scale)}")
     return found
 
 
+#: When the dimensions make the scale fall to a quarter of the first plan's or less, it
+#: is they, not the part, that set the scale: a larger sheet at a larger scale is tried.
+_CROWDED_BY = 4.0
+
+
+def _drawn_larger(boxes: list[ViewBox], room_at: Callable[[float], list[ViewBox]],
+                  found: Layout | None) -> Layout | None:
+    """When the dimensions made the scale fall far below the first plan's, a larger
+    scale on any sheet up to the largest: a running dimension's values that crowd into many
+    tiers at a small scale stand in one or two drawn larger. The largest standard scale
+    above ``found``'s, up to what the views alone take on the largest sheet, that fits;
+    None when none does."""
+    largest_sheet = max(SHEET_SIZES, key=lambda name: SHEET_SIZES[name][0] * SHEET_SIZES[name][1])
+    try:
+        largest = plan_layout(boxes, largest_sheet, None).scale
+    except LayoutError:
+        return None
+    for scale in sorted((s for s in STANDARD_SCALES
+                         if s <= largest and (found is None or s > found.scale)), reverse=True):
+        try:
+            return plan_layout(room_at(scale), None, scale)
+        except LayoutError:
+            continue
+    return None
+
+
 def _largest_fitting(scales: list[float], fitted: Callable[[float], Layout | None]
                      ) -> Layout | None:
-    """The layout at the first of ``scales`` (largest first) that fits, by bisection."""
-    low, high, best = 0, len(scales) - 1, None
+    """The layout at the first of ``scales`` (largest first) that fits. Fitting mostly
+    gets easier as the scale falls (parallel dimensions take the same sheet mm at any
+    scale), so bisection finds one; but a running dimension's values crowd into more
+    tiers the smaller it is drawn, so the larger scales bisection passed over are tried
+    after it, largest first."""
+    low, high, best, failed = 0, len(scales) - 1, None, set()
     while low <= high:
         middle = (low + high) // 2
         layout = fitted(scales[middle])
         if layout is None:
+            failed.add(middle)
             low = middle + 1
         else:
-            best, high = layout, middle - 1
-    return best
+            best, high = (middle, layout), middle - 1
+    for index in range(len(scales) if best is None else best[0]):
+        layout = None if index in failed else fitted(scales[index])
+        if layout is not None:
+            return layout
+    return None if best is None else best[1]
 
 
 def enlarged_layout(views: ViewsStage, boxes: list[ViewBox], options: DrawingOptions,

@@ -90,6 +90,9 @@ ROOM_MARGIN_MM = LINE_SPACING_MM / 2
 #: An angle stated by its vertically opposite angle (the same value, across the vertex,
 #: on projection lines along the lines carried on through it) costs this much more.
 _OPPOSITE_ANGLE_MM = 6.0
+#: An angle whose lines meet so far off (the arc's sheet mm from their intersection) is
+#: drawn about the nearer end of one of them instead, from a parallel to the other.
+_FAR_VERTEX_MM = 80.0
 #: How near an arc's end a radius or a leader may meet it (degrees).
 _ARC_END_DEG = 5.0
 #: A radius line longer than this (sheet mm) starts short of its centre (ISO 129-1: a
@@ -327,6 +330,10 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Sea
     if abs(cross) < _SQUARE * np.linalg.norm(d1) * np.linalg.norm(d2):
         return []
     vertex = p + d1 * ((r - p)[0] * d2[1] - (r - p)[1] * d2[0]) / cross
+    far = [max(segment, key=lambda end: float(np.linalg.norm(end - vertex)))
+           for segment in segments]
+    if min(float(np.linalg.norm(end - vertex)) for end in far) > _FAR_VERTEX_MM:
+        return _from_a_parallel(proto, vertex, far, search)
     rays, reaches = _rays(vertex, segments, measure.value)
     opposite = [-ray for ray in rays]
     return _angle_arcs(proto, vertex, rays, reaches, search, 0.0) + _angle_arcs(
@@ -335,11 +342,33 @@ def _angles(proto: Dimension, measure: AngleMeasure, frame: _Frame, search: _Sea
          for ray, segment in zip(opposite, segments)], search, _OPPOSITE_ANGLE_MM)
 
 
+def _from_a_parallel(proto: Dimension, vertex: np.ndarray, far: list, search: _Search
+                     ) -> list[tuple[Dimension, float]]:
+    """A small angle between lines meeting far off the view (a draft, a taper): its arc
+    about the end of one line (``far``: each line's end away from their intersection),
+    between that line, or its carrying on, and a projection line from there parallel
+    to the other, which makes the same angle."""
+    units = [(end - vertex) / np.linalg.norm(end - vertex) for end in far]
+    found = []
+    for one in (0, 1):
+        for sign in (1.0, -1.0):
+            reaches = [0.0, 0.0]
+            if sign < 0:  # back along the line itself, to the intersection
+                reaches[one] = float(np.linalg.norm(far[one] - vertex))
+            found += [(replace(d, strategy="arc from a parallel"), cost)
+                      for d, cost in _angle_arcs(proto, far[one], [sign * u for u in units],
+                                                 reaches, search, _OPPOSITE_ANGLE_MM,
+                                                 on_its_line=True)]
+    return found
+
+
 def _angle_arcs(proto: Dimension, vertex: np.ndarray, rays: list, reaches: list[float],
-          search: _Search, penalty: float) -> list[tuple[Dimension, float]]:
+                search: _Search, penalty: float, on_its_line: bool = False
+                ) -> list[tuple[Dimension, float]]:
     """The arcs about ``vertex`` between ``rays`` (each line's segment reaching so far
     along its ray), their texts on the bisector, staggered along the arc or beyond its
-    ends, each with what it costs over ``penalty``."""
+    ends, each with what it costs over ``penalty``; ``on_its_line``, the arcs end on
+    the segments themselves, from the first line's spacing out."""
     rays, reaches = list(rays), list(reaches)
     angles = [math.degrees(math.atan2(ray[1], ray[0])) for ray in rays]
     if (angles[1] - angles[0]) % 360.0 > 180.0:
@@ -349,8 +378,9 @@ def _angle_arcs(proto: Dimension, vertex: np.ndarray, rays: list, reaches: list[
     middle = math.radians(angles[0] + (angles[1] - angles[0]) % 360.0 / 2)
     rotation = aligned_text_rotation((0.0, 0.0), (-math.sin(middle), math.cos(middle)))
     near = min(reaches) * 0.7
-    radii = [(near, "arc inside")] if near > 2 * proto.text_width() else []
-    radii += [(max(max(reaches), 0.0) + FIRST_LINE_MM + LINE_SPACING_MM * k, "arc")
+    radii = [(near, "arc inside")] if near > 2 * proto.text_width() and not on_its_line else []
+    start = 0.0 if on_its_line else max(max(reaches), 0.0)
+    radii += [(start + FIRST_LINE_MM + LINE_SPACING_MM * k, "arc")
               for k in range(search.angle_radii)]
     sweep = (angles[1] - angles[0]) % 360.0
     found = []

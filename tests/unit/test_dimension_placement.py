@@ -427,3 +427,24 @@ def test_a_radius_meets_its_arc_where_the_view_draws_it_and_a_long_one_starts_sh
         angle = math.degrees(math.atan2(end[1] - centre[1], end[0] - centre[0])) % 360.0
         assert arc.start_deg < angle < arc.end_deg, name
     assert math.dist(*placed_dims["large"].dimension_line) == pytest.approx(40.0)
+
+
+def test_a_draft_whose_lines_meet_far_off_is_drawn_from_a_parallel_by_the_view():
+    # The plate's left and right edges drafted 2° inwards meet 1.4 m above it: the arc
+    # goes about the top of one edge, between it and a parallel to the other.
+    top = 60.0 + 50.0 / math.tan(math.radians(2.0))
+    apex = (50.0, top, 0.0)
+    draft = item("draft", dimension_callout("angle", 4.0),
+                 AngleMeasure(((apex, (0.0, 60.0, 0.0)), (apex, (100.0, 60.0, 0.0))), 4.0))
+    view, dims = placed(items=[draft])
+    angle = dims["draft"]
+    assert angle.strategy == "arc from a parallel"
+    assert angle.arc_centre in (pytest.approx(view.to_sheet((0.0, 60.0))),
+                                pytest.approx(view.to_sheet((100.0, 60.0))))
+    radius = math.dist(angle.arc_centre, angle.dimension_line[0])
+    assert radius == pytest.approx(FIRST_LINE_MM + LINE_SPACING_MM * round(
+        (radius - FIRST_LINE_MM) / LINE_SPACING_MM))
+    assert radius < 50.0
+    x0, y0, x1, y1 = view.sheet_bounds()
+    bx0, by0, bx1, by1 = dimension_bounds(angle)
+    assert bx0 > x0 - 60 and bx1 < x1 + 60 and by0 > y0 - 60 and by1 < y1 + 60

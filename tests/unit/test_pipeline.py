@@ -5,13 +5,14 @@ from __future__ import annotations
 from dataclasses import replace
 from functools import partial
 
-from algorithms.drawing.primitives import TitleBlock, ViewKind
+from algorithms.drawing.primitives import Sheet, TitleBlock, ViewKind
 from algorithms.hidden_lines.core import HiddenLineCore
 from algorithms.kernel import KernelError, KernelProjection
 from algorithms.options import DrawingOptions
-from algorithms.pipeline import (DRAWING_STAGES, PartToDraw, annotation_room, check_model,
-                                 choose_views, dimension, draw, enlarged_layout, lay_out,
-                                 plan_view_sections, project_lines, view_boxes)
+from algorithms.pipeline import (DRAWING_STAGES, PartToDraw, _largest_fitting, annotation_room,
+                                 check_model, choose_views, dimension, draw, enlarged_layout,
+                                 lay_out, plan_view_sections, project_lines, view_boxes)
+from algorithms.sheet.layout import Layout
 from algorithms.standards import SHEET_SIZES, STANDARD_SCALES
 
 
@@ -178,3 +179,18 @@ def test_no_enlargement_past_the_users_scale_or_off_the_users_sheet():
     larger = enlarged_layout(views, boxes, on_a4, annotation_room,
                              lay_out(views, boxes, on_a4))
     assert larger is None or larger.sheet.size == "A4"
+
+
+def test_the_largest_fitting_scale_is_found_where_fitting_is_not_monotonic():
+    """A running dimension's values crowd into more tiers at smaller scales: a scale
+    can fail where a larger one fits. Bisection alone would settle on the smallest."""
+    scales = [2.0, 1.0, 0.5, 0.2, 0.1]
+    fits = {2.0: False, 1.0: True, 0.5: False, 0.2: False, 0.1: True}
+    tried = []
+
+    def fitted(scale):
+        tried.append(scale)
+        return Layout(Sheet("A3"), scale, {}, {}) if fits[scale] else None
+
+    assert _largest_fitting(scales, fitted).scale == 1.0
+    assert len(tried) == len(set(tried))  # each scale's room planned once

@@ -545,8 +545,12 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     for name, run in runs.items():
         side = _external_side(state, max(run, key=lambda s: s.space), field_now)
         members = running_members(run, side.normal, name)
-        state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
-        _arrive_run(state, members, side)
+        if _run_depth(members) < len(members) * LINE_SPACING_MM:
+            state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
+            _arrive_run(state, members, side)
+            continue
+        for slider in run:  # so crowded that its tiers would take more than parallels
+            _arrive(state, slider, _external_side(state, slider, field_now))
     _settle(state, field_now)
     if _evict_struck_internal(state, sliders, field_now):
         _settle(state, field_now)
@@ -567,6 +571,13 @@ def _runs(sliders: Sequence[Slider]) -> dict[str, list[Slider]]:
             by_datum.setdefault((slider.datum, slider.along), []).append(slider)
     return {f"{run[0].proto.view} {datum} running": run
             for (datum, _), run in by_datum.items() if len(run) >= RUNNING_FROM}
+
+
+def _run_depth(members: Sequence[Slider]) -> float:
+    """How far a running dimension reaches out from its first line: its outer tier's
+    offset and that tier's values."""
+    outer = max(m.member.tier_offset for m in members if m.member)
+    return outer + max(m.depth for m in members if m.member and m.member.tier_offset == outer)
 
 
 def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Slider]:

@@ -173,3 +173,12 @@ def test_the_independent_recheck_finds_the_run_legible_from_the_report_alone():
     other = next(e for e in report["dimensions"] if e is not entry)
     other["text_box"] = [x - r, y - r / 2, x + r, y + r / 2]
     assert (other["name"], entry["name"]) in recheck(report).text_struck
+
+
+def test_locations_too_crowded_for_a_run_to_save_room_stay_parallel():
+    # 2 mm apart, each value stands over the next two projection lines: every one would
+    # need a tier of its own, deeper than a parallel dimension's spacing.
+    xs = tuple(10.0 + 2.0 * i for i in range(RUNNING_FROM + 2))
+    _, _, dims = placed(xs)
+    assert not any(d.run for d in dims.values())
+    assert {d.strategy for d in dims.values()} <= {"S6", "S7"}

@@ -48,12 +48,18 @@ class Reopened(NamedTuple):
 
 @pytest.fixture(scope="module", params=EXAMPLES)
 def reopened(request, tmp_path_factory) -> Reopened:
-    """An example part drawn, saved, closed and reopened, every view of its page then
+    """An example part drawn, saved, closed and reopened (:func:`_drawn_and_reopened`)."""
+    doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{request.param}.FCStd"))
+    yield from _drawn_and_reopened(request.param, doc, doc.getObject(OBJECTS[request.param]),
+                                   tmp_path_factory)
+
+
+def _drawn_and_reopened(name: str, doc, obj, tmp_path_factory):
+    """``obj`` drawn, its document saved, closed and reopened, every view of its page then
     projected again (touched, as an edit of the part would), and recomputed: TechDraw's
     index references (Edge3, Vertex5) name whatever the new projection numbers so."""
-    doc = FreeCAD.openDocument(os.path.join(EXAMPLES_DIR, f"{request.param}.FCStd"))
-    result = supermodel_wb.build_drawing(doc, doc.getObject(OBJECTS[request.param]))
-    saved = os.path.join(str(tmp_path_factory.mktemp("dimensions")), f"{request.param}.FCStd")
+    result = supermodel_wb.build_drawing(doc, obj)
+    saved = os.path.join(str(tmp_path_factory.mktemp("dimensions")), f"{name}.FCStd")
     doc.saveAs(saved)
     page_name = result.page.Name
     FreeCAD.closeDocument(doc.Name)
@@ -64,9 +70,40 @@ def reopened(request, tmp_path_factory) -> Reopened:
             view.touch()
     doc.recompute()
     wait_for_views(page)
-    yield Reopened(request.param, result.report, doc,
+    yield Reopened(name, result.report, doc,
                    {view.name: view.position for view in result.drawing.views})
     FreeCAD.closeDocument(doc.Name)
+
+
+#: Holes along a rail, each located from its left end: a running dimension.
+RAIL_HOLES_X = (12.0, 25.0, 41.0, 55.0, 62.0, 80.0, 96.0, 103.0, 121.0)
+
+
+@pytest.fixture(scope="module")
+def rail(tmp_path_factory) -> Reopened:
+    """A rail 135 x 24 x 8 with nine Ø5 through holes at uneven pitches along it."""
+    import Part
+    doc = FreeCAD.newDocument("Rail")
+    solid = Part.makeBox(135.0, 24.0, 8.0)
+    for x in RAIL_HOLES_X:
+        solid = solid.cut(Part.makeCylinder(2.5, 8.0, FreeCAD.Vector(x, 12.0, 0.0)))
+    obj = doc.addObject("Part::Feature", "Rail")
+    obj.Shape = solid
+    doc.recompute()
+    yield from _drawn_and_reopened("rail", doc, obj, tmp_path_factory)
+
+
+def test_a_running_dimension_is_on_the_page_each_member_native_and_in_place(rail):
+    running = [e for e in rail.report["dimensions"] if e["placement"] == "running"]
+    assert len(running) >= len(RAIL_HOLES_X)
+    assert len({e["run"]["name"] for e in running}) >= 1
+    assert sum(e["run"]["origin_circle"] is not None for e in running) >= 1
+    assert rail.report["legibility"]["legible"], rail.report["legibility"]["details"]
+    assert_agrees(rail.report)
+    # The checks every example's page passes, on the rail's.
+    test_techdraws_measure_is_the_reports_value_after_reopening(rail)
+    test_references_still_name_what_the_report_measures_after_reopening(rail)
+    test_each_text_sits_where_our_placement_put_it_after_reopening(rail)
 
 
 def _on_page(reopened: Reopened):

@@ -22,6 +22,8 @@ OUTSIDE_ARROW_OVERRUN = 2.0 * ARROW_LENGTH
 #: ISO 129-1's origin indicator of a running dimension: a small open circle, drawn in
 #: proportion to the arrowheads (its diameter one arrow's length).
 ORIGIN_RADIUS = ARROW_LENGTH / 2
+#: A share of a running dimension's line shorter than this is not drawn (its arrow is).
+_SHORTEST_MM = 0.05
 
 
 @dataclass(frozen=True)
@@ -99,11 +101,10 @@ def _running_share(dim: Dimension) -> tuple[tuple[tuple[str, Point, Point], ...]
     if math.dist(origin, end) == 0.0:
         return (), ()
     u = _unit(origin, end)
-    start = dim.run.draws_from
-    if math.dist(start, origin) < 1e-9:
-        start = _offset(origin, u, ORIGIN_RADIUS)
+    # Every line of a run has the origin's circle: a share starting within it starts at it.
+    start = _offset(origin, u, max(_dot(u, origin, dim.run.draws_from), ORIGIN_RADIUS))
     line = ("dimension-line", start, _offset(end, u, -ARROW_LENGTH / 2))
-    return ((line,) if _dot(u, line[1], line[2]) > 0.0 else ()), (Arrow(end, u),)
+    return ((line,) if _dot(u, line[1], line[2]) > _SHORTEST_MM else ()), (Arrow(end, u),)
 
 
 def _dot(u: tuple[float, float], p: Point, q: Point) -> float:

@@ -182,3 +182,17 @@ def test_locations_too_crowded_for_a_run_to_save_room_stay_parallel():
     _, _, dims = placed(xs)
     assert not any(d.run for d in dims.values())
     assert {d.strategy for d in dims.values()} <= {"S6", "S7"}
+
+
+def test_a_share_of_the_line_never_starts_inside_the_origin_circle_nor_draws_nothing():
+    # 1 and 2 from the origin: 2's share would start at 1, inside the origin's circle;
+    # 1's share, from the circle's edge to its arrow, would be no line at all.
+    view, _, dims = placed((1.0, 2.0) + SPREAD)
+    for d in dims.values():
+        origin = d.dimension_line[0]
+        for role, start, end in dimension_strokes(d).lines:
+            if role == "dimension-line":
+                assert math.dist(start, origin) >= ORIGIN_RADIUS - 1e-9
+                assert math.dist(start, end) > 0.05
+    assert not measure_legibility(Drawing(Sheet("A3"), TitleBlock("Bar"), (view,),
+                                          tuple(dims.values()))).line_crossings

@@ -66,9 +66,15 @@ MOVES_OUT = 5
 RUNNING_FROM = 6
 #: Where a running dimension's value starts along its projection line, beyond the line.
 RUN_TEXT_START_MM = DIMENSION_TEXT_GAP
-#: Clear space along a running dimension's line between one value and the next value or
-#: projection line (the field's text gap and more).
+#: Clear space along a running dimension's line between one value and the next value
+#: (more than the field's text gap, so they do not read as one number), and between a
+#: value and a projection line it stands beside (more than the field's text margin).
 RUN_TEXT_CLEARANCE_MM = 2.0
+RUN_LINE_CLEARANCE_MM = 0.6
+#: A running dimension is another form than the parallel dimensions a reader expects
+#: from datum dimensioning: it is drawn when its tiers take at most this share of the
+#: room the parallels would (a staircase of tiers with a value or two each is not).
+RUN_ROOM_SHARE = 0.5
 
 Vector = tuple[float, float]
 
@@ -545,11 +551,11 @@ def settle_sliders(sliders: Sequence[Slider], edges: np.ndarray, field_now: Fiel
     for name, run in runs.items():
         side = _external_side(state, max(run, key=lambda s: s.space), field_now)
         members = running_members(run, side.normal, name)
-        if _run_depth(members) < len(members) * LINE_SPACING_MM:
+        if _run_depth(members) <= RUN_ROOM_SHARE * len(members) * LINE_SPACING_MM:
             state.text_at.update((m.owner, m.text_slots()[0][0]) for m in members)
             _arrive_run(state, members, side)
             continue
-        for slider in run:  # so crowded that its tiers would take more than parallels
+        for slider in run:  # so crowded that its tiers would take nearly what parallels do
             _arrive(state, slider, _external_side(state, slider, field_now))
     _settle(state, field_now)
     if _evict_struck_internal(state, sliders, field_now):
@@ -589,8 +595,8 @@ def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Sl
     projection lines of members farther out on its side: each such member goes to a
     tier inside the value's (its projection line then ends short of it). Taken from
     the far ends in, each member goes to the first tier beyond all of those whose
-    projection lines its value would stand on, where its value is clear of the tier's
-    values (:data:`RUN_TEXT_CLEARANCE_MM`). A tier lies beyond the values of the one
+    projection lines its value would stand on (:data:`RUN_LINE_CLEARANCE_MM`), where its
+    value is clear of the tier's values (:data:`RUN_TEXT_CLEARANCE_MM`). A tier lies beyond the values of the one
     inside it by half a spacing."""
     origin = max((s.attractors[0] for s in run), key=lambda p: _dot(p, normal))
     along = run[0].along
@@ -599,17 +605,17 @@ def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Sl
     side = {s.owner: 1.0 if at[s.owner] > at_origin else -1.0 for s in run}
     spans = {s.owner: run_text_span(s, side[s.owner]) for s in run}
 
-    def apart(one: tuple[float, float], other: tuple[float, float]) -> bool:
-        return one[1] + RUN_TEXT_CLEARANCE_MM <= other[0] or \
-            other[1] + RUN_TEXT_CLEARANCE_MM <= one[0]
+    def apart(one: tuple[float, float], other: tuple[float, float], clearance: float) -> bool:
+        return one[1] + clearance <= other[0] or other[1] + clearance <= one[0]
 
     tier_of: dict[int, int] = {}
     tiers: list[list[Slider]] = []
     for slider in sorted(run, key=lambda s: (-abs(at[s.owner] - at_origin), s.owner)):
         span = spans[slider.owner]
         tier = 1 + max((tier_of[o] for o in tier_of
-                        if not apart(span, (at[o], at[o]))), default=-1)
-        while tier < len(tiers) and not all(apart(span, spans[o.owner]) for o in tiers[tier]):
+                        if not apart(span, (at[o], at[o]), RUN_LINE_CLEARANCE_MM)), default=-1)
+        while tier < len(tiers) and not all(apart(span, spans[o.owner], RUN_TEXT_CLEARANCE_MM)
+                                            for o in tiers[tier]):
             tier += 1
         if tier == len(tiers):
             tiers.append([])

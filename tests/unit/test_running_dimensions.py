@@ -27,7 +27,8 @@ from tests.legibility_recheck import recheck
 
 TOP = view_spec("Top", ViewKind.EXTERIOR, (0.0, 0.0, 1.0), (0, -1), up_hint=(0.0, 1.0, 0.0))
 #: Holes along a bar, two pairs too near for their values to stand side by side.
-SPREAD = (10.0, 20.0, 35.0, 40.0, 42.0, 60.0, 80.0, 95.0, 100.0, 130.0)
+SPREAD = (10.0, 20.0, 35.0, 40.0, 42.0, 60.0, 80.0, 95.0, 100.0, 130.0, 150.0, 170.0, 190.0,
+          210.0)
 SVG = "{http://www.w3.org/2000/svg}"
 
 

@@ -6,6 +6,9 @@ named in a report is the face the user picks in the 3D view.
 """
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import FreeCAD
 import numpy as np
 import Part
@@ -76,6 +79,9 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
     )
     curve_deflection = mesh_deflection or mesh_deflection_for(solid)
     edges = tuple(_edge(i, e, vertex_index, curve_deflection) for i, e in enumerate(solid.Edges))
+    angles = _face_angles_on_freeform_faces(solid, edge_index)
+    edges = tuple(replace(e, face_angle_deg=angles[i]) if i in angles else e
+                  for i, e in enumerate(edges))
     meshes = _face_meshes(solid, mesh_deflection) if mesh_deflection else [None] * len(solid.Faces)
     faces = tuple(_face(i, f, edge_index, mesh) for i, (f, mesh)
                   in enumerate(zip(solid.Faces, meshes)))
@@ -112,6 +118,34 @@ def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int], deflection:
                     radius=float(curve.MajorRadius), minor_radius=float(curve.MinorRadius),
                     major_direction=_vec(curve.XAxis), **common)
     return Edge(edge_id, kind, vertex_ids, **common)
+
+
+def _face_angles_on_freeform_faces(solid: Part.Shape, edge_index: dict[int, int]
+                                   ) -> dict[int, float]:
+    """For each edge between two faces of which one at least is not analytic (a
+    B-spline): the largest angle (degrees) between the faces' outward normals at a quarter,
+    half and three quarters along it, from the kernel. The model's own normals on such
+    faces come from their meshes, several degrees off: tangent edges would pass for sharp.
+    """
+    faces_of: dict[int, list[Part.Face]] = {}
+    for face in solid.Faces:
+        for edge in face.Edges:
+            faces_of.setdefault(edge_index[edge.hashCode()], []).append(face)
+    angles = {}
+    for index, faces in faces_of.items():
+        if len(faces) != 2 or faces[0].isSame(faces[1]) or all(
+                type(f.Surface).__name__ in _SURFACE_KINDS for f in faces):
+            continue
+        edge = solid.Edges[index]
+        largest = 0.0
+        for fraction in (0.25, 0.5, 0.75):
+            point = edge.valueAt(edge.FirstParameter
+                                 + fraction * (edge.LastParameter - edge.FirstParameter))
+            first, second = (f.normalAt(*f.Surface.parameter(point)) for f in faces)
+            cosine = max(-1.0, min(1.0, first.dot(second) / (first.Length * second.Length)))
+            largest = max(largest, math.degrees(math.acos(cosine)))
+        angles[index] = largest
+    return angles
 
 
 def _sample_count(edge: Part.Edge, deflection: float) -> int:

@@ -95,6 +95,9 @@ def edge_classes(model: BRepModel) -> dict[str, str]:
         if len(faces) != 2:
             classes[edge.id] = "sharp"
             continue
+        if edge.face_angle_deg is not None:  # the kernel's exact normals, not a mesh's
+            classes[edge.id] = "smooth" if edge.face_angle_deg < SMOOTH_ANGLE_DEG else "sharp"
+            continue
         samples = edge.points[[len(edge.points) // 4, len(edge.points) // 2,
                                (3 * len(edge.points)) // 4]]
         first = outward_normals(model.face(faces[0]), samples)
@@ -102,6 +105,82 @@ def edge_classes(model: BRepModel) -> dict[str, str]:
         smooth = np.all(np.einsum("ij,ij->i", first, second) > limit)
         classes[edge.id] = "smooth" if smooth else "sharp"
     return classes
+
+
+@dataclass(frozen=True)
+class _FoldTest:
+    """Along a tangent edge, each chord's nearest triangle of each of its two faces' meshes:
+    the triangle's side on the edge (``start``, ``end``, chords x 2 faces x 3) and its corner
+    off the edge (``apex``). Where, in a view, both faces' apexes fall on one side of the
+    edge or one of them on it (a face seen edge-on), the surface folds back there: the edge
+    is the view's outline. No face's own outline finds it, lying on its boundary."""
+
+    start: np.ndarray
+    end: np.ndarray
+    apex: np.ndarray
+
+
+def _mesh_rim(face) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """The sides of a face's mesh that no other of its triangles shares, as (start, end,
+    apex) points, the apex being the triangle's third corner; None without a mesh."""
+    if face.mesh is None or len(face.mesh[1]) == 0:
+        return None
+    vertices, triangles = face.mesh
+    pairs = np.sort(np.stack([triangles, np.roll(triangles, -1, axis=1)], axis=2)
+                    .reshape(-1, 2), axis=1)
+    apexes = np.roll(triangles, 1, axis=1).reshape(-1)
+    _, inverse, counts = np.unique(pairs, axis=0, return_inverse=True, return_counts=True)
+    once = counts[inverse.reshape(-1)] == 1
+    return vertices[pairs[once, 0]], vertices[pairs[once, 1]], vertices[apexes[once]]
+
+
+def _fold_test(edge: Edge, rims: list) -> _FoldTest:
+    """Each chord of ``edge`` paired with the nearest rim triangle of each of its faces."""
+    middles = (edge.points[:-1] + edge.points[1:]) / 2
+    sides = []
+    for start, end, apex in rims:
+        nearest = np.argmin(_point_segment_distances(middles, start, end), axis=1)
+        sides.append((start[nearest], end[nearest], apex[nearest]))
+    return _FoldTest(*(np.stack(parts, axis=1) for parts in zip(*sides)))
+
+
+def _point_segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances (points x segments) from each point to each segment a-b."""
+    along = b - a
+    length2 = np.maximum(np.einsum("ij,ij->i", along, along), 1e-300)
+    t = np.clip(np.einsum("pij,ij->pi", points[:, None, :] - a[None], along) / length2, 0, 1)
+    feet = a[None] + t[..., None] * along[None]
+    return np.linalg.norm(points[:, None, :] - feet, axis=2)
+
+
+#: A face's apex within this sine of the edge's line in the view: the face is seen edge-on.
+_EDGE_ON_SINE = 1e-3
+
+
+def _outline_chords(test: _FoldTest, spec: ViewSpec) -> np.ndarray:
+    """Which chords of a tangent edge are the view's outline (see :class:`_FoldTest`)."""
+    start, end, apex = (spec.project(p.reshape(-1, 3)).reshape(len(p), 2, 2)
+                        for p in (test.start, test.end, test.apex))
+    # Both faces' sides measured across the first face's side of the edge, one way.
+    along = end[:, :1] - start[:, :1]
+    offset = apex - start
+    across = along[..., 0] * offset[..., 1] - along[..., 1] * offset[..., 0]
+    reach = np.linalg.norm(along, axis=2) * np.linalg.norm(test.apex - test.start, axis=2)
+    edge_on = np.abs(across) <= _EDGE_ON_SINE * reach
+    return edge_on.any(axis=1) | (across[:, 0] * across[:, 1] > 0)
+
+
+def _split_at_outline(contour: _Contour, outline: np.ndarray) -> list[_Contour]:
+    """A tangent edge's contour cut where it turns outline or back: the outline pieces
+    are drawn and split others as sharp edges do."""
+    if not outline.any():
+        return [contour]
+    change = np.flatnonzero(outline[1:] != outline[:-1]) + 1
+    bounds = np.r_[0, change, len(outline)]
+    return [_Contour(contour.source, contour.points[first:last + 1], contour.shape,
+                     contour.faces, contour.centre, contour.axis, contour.radius,
+                     tangent=not outline[first])
+            for first, last in zip(bounds[:-1], bounds[1:])]
 
 
 def _edge_contour(edge: Edge, model: BRepModel, tangent: bool = False) -> _Contour:
@@ -491,6 +570,17 @@ class HiddenLineCore:
         self.edge_contours += [_edge_contour(e, model, tangent=True) for e in model.edges
                                if classes[e.id] == "smooth"]
         self.tangent_edges = tuple(e for e, c in classes.items() if c == "smooth")
+        # Tangent edges by a freeform face: its mesh's rim misses an outline on its boundary.
+        freeform = {f.id for f in model.faces if f.kind is SurfaceKind.OTHER}
+        rims, self.fold_tests = {}, {}
+        for number, contour in enumerate(self.edge_contours):
+            if contour.tangent and len(contour.faces) == 2 and freeform & set(contour.faces):
+                for face in contour.faces:
+                    if face not in rims:
+                        rims[face] = _mesh_rim(model.face(face))
+                if all(rims[face] is not None for face in contour.faces):
+                    self.fold_tests[number] = _fold_test(model.edge(contour.source),
+                                                         [rims[f] for f in contour.faces])
         self.domains = {f.id: FaceDomain(f, model) for f in model.faces
                         if f.kind is not SurfaceKind.OTHER}
         self.occluders = PlaneOccluders(model, self.domains)
@@ -503,7 +593,7 @@ class HiddenLineCore:
         model, tolerance = self.model, self.tolerance
         clock = time.perf_counter()
         timings = {}
-        contours = self.edge_contours + _silhouette_contours(model, spec, self.domains)
+        contours = self._edge_contours_in(spec) + _silhouette_contours(model, spec, self.domains)
         projected = _project_all([c.points for c in contours], spec)
         keep = np.flatnonzero(_polyline_lengths(projected) > 10 * tolerance)
         contours = [contours[i] for i in keep]
@@ -558,6 +648,16 @@ class HiddenLineCore:
         return HiddenLineResult(tuple(drawn[False]), timings, self.tangent_edges,
                                 tuple(drawn[True]))
 
+    def _edge_contours_in(self, spec: ViewSpec) -> list[_Contour]:
+        """The edges' contours in this view: tangent edges cut where they are its outline."""
+        if not self.fold_tests:
+            return self.edge_contours
+        contours = []
+        for number, contour in enumerate(self.edge_contours):
+            test = self.fold_tests.get(number)
+            contours += [contour] if test is None else _split_at_outline(
+                contour, _outline_chords(test, spec))
+        return contours
 
     def hidden_points(self, spec: ViewSpec, points: np.ndarray,
                       faces: tuple[str, ...] = ()) -> np.ndarray:

@@ -106,6 +106,10 @@ class Edge:
     major_direction: Vector3 | None = None
     closed: bool = False
     degenerate: bool = False
+    #: The largest angle (degrees) between its two faces' outward normals along it, as
+    #: the CAD kernel gives them exactly; None where it was not asked (analytic faces,
+    #: whose normals the model computes exactly itself).
+    face_angle_deg: float | None = None
 
     @property
     def start(self) -> np.ndarray:

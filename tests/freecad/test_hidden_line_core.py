@@ -142,3 +142,43 @@ def test_tangent_edges_come_apart_with_their_visibility():
     kinds = {c.kind for c in result.tangent_curves}
     # Four tangent lines at the top of the slot are seen, those at its bottom are not.
     assert kinds == {LineKind.VISIBLE, LineKind.HIDDEN}
+
+
+def two_freeform_halves():
+    """A solid of revolution whose profile is two B-spline arcs meeting tangentially at
+    the equator: two freeform faces, a tangent edge between them."""
+    radius, height = 10.0, 6.0
+    halves = []
+    for sign in (-1.0, 1.0):
+        ellipse = Part.Ellipse(FreeCAD.Vector(0, 0, 0), radius, height)
+        arc = Part.Edge(ellipse.toBSpline(0.0 if sign > 0 else -math.pi / 2,
+                                          math.pi / 2 if sign > 0 else 0.0))
+        arc.rotate(FreeCAD.Vector(), FreeCAD.Vector(1, 0, 0), 90)   # into the x-z plane
+        halves.append(arc)
+    top, bottom = FreeCAD.Vector(0, 0, height), FreeCAD.Vector(0, 0, -height)
+    axis = Part.LineSegment(bottom, top).toShape()
+    wire = Part.Wire(Part.__sortEdges__(halves + [axis]))
+    solid = Part.Face(wire).revolve(FreeCAD.Vector(), FreeCAD.Vector(0, 0, 1), 360)
+    return Part.Solid(Part.Shell(solid.Faces)) if solid.ShapeType != "Solid" else solid
+
+
+def test_a_tangent_edge_is_drawn_where_the_surface_folds_back_at_it():
+    """The equator of two freeform halves is a tangent edge: not drawn in the front view
+    (the surface runs on across it) but the whole outline in the top view, where both
+    halves fall inside it; neither half's own outline finds it, lying on its boundary."""
+    solid = two_freeform_halves()
+    model = model_for_hidden_lines(solid)
+    core = HiddenLineCore(model)
+    equator = [e for e in core.tangent_edges
+               if abs(model.edge(e).points[:, 2]).max() < 1e-6]
+    assert len(equator) == 1
+    views = {s.name: s for s in crosscheck_views()}
+    top = core.project(views["Top"])
+    drawn = [c for c in top.curves if c.source == equator[0]]
+    assert {c.kind for c in drawn} == {LineKind.VISIBLE}
+    assert sum(c.length() for c in drawn) == pytest.approx(2 * math.pi * 10, rel=0.01)
+    front = core.project(views["Front"])
+    # Only at its two ends, where the front view grazes it, does it fold back.
+    assert sum(c.length() for c in front.curves if c.source == equator[0]) < 0.1 * 20
+    assert {c.kind for c in front.tangent_curves if c.source == equator[0]} \
+        == {LineKind.VISIBLE, LineKind.HIDDEN}

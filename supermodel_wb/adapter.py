@@ -24,6 +24,7 @@ from algorithms.model.brep import (
     SurfaceKind,
     Vertex,
 )
+from algorithms.hidden_lines.core import SMOOTH_ANGLE_DEG
 
 __all__ = ["model_from_solid", "model_for_hidden_lines", "mesh_deflection_for",
            "SAMPLES_PER_CURVE"]
@@ -79,15 +80,12 @@ def model_from_solid(solid: Part.Shape, mesh_deflection: float | None = None) ->
     )
     curve_deflection = mesh_deflection or mesh_deflection_for(solid)
     edges = tuple(_edge(i, e, vertex_index, curve_deflection) for i, e in enumerate(solid.Edges))
-    angles = _face_angles_on_freeform_faces(solid, edge_index)
-    edges = tuple(replace(e, face_angle_deg=angles[i]) if i in angles else e
-                  for i, e in enumerate(edges))
     meshes = _face_meshes(solid, mesh_deflection) if mesh_deflection else [None] * len(solid.Faces)
     faces = tuple(_face(i, f, edge_index, mesh) for i, (f, mesh)
                   in enumerate(zip(solid.Faces, meshes)))
     return BRepModel(
         faces=faces,
-        edges=edges,
+        edges=_with_measured_smoothness(edges, faces, solid.Faces),
         vertices=vertices,
         volume=float(solid.Volume),
         shells=len(solid.Shells),
@@ -120,32 +118,40 @@ def _edge(index: int, edge: Part.Edge, vertex_index: dict[int, int], deflection:
     return Edge(edge_id, kind, vertex_ids, **common)
 
 
-def _face_angles_on_freeform_faces(solid: Part.Shape, edge_index: dict[int, int]
-                                   ) -> dict[int, float]:
-    """For each edge between two faces of which one at least is not analytic (a
-    B-spline): the largest angle (degrees) between the faces' outward normals at a quarter,
-    half and three quarters along it, from the kernel. The model's own normals on such
-    faces come from their meshes, several degrees off: tangent edges would pass for sharp.
-    """
-    faces_of: dict[int, list[Part.Face]] = {}
-    for face in solid.Faces:
-        for edge in face.Edges:
-            faces_of.setdefault(edge_index[edge.hashCode()], []).append(face)
-    angles = {}
-    for index, faces in faces_of.items():
-        if len(faces) != 2 or faces[0].isSame(faces[1]) or all(
-                type(f.Surface).__name__ in _SURFACE_KINDS for f in faces):
+def _with_measured_smoothness(edges: tuple[Edge, ...], faces: tuple[Face, ...],
+                              shape_faces: list) -> tuple[Edge, ...]:
+    """``edges`` with ``smooth`` measured from OCCT's exact normals where one of the two
+    faces is of no analytic kind: the model's normals of such a face come from its mesh,
+    whose triangles tilt by up to its angular deflection (0.1 rad), far more than the
+    :data:`SMOOTH_ANGLE_DEG` that tells a tangent edge (a B-spline fillet meeting its
+    neighbour) from a sharp one. Measured where :func:`~algorithms.hidden_lines.core.edge_classes`
+    samples: a quarter, half and three quarters along the edge."""
+    around: dict[str, list[int]] = {}
+    for index, face in enumerate(faces):
+        for edge_id in face.edge_ids():  # each distinct edge once: a seam has one face
+            around.setdefault(edge_id, []).append(index)
+    limit = math.cos(math.radians(SMOOTH_ANGLE_DEG))
+    measured = []
+    for edge in edges:
+        pair = around.get(edge.id, [])
+        if edge.degenerate or len(pair) != 2 \
+                or all(faces[i].kind is not SurfaceKind.OTHER for i in pair):
+            measured.append(edge)
             continue
-        edge = solid.Edges[index]
-        largest = 0.0
-        for fraction in (0.25, 0.5, 0.75):
-            point = edge.valueAt(edge.FirstParameter
-                                 + fraction * (edge.LastParameter - edge.FirstParameter))
-            first, second = (f.normalAt(*f.Surface.parameter(point)) for f in faces)
-            cosine = max(-1.0, min(1.0, first.dot(second) / (first.Length * second.Length)))
-            largest = max(largest, math.degrees(math.acos(cosine)))
-        angles[index] = largest
-    return angles
+        n = len(edge.points)
+        samples = edge.points[[n // 4, n // 2, (3 * n) // 4]]
+        first, second = ([_outward_normal(shape_faces[i], p) for p in samples] for i in pair)
+        smooth = all(float(np.dot(a, b)) > limit for a, b in zip(first, second))
+        measured.append(replace(edge, smooth=smooth))
+    return tuple(measured)
+
+
+def _outward_normal(face: Part.Face, point: np.ndarray) -> np.ndarray:
+    """The unit normal of ``face`` out of the material at the surface point nearest
+    ``point`` (``normalAt`` follows the face's orientation in the solid)."""
+    u, v = face.Surface.parameter(FreeCAD.Vector(*map(float, point)))
+    normal = np.array(_vec(face.normalAt(u, v)))
+    return normal / np.linalg.norm(normal)
 
 
 def _sample_count(edge: Part.Edge, deflection: float) -> int:

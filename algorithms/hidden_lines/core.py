@@ -95,8 +95,8 @@ def edge_classes(model: BRepModel) -> dict[str, str]:
         if len(faces) != 2:
             classes[edge.id] = "sharp"
             continue
-        if edge.face_angle_deg is not None:  # the kernel's exact normals, not a mesh's
-            classes[edge.id] = "smooth" if edge.face_angle_deg < SMOOTH_ANGLE_DEG else "sharp"
+        if edge.smooth is not None:  # the kernel's exact normals, not a mesh's
+            classes[edge.id] = "smooth" if edge.smooth else "sharp"
             continue
         samples = edge.points[[len(edge.points) // 4, len(edge.points) // 2,
                                (3 * len(edge.points)) // 4]]

@@ -17,7 +17,9 @@ finds where a curved face's exact normals turn perpendicular to the view on that
 a sample is *hidden* when the ray from it towards the viewer hits any triangle further
 than the depth tolerance ``depth_tolerance`` (default ``DEPTH_FRACTION`` x the
 deflection, and at least ``MIN_DEPTH_TOLERANCE``) from it, else *visible*: VTK's cell
-locator casts the rays (:class:`RayCaster`). The mesh lies within the deflection of the
+locator casts the rays (:class:`RayCaster`). A hit on a triangle within ``GRAZING_DEGREES``
+of the ray is asked of the exact B-rep (:data:`GrazeCheck`): a ray leaving an outline runs
+within a deflection of the curved face beside it for longer than the depth tolerance. The mesh lies within the deflection of the
 true surfaces, so a surface nearer than that may or may not be found: the depth tolerance
 keeps the ray's own faces (whose triangles pass within a deflection of its start) from
 hiding it. Rays that graze a surface are only ambiguous for lines lying behind a nearer
@@ -57,18 +59,25 @@ verdict's kind covers within the tolerance.
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
-from vtkmodules.vtkCommonCore import mutable, vtkPoints
-from vtkmodules.vtkCommonDataModel import (
-    vtkCellArray,
-    vtkCellLocator,
-    vtkGenericCell,
-    vtkPolyData,
-)
+
+try:    # FreeCAD's own Python (the GUI) may have no VTK: the drawing goes on without the oracle
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import mutable, vtkIdList, vtkPoints
+    from vtkmodules.vtkCommonDataModel import (
+        vtkCellArray,
+        vtkCellLocator,
+        vtkGenericCell,
+        vtkPolyData,
+    )
+    HAS_VTK = True
+except ImportError:
+    HAS_VTK = False
 
 from ..drawing.primitives import Curve, LineKind
 from ..drawing.views import ViewSpec
@@ -86,7 +95,8 @@ __all__ = [
     "SourceKind", "ModelLine", "Verdict", "silhouette_crossings", "RayCaster",
     "ViewOracle", "ProjectionVerdict", "tangents", "resample_polyline",
     "thinned_polyline", "PARALLEL_DEGREES",
-    "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE",
+    "DEPTH_FRACTION", "MIN_DEPTH_TOLERANCE", "GRAZING_DEGREES", "GrazeCheck",
+    "OracleOutOfTime", "check_time",
 ]
 
 #: The depth tolerance as a multiple of the mesh's deflection: the triangles of a ray's own
@@ -206,10 +216,54 @@ def _chains(segments: np.ndarray, count: int) -> list[np.ndarray]:
     return chains
 
 
-class RayCaster:
-    """Rays against a triangle mesh (VTK's cell locator): is anything in front of a point?"""
+#: A mesh hit whose triangle's normal lies within this of square to the ray grazes it: the
+#: ray runs within a deflection of the true surface there (a ray leaving an outline or a
+#: tangent edge), so the mesh alone cannot say whether it enters the material.
+GRAZING_DEGREES = 30.0
+_GRAZING_COSINE = math.sin(math.radians(GRAZING_DEGREES))
+#: The direction of the rays counting crossings (inside or out): square to no face a part
+#: is likely to have.
+_PARITY_DIRECTION = np.array([0.5477, 0.3651, 0.7528]) / np.linalg.norm([0.5477, 0.3651, 0.7528])
+#: Grazing hits confirmed along one ray before it is taken as blocked.
+_GRAZES_PER_RAY = 8
 
-    def __init__(self, vertices: np.ndarray, triangles: np.ndarray) -> None:
+#: ``graze(origin, direction, start, distance, owner)``: the exact answer for a ray from
+#: ``start`` along it whose mesh hit at ``distance`` grazes face ``owner``: None where the
+#: ray passes through the material at that face, else the distance along it from which
+#: it is clear of the face.
+GrazeCheck = Callable[[np.ndarray, np.ndarray, float, float, int], "float | None"]
+
+
+class OracleOutOfTime(RuntimeError):
+    """The oracle ran past the time it was given (a drawing's budget for it)."""
+
+
+#: Rays cast between two looks at the clock.
+_RAYS_PER_CHECK = 64
+
+
+def check_time(deadline: float | None) -> None:
+    """Raise :class:`OracleOutOfTime` once ``time.monotonic()`` is past ``deadline``
+    (None: no limit)."""
+    if deadline is not None and time.monotonic() > deadline:
+        raise OracleOutOfTime("the oracle ran past the time it was given")
+
+
+class RayCaster:
+    """Rays against a triangle mesh (VTK's cell locator): is anything in front of a point?
+
+    ``owners`` (the face of each triangle) and ``graze`` (:data:`GrazeCheck`, exact, from
+    the B-rep) settle hits that graze a curved face: there the mesh, within a deflection of
+    the surface, lies on either side of a ray tangent to it. A ray whose way to such a hit
+    lies inside the solid half-way (well clear of the mesh, by the parity of crossings)
+    leaves the material there: blocked without asking.
+    """
+
+    def __init__(self, vertices: np.ndarray, triangles: np.ndarray,
+                 owners: np.ndarray | None = None, graze: GrazeCheck | None = None) -> None:
+        if not HAS_VTK:
+            raise ImportError("the hidden-line oracle casts its rays with VTK, which this "
+                              "Python lacks: install pyvista (./tools/install.sh does)")
         vertices = np.ascontiguousarray(vertices, dtype=float).reshape(-1, 3)
         triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
         self.triangle_count = len(triangles)
@@ -229,12 +283,21 @@ class RayCaster:
             self._low, self._high = vertices.min(axis=0), vertices.max(axis=0)
         else:
             self._low = self._high = np.zeros(3)
+        corners = vertices[triangles] if len(triangles) else np.zeros((0, 3, 3))
+        self._normals = _unit(np.cross(corners[:, 1] - corners[:, 0],
+                                       corners[:, 2] - corners[:, 0]))
+        self._owners = owners
+        self._graze = graze if owners is not None else None
         self.rays = 0
+        self.grazes = 0
 
-    def blocked(self, origins: np.ndarray, direction, skip: float) -> np.ndarray:
-        """For each origin (n x 3), whether the ray towards ``direction`` (unit) meets a
-        triangle further than ``skip`` from it. Each ray ends where it leaves the mesh's
-        box, so it is no longer than it must be."""
+    def blocked(self, origins: np.ndarray, direction, skip: float,
+                deadline: float | None = None) -> np.ndarray:
+        """For each origin (n x 3), whether the ray towards ``direction`` (unit) meets the
+        solid further than ``skip`` from it: a mesh hit, unless it grazes a face and the
+        exact check finds the ray clear of it (then the ray goes on from there). Each ray
+        ends where it leaves the mesh's box, so it is no longer than it must be. Past
+        ``deadline`` (:func:`check_time`) it raises :class:`OracleOutOfTime`."""
         origins = np.asarray(origins, dtype=float).reshape(-1, 3)
         d = np.asarray(direction, dtype=float)
         result = np.zeros(len(origins), dtype=bool)
@@ -243,16 +306,54 @@ class RayCaster:
         with np.errstate(divide="ignore", invalid="ignore"):
             exits = np.where(d > 0, (self._high + 1.0 - origins) / d,
                              np.where(d < 0, (self._low - 1.0 - origins) / d, np.inf))
-        reach = np.min(exits, axis=1)
-        starts = origins + skip * d
-        ends = origins + np.maximum(reach, 2.0 * skip)[:, None] * d
+        reach = np.maximum(np.min(exits, axis=1), 2.0 * skip)
         t, x, pcoords = mutable(0.0), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
         sub, cell_id, cell = mutable(0), mutable(0), vtkGenericCell()
         intersect = self._locator.IntersectWithLine
-        for i, (p, q) in enumerate(zip(starts.tolist(), ends.tolist())):
-            result[i] = intersect(p, q, 1e-9, t, x, pcoords, sub, cell_id, cell) != 0
+        for i, origin in enumerate(origins):
+            if i % _RAYS_PER_CHECK == 0:
+                check_time(deadline)
+            start = skip
+            for _ in range(_GRAZES_PER_RAY + 1):
+                p, q = (origin + start * d).tolist(), (origin + reach[i] * d).tolist()
+                if start >= reach[i] or not intersect(p, q, 1e-9, t, x, pcoords, sub,
+                                                      cell_id, cell):
+                    break
+                distance = start + float(t) * (reach[i] - start)
+                hit = int(cell_id)
+                if self._graze is None or abs(self._normals[hit] @ d) >= _GRAZING_COSINE:
+                    result[i] = True
+                    break
+                self.grazes += 1
+                if self._inside(origin + 0.5 * (start + distance) * d, skip):
+                    result[i] = True        # it leaves the material there, at a slant
+                    break
+                clear = self._graze(origin, d, skip, distance, int(self._owners[hit]))
+                if clear is None:
+                    result[i] = True
+                    break
+                start = max(clear, distance) + skip
+            else:
+                result[i] = True
         self.rays += len(origins)
         return result
+
+    def _inside(self, point: np.ndarray, clearance: float) -> bool:
+        """Whether ``point``, more than ``clearance`` from the mesh, is inside the solid:
+        an odd count of crossings on a ray from it in a direction square to no face a
+        part is likely to have (crossings on a shared triangle edge counted once)."""
+        closest, cell_id, sub, dist2 = [0.0, 0.0, 0.0], mutable(0), mutable(0), mutable(0.0)
+        self._locator.FindClosestPoint(point.tolist(), closest, cell_id, sub, dist2)
+        if float(dist2) <= clearance ** 2:
+            return False
+        far = point + _PARITY_DIRECTION * float(np.linalg.norm(self._high - self._low) + 1.0)
+        crossings, cells = vtkPoints(), vtkIdList()
+        self._locator.IntersectWithLine(point.tolist(), far.tolist(), 1e-9, crossings, cells)
+        hits = np.array([crossings.GetPoint(k) for k in range(crossings.GetNumberOfPoints())])
+        if not len(hits):
+            return False
+        along = np.sort((hits - point) @ _PARITY_DIRECTION)
+        return bool((np.count_nonzero(np.diff(along) > 1e-9) + 1) % 2)
 
 
 def resample_polyline(points: np.ndarray, step: float,
@@ -416,13 +517,15 @@ class ViewOracle:
     """The oracle for one view of one solid (see the module docstring).
 
     ``lines`` are the solid's model lines for this view, ``caster`` its mesh, ``size`` the
-    part's size (its box diagonal, mm), ``deflection`` the mesh's.
+    part's size (its box diagonal, mm), ``deflection`` the mesh's; past ``deadline``
+    (``time.monotonic()``) the rays stop with :class:`OracleOutOfTime`.
     """
 
     def __init__(self, spec: ViewSpec, lines: list[ModelLine], caster: RayCaster,
                  deflection: float, size: float, tolerance: float = DEFAULT_TOLERANCE,
-                 depth_tolerance: float | None = None) -> None:
+                 depth_tolerance: float | None = None, deadline: float | None = None) -> None:
         self.spec, self.lines, self.caster = spec, list(lines), caster
+        self.deadline = deadline
         self.tolerance = tolerance
         self.depth_tolerance = depth_tolerance if depth_tolerance is not None else max(
             DEPTH_FRACTION * deflection, MIN_DEPTH_TOLERANCE)
@@ -524,7 +627,7 @@ class ViewOracle:
         while todo.any():
             rows = np.flatnonzero(todo)
             s.hidden[rows] = self.caster.blocked(s.points3d[rows], self.direction,
-                                                 self.depth_tolerance)
+                                                 self.depth_tolerance, self.deadline)
             done |= todo
             # The nearest cast sample before and after each sample on its line.
             before = np.maximum.accumulate(np.where(done, index, -1))

@@ -1,6 +1,8 @@
 """The hidden-line oracle's pure parts: outlines on a mesh, rays, verdicts and figures."""
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ from algorithms.drawing.primitives import Line, LineKind
 from algorithms.drawing.views import ViewKind, view_spec
 from algorithms.hidden_lines.oracle import (
     ModelLine,
+    OracleOutOfTime,
     ProjectionVerdict,
     RayCaster,
     SourceKind,
@@ -64,6 +67,35 @@ def test_rays_find_what_is_in_front_beyond_the_skip():
     behind = np.array([[5.0, 5.0, 5.0], [5.0, 0.005, 5.0], [20.0, 5.0, 5.0], [5.0, -1.0, 5.0]])
     assert caster.blocked(behind, FRONT.direction, 0.01).tolist() == [True, False, False, False]
     assert caster.rays == 4
+
+
+def test_a_grazing_hit_is_asked_of_the_exact_geometry_and_a_square_one_is_not():
+    """The square seen at a slant of 10 deg from its plane: rays from points just off it
+    hit it grazing, and the exact answer given decides; seen square on, never asked."""
+    vertices, triangles = square()
+    asked = []
+
+    def clear_of_it(origin, direction, start, distance, owner):
+        asked.append(owner)
+        return distance + 1.0
+
+    def through_it(origin, direction, start, distance, owner):
+        asked.append(owner)
+        return None
+
+    slant = np.array([0.0, -np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
+    origin = np.array([[5.0, 0.5, 1.0]])        # behind the square, rising past it
+    owners = np.zeros(2, np.int64)
+    assert RayCaster(vertices, triangles, owners, clear_of_it).blocked(
+        origin, slant, 0.01).tolist() == [False]
+    assert asked == [0]
+    assert RayCaster(vertices, triangles, owners, through_it).blocked(
+        origin, slant, 0.01).tolist() == [True]
+    asked.clear()
+    behind = np.array([[5.0, 5.0, 5.0]])
+    assert RayCaster(vertices, triangles, owners, clear_of_it).blocked(
+        behind, FRONT.direction, 0.01).tolist() == [True]
+    assert asked == []
 
 
 def plate_and_line():
@@ -224,3 +256,12 @@ def test_shares_are_none_without_length():
     verdict = ProjectionVerdict(0.0, 0.0, 4.0, 3.0, 0.0, 1.0)
     assert verdict.visible_correct is None and verdict.hidden_correct == 0.75
     assert verdict.as_dict()["missing"] == 1.0
+
+
+def test_rays_stop_once_past_their_deadline():
+    caster = RayCaster(*square())
+    behind = np.array([[5.0, 5.0, 5.0]])
+    in_time = time.monotonic() + 60.0
+    assert caster.blocked(behind, FRONT.direction, 0.01, deadline=in_time).tolist() == [True]
+    with pytest.raises(OracleOutOfTime):
+        caster.blocked(behind, FRONT.direction, 0.01, deadline=time.monotonic() - 1.0)

@@ -51,7 +51,13 @@ def chord_sagittas(polylines: list[np.ndarray]) -> np.ndarray:
     chords = np.concatenate([np.diff(p, axis=0) for p in polylines if len(p) > 1])
     owner = np.repeat(np.arange(len(polylines)), chord_counts)
     lengths = np.linalg.norm(chords, axis=1)
-    unit = chords / np.where(lengths > 0, lengths, 1.0)[:, None]
+    # A repeated sample (an outline's end refined onto a sample) has no direction: the
+    # turn is measured across it, not as a right angle to nothing.
+    real = lengths > 0
+    chords, owner, lengths = chords[real], owner[real], lengths[real]
+    if len(chords) < 2:
+        return sagittas
+    unit = chords / lengths[:, None]
     turn = np.arccos(np.clip(np.einsum("ij,ij->i", unit[:-1], unit[1:]), -1.0, 1.0))
     # Only the turns between two chords of one polyline count.
     bend = np.where(owner[:-1] == owner[1:], np.maximum(lengths[:-1], lengths[1:]) * turn, 0.0)
@@ -95,7 +101,7 @@ class PlaneOccluders:
         if not contours:
             return hidden
         direction = np.asarray(spec.direction, dtype=float)
-        points, first_point = _samples_and_middles(contours)
+        points, first_point, middle = _samples_and_middles(contours)
         counts = np.array([len(c) for c in contours])
         flat = np.concatenate(projected)
         low = np.minimum.reduceat(flat, np.cumsum(counts) - counts)
@@ -124,8 +130,10 @@ class PlaneOccluders:
             covered[behind] = self.domains[face.id].contains(
                 at[behind] + np.outer(towards[behind], direction))
             outside = np.flatnonzero(~covered & behind)
-            covered[outside] = _near(spec.project(at[outside]), boundary,
-                                     clear[todo[rows[outside]]])
+            # Samples lie on their curve: only a chord's middle strays by its sagitta.
+            near_enough = np.where(middle[slots[outside]], clear[todo[rows[outside]]],
+                                   margin + self.sagittas[number])
+            covered[outside] = _near(spec.project(at[outside]), boundary, near_enough)
             candidates = np.flatnonzero(np.bincount(rows[~(covered & behind)],
                                                     minlength=len(todo)) == 0)
             if len(candidates):
@@ -144,18 +152,20 @@ class PlaneOccluders:
         return large[np.argsort(-seen[large], kind="stable")][:MAX_OCCLUDERS]
 
 
-def _samples_and_middles(contours: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """Each contour's samples and its chords' middles, contour after contour, and where
-    each contour's points begin. A chord from one part of an outline to another that
-    crosses nothing between its ends lies wholly inside the face or wholly outside: its
-    middle tells which."""
+def _samples_and_middles(contours: list[np.ndarray]
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each contour's samples and its chords' middles, contour after contour, where each
+    contour's points begin, and which points are middles. A chord from one part of an
+    outline to another that crosses nothing between its ends lies wholly inside the face
+    or wholly outside: its middle tells which."""
     samples = np.concatenate(contours)
     counts = np.array([len(c) for c in contours])
     owner = np.repeat(np.arange(len(contours)), counts)
     chords = np.flatnonzero(owner[1:] == owner[:-1])
     points = np.concatenate([samples, (samples[chords] + samples[chords + 1]) / 2])
-    points = points[np.argsort(np.r_[owner, owner[chords]], kind="stable")]
-    return points, np.r_[0, np.cumsum(2 * counts - 1)]
+    order = np.argsort(np.r_[owner, owner[chords]], kind="stable")
+    middle = np.r_[np.zeros(len(samples), dtype=bool), np.ones(len(chords), dtype=bool)]
+    return points[order], np.r_[0, np.cumsum(2 * counts - 1)], middle[order]
 
 
 def _near(points: np.ndarray, boundary: tuple[np.ndarray, np.ndarray],

@@ -10,12 +10,14 @@ import Part
 import pytest
 
 from algorithms.drawing.primitives import Arc, Ellipse, LineKind, Polyline
+from algorithms.hidden_lines.agreement import sample_curve
 from algorithms.hidden_lines.clarification import merge_superposed
 from algorithms.hidden_lines.core import HiddenLineCore
 from supermodel_wb.adapter import model_for_hidden_lines
 from supermodel_wb.crosscheck import crosscheck_views
 from supermodel_wb.kernel import FreeCADKernel
 from algorithms.decisions.line_policy import AGREEMENT_NEEDED, TimeBudget, own_or_techdraw
+from tests.model_on_sheet import is_in_sight
 
 
 def cone_frustum():
@@ -182,3 +184,45 @@ def test_a_tangent_edge_is_drawn_where_the_surface_folds_back_at_it():
     assert sum(c.length() for c in front.curves if c.source == equator[0]) < 0.1 * 20
     assert {c.kind for c in front.tangent_curves if c.source == equator[0]} \
         == {LineKind.VISIBLE, LineKind.HIDDEN}
+
+
+def plate_with_rounded_concave_side():
+    """A 16 mm plate with a corner cut away by a cylinder of radius 100 (a concave side
+    wall), the wall's top and bottom edges rounded (r 0.2): tori. In the isometric view,
+    seen from below, the bottom round's outline is the plate's outline and the top
+    round's runs behind the plate near the middle of the wall, where the wall is seen
+    edge-on (the caster cover's slotted arms)."""
+    plate = Part.makeBox(40, 16, 40, FreeCAD.Vector(0, -16, -40))
+    cut = Part.makeCylinder(100, 30, FreeCAD.Vector(93.7, -20, -93.7), FreeCAD.Vector(0, 1, 0))
+    solid = plate.cut(cut).Solids[0]
+    wall = next(f for f in solid.Faces if type(f.Surface).__name__ == "Cylinder")
+    rims = [e for e in wall.Edges if type(e.Curve).__name__ == "Circle"]
+    return solid.makeFillet(0.2, rims).Solids[0]
+
+
+def test_small_rounds_outlines_are_hidden_where_freecad_finds_material_in_front():
+    """Each drawn piece of the rounds' outlines has the visibility FreeCAD's own ray test
+    gives its model point (the round's point on the line of sight through the drawn
+    point). The outline of a round starts on its tangent edge with the wall, where its
+    first sample was repeated: a chord of no length counted as a right-angle turn, and
+    that sagitta (0.3 mm on the caster cover) let the bottom round's outline, 0.13-0.2 mm
+    beside the bottom face's edge, pass as wholly behind that face; hidden, it did not cut
+    the top round's outline where it passes behind the plate."""
+    solid = plate_with_rounded_concave_side()
+    spec = next(s for s in crosscheck_views() if s.name == "Isometric")
+    towards = FreeCAD.Vector(*spec.direction)
+    rounds = {f"Face{i + 1}": face for i, face in enumerate(solid.Faces)
+              if type(face.Surface).__name__ == "Toroid"}
+    assert len(rounds) == 2
+    curves = [c for c in HiddenLineCore(model_for_hidden_lines(solid)).project(spec).curves
+              if c.source in rounds]
+    checked = {LineKind.VISIBLE: [0, 0], LineKind.HIDDEN: [0, 0]}   # agree, disagree
+    for curve in curves:
+        for x, y in sample_curve(curve, 0.5)[1:-1]:   # ends: where visibility changes
+            through = FreeCAD.Vector(*(x * np.array(spec.right) + y * np.array(spec.up)))
+            sight = Part.LineSegment(through - towards * 200, through + towards * 200)
+            _, pairs, _ = rounds[curve.source].distToShape(sight.toShape())
+            checked[curve.kind][is_in_sight(solid, pairs[0][0], spec.direction)
+                                == (curve.kind is LineKind.VISIBLE)] += 1
+    for kind, (disagree, agree) in checked.items():
+        assert agree > 5 and disagree <= 1, (kind, checked)

@@ -74,3 +74,23 @@ def test_chord_sagitta_of_a_sampled_circle():
     exact = radius * (1 - np.cos(np.pi / samples))
     assert chord_sagitta(circle) == pytest.approx(exact, rel=0.01)
     assert chord_sagitta(np.array([[0.0, 0.0], [5.0, 0.0], [9.0, 0.0]])) == 0.0
+
+
+def test_a_circle_seen_edge_on_just_beside_the_face_is_not_behind_it():
+    """Its samples lie on the true curve, 0.02 mm below the L's base: only its chords'
+    middles may stray from the curve by their sagitta (the edge-on circle folds back at
+    its ends, a large sagitta), so the samples are held to the touching margin alone."""
+    t = np.linspace(0, 2 * np.pi, 49)
+    below_the_base = np.c_[40 + 10 * np.cos(t), 35 + 10 * np.sin(t), np.full(49, -0.02)]
+    assert chord_sagitta(left_view().project(below_the_base)) > 0.02
+    assert hidden_flags(l_prism(), [below_the_base]) == [False]
+
+
+def test_a_repeated_sample_is_no_turn():
+    """An outline's end refined onto its first sample repeats it: the chord of no length
+    between them has no direction, and the curve does not turn there."""
+    t = np.linspace(0, np.pi / 6, 13)
+    arc = np.c_[100 * np.cos(t), 100 * np.sin(t)]
+    repeated = np.vstack([arc[:1], arc])
+    assert chord_sagitta(repeated) == pytest.approx(chord_sagitta(arc))
+    assert chord_sagitta(np.array([[0.0, 0.0], [0.0, 0.0], [5.0, 0.0], [9.0, 0.0]])) == 0.0

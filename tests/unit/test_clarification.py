@@ -172,6 +172,21 @@ def test_lines_and_arcs_merge_under_better_curves_of_other_types():
     assert by_source(curves, "Edge1") == [outline] and by_source(curves, "Edge4") == [circle]
 
 
+def test_a_short_hidden_piece_lying_wholly_under_a_visible_arc_is_dropped():
+    """A hidden piece shorter than the run a steep crossing covers (about 11.5
+    tolerances) was kept for one: lying wholly on the visible arc, it crosses nothing (the
+    bearing housing's left view kept 8.65 mm of such pieces of its small rounds' edges)."""
+    arc = Arc((0.0, 0.0), 1.0, 0.0, 90.0, V, "Face122")
+    angles = np.radians(np.linspace(20.0, 35.0, 6))
+    piece = Polyline(tuple((0.995 * math.cos(t), 0.995 * math.sin(t)) for t in angles), H,
+                     "Edge384")
+    assert piece.length() < 0.3
+    crossing = Line((0.6, 0.0), (0.9, 0.9), H, "Edge5")   # crosses the arc: kept whole
+    curves, _ = merge_superposed([arc, piece, crossing], 0.05)
+    assert by_source(curves, "Edge384") == []
+    assert by_source(curves, "Edge5") == [crossing] and by_source(curves, "Face122") == [arc]
+
+
 def test_other_kinds_pass_through_in_order():
     centre = Line((0, 0), (10, 0), C, "axis")
     visible = Line((0, 0), (10, 0), V, "Edge1")

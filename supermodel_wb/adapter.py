@@ -124,8 +124,10 @@ def _with_measured_smoothness(edges: tuple[Edge, ...], faces: tuple[Face, ...],
     faces is of no analytic kind: the model's normals of such a face come from its mesh,
     whose triangles tilt by up to its angular deflection (0.1 rad), far more than the
     :data:`SMOOTH_ANGLE_DEG` that tells a tangent edge (a B-spline fillet meeting its
-    neighbour) from a sharp one. Measured where :func:`~algorithms.hidden_lines.core.edge_classes`
-    samples: a quarter, half and three quarters along the edge."""
+    neighbour) from a sharp one. Measured at the samples nearest each eighth along the
+    edge (the middle of a straight one): a blend's faces part most between its ends, and
+    the quarters alone missed the bearing housing's fillets meeting at 0.53 degrees 40%
+    along."""
     around: dict[str, list[int]] = {}
     for index, face in enumerate(faces):
         for edge_id in face.edge_ids():  # each distinct edge once: a seam has one face
@@ -138,8 +140,10 @@ def _with_measured_smoothness(edges: tuple[Edge, ...], faces: tuple[Face, ...],
                 or all(faces[i].kind is not SurfaceKind.OTHER for i in pair):
             measured.append(edge)
             continue
-        n = len(edge.points)
-        samples = edge.points[[n // 4, n // 2, (3 * n) // 4]]
+        n = len(edge.points) - 1
+        samples = edge.points[np.unique(np.clip(np.rint(np.arange(1, 8) / 8 * n), 1, n - 1)
+                                          .astype(int))] \
+            if n > 1 else edge.points.mean(axis=0)[None]
         first, second = ([_outward_normal(shape_faces[i], p) for p in samples] for i in pair)
         smooth = all(float(np.dot(a, b)) > limit for a, b in zip(first, second))
         measured.append(replace(edge, smooth=smooth))

@@ -9,6 +9,7 @@ import Part
 import pytest
 
 from algorithms.model.brep import CurveKind, SurfaceKind
+from algorithms.hidden_lines.core import SMOOTH_ANGLE_DEG
 from algorithms.model.validation import validate
 from supermodel_wb.adapter import model_from_solid
 from supermodel_wb.objects import largest_solid
@@ -108,3 +109,35 @@ def test_corpus_parts_match_part_and_validate(path):
     report = validate(model)
     assert report.is_valid, report.problems
     assert report.genus == int(report.genus) >= 0
+
+
+@pytest.mark.usefixtures("corpus")
+def test_a_blend_edge_whose_faces_part_between_its_quarters_is_not_smooth():
+    """The bearing housing's small fillets (B-spline faces) meet their neighbours at up to
+    0.53 degrees about 40% along, under 0.5 degrees at a quarter, half and three quarters:
+    an edge is smooth only where its faces meet within SMOOTH_ANGLE_DEG all along, so it
+    is judged at the eighths. Here FreeCAD's exact normals at eleven points decide."""
+    path = next(p for p in corpus_parts() if "Bearing_Housing" in os.path.basename(p))
+    shape = Part.Shape()
+    shape.read(path)
+    solid, _ = largest_solid(shape)
+    model = model_from_solid(solid)
+    faces_of = {}
+    for face in solid.Faces:
+        for edge in face.Edges:
+            faces_of.setdefault(edge.hashCode(), []).append(face)
+    parting = []
+    for number, edge in enumerate(solid.Edges):
+        measured = model.edge(f"Edge{number + 1}").smooth
+        if measured is None:
+            continue
+        first, second = faces_of[edge.hashCode()]
+        largest = 0.0
+        for k in range(11):
+            point = edge.valueAt(edge.FirstParameter
+                                 + k / 10 * (edge.LastParameter - edge.FirstParameter))
+            a, b = (f.normalAt(*f.Surface.parameter(point)) for f in (first, second))
+            largest = max(largest, math.degrees(a.getAngle(b)))
+        if largest > SMOOTH_ANGLE_DEG + 0.02:
+            parting.append(measured)
+    assert len(parting) >= 8 and not any(parting), parting

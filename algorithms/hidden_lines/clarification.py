@@ -588,8 +588,8 @@ def _trim_sampled(outcome: _Outcome, curve: Curve, better: list[int], curves: li
                   boxes: np.ndarray, ranks: np.ndarray, rank: int, tolerance: float) -> None:
     """Sample ``curve`` at half the tolerance and cut away the runs lying within the
     tolerance of a ``better`` curve; covered runs shorter than about 11.5 tolerances are
-    kept (a crossing is not a superposition) unless they are the whole curve, and kept
-    runs shorter than the tolerance dropped. ``outcome`` gets the pieces."""
+    kept (a crossing is not a superposition) unless the whole curve lies on better ones,
+    some of a nearer kind, and kept runs shorter than the tolerance dropped. ``outcome`` gets the pieces."""
     if not better:
         return
     points, params = _sample(curve, tolerance / 2)
@@ -606,11 +606,13 @@ def _trim_sampled(outcome: _Outcome, curve: Curve, better: list[int], curves: li
         if near.any():
             covered[row, near] = _distance_to(points[near], curves[o], tolerance) <= tolerance
     hit = covered.any(axis=0)
+    # A curve lying wholly on better ones, nearer kinds among them, crosses none of them,
+    # however short it is (a hidden piece of a round's edge under the visible arc it was
+    # split from). Short curves of the nearest kind stay: the end of a short visible edge
+    # is a vertex of the drawing.
+    under_nearer = bool(hit.all()) and any(ranks[o] < rank for o in better)
     for first, last in _runs(hit):
-        # A curve lying wholly on better ones crosses none of them, however short it is
-        # (a hidden piece of a round's edge under the visible arc it was split from).
-        whole = first == 0 and last == len(hit)
-        if step[last - 1] - step[first] < _MIN_COVERED_RUN * tolerance and not whole:
+        if step[last - 1] - step[first] < _MIN_COVERED_RUN * tolerance and not under_nearer:
             hit[first:last] = False
     for first, last in _runs(~hit):
         if step[last - 1] - step[first] < tolerance and (first > 0 or last < len(hit)):

@@ -182,9 +182,13 @@ def test_a_short_hidden_piece_lying_wholly_under_a_visible_arc_is_dropped():
                      "Edge384")
     assert piece.length() < 0.3
     crossing = Line((0.6, 0.0), (0.9, 0.9), H, "Edge5")   # crosses the arc: kept whole
-    curves, _ = merge_superposed([arc, piece, crossing], 0.05)
+    # A short visible edge along it keeps its end, a vertex of the drawing (a short edge
+    # at the caster cover's hub slot was lost, leaving its vertex 0.06 mm off the lines).
+    edge = replace(piece, kind=V, source="Edge7")
+    curves, _ = merge_superposed([arc, piece, crossing, edge], 0.05)
     assert by_source(curves, "Edge384") == []
     assert by_source(curves, "Edge5") == [crossing] and by_source(curves, "Face122") == [arc]
+    assert by_source(curves, "Edge7") == [edge]
 
 
 def test_other_kinds_pass_through_in_order():

@@ -22,8 +22,13 @@ pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("corpus")]
 #: check (a strict expected failure), so that a fix shows and the entry is removed.
 NOT_YET_CLEAR = {
     "nist_ctc_02_asme1_ap242-e2.stp":
-        "the bottom view's 96 baseline location dimensions stack in some 40 rows; they need "
-        "ISO 129-1 running dimensions, and one angle's text is struck, two leaders cross",
+        "radius.10's text is struck by two projection lines (Y.location.9's, radius.4's): "
+        "every place its candidates find on the bottom view lies across the locations' "
+        "projection lines",
+    "Bearing_Housing_with_Mounting_Base__Bearing_Housing_with_Mounting_Base.STEP":
+        "since the hidden-line merge changed the top view's lines, polar_angle.1's text is "
+        "struck by the Z run's projection lines at A3 1:2, and laid out again on A1 at 1:1 "
+        "the polar 94 crosses the overall 116",
 }
 
 

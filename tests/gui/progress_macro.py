@@ -1,6 +1,6 @@
 """GUI progress test, run as a FreeCAD macro: ``freecad progress_macro.py`` (under Xvfb).
 
-Makes a drawing of a plate with 36 holes (some seconds: FreeCAD shows its progress bar
+Makes a drawing of a plate with 64 holes (some seconds: FreeCAD shows its progress bar
 only after two) with the toolbar command, while FreeCAD's real progress indicator is
 watched: the one ``supermodel_wb.progress_bar`` finds is wrapped, and at each step the
 record notes the calls, the status bar's progress bar and message, and the screenshot
@@ -17,7 +17,7 @@ from supermodel_wb import progress_bar
 
 WORKBENCH = "SuperModelWorkbench"
 COMMAND = "SuperModel_MakeDrawing"
-HOLES_PER_SIDE = 6
+HOLES_PER_SIDE = 8
 
 run = MacroRun("gui progress", "progress.png", "progress.json")
 state = {"calls": [], "bar": [], "messages": [], "screenshot": None}

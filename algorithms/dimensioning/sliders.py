@@ -96,15 +96,14 @@ def text_up(rotation_deg: float) -> Vector:
 @dataclass(frozen=True)
 class Membership:
     """A slider's place in a running dimension: the run's name, the origin attractor (the
-    datum point whose projection line the run draws), its tier (0 the line nearest the
-    view), how far its tier lies beyond the run's first line, where along the line its
+    datum point whose projection line the run draws), how far its tier (its line of the
+    run) lies beyond the run's first line, where along the line its
     share of it starts (the origin, or the member before it on its tier), whether it
     draws the origin (one member of each tier), and the side of its projection line its
     value stands on (+1 or -1 along the line: away from the origin)."""
 
     run: str
     origin: Point
-    tier: int
     tier_offset: float
     draws_from: float
     draws_origin: bool
@@ -622,12 +621,12 @@ def running_members(run: Sequence[Slider], normal: Vector, name: str) -> list[Sl
         tiers[tier].append(slider)
         tier_of[slider.owner] = tier
     members, offset = [], 0.0
-    for tier, placed in enumerate(tiers):
+    for placed in tiers:
         last = {1.0: at_origin, -1.0: at_origin}
         for index, slider in enumerate(sorted(placed,
                                               key=lambda s: abs(at[s.owner] - at_origin))):
             members.append(replace(slider, member=Membership(
-                name, origin, tier, offset, last[side[slider.owner]], index == 0,
+                name, origin, offset, last[side[slider.owner]], index == 0,
                 side[slider.owner])))
             last[side[slider.owner]] = at[slider.owner]
         offset += RUN_TEXT_START_MM + max(s.proto.text_width() for s in placed) + \
